@@ -1,0 +1,85 @@
+// Policy: what drives a robot at the control rate. Built-in controllers (builtin:stand, builtin:trot) and neural
+// policies (ONNX) implement it the same way: the harness fills an Observation with the terms the policy declares, the
+// policy returns an Action (joint targets, gains and feed-forward torques) that sim/ applies at the physics rate.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace locobench::policies {
+
+// Commanded base motion, in the yaw-aligned base frame.
+struct VelocityCommand {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+// Commanded gait (walk-these-ways parameters, reference-facts §5). Policies that have no gait input ignore it.
+struct GaitCommand {
+  double frequency_hz = 2.0;
+  std::array<double, 3> phase_offsets{0.5, 0.0, 0.0};  // (p, o, b): trot (0.5,0,0), bound (0,0.5,0), pace (0,0,0.5)
+  double stance_ratio = 0.5;                           // duty factor d
+  double body_height_m = 0.0;                          // 0: the robot's nominal height
+  double swing_height_m = 0.08;
+};
+
+// Observation terms a policy may read. Proprioceptive terms exist on the real robot; privileged ones only in
+// simulation, and a policy that declares one says so in its docs (and in results, as "privileged").
+enum class ObservationTerm {
+  kBaseAngularVelocity,  // gyro w_B [rad/s]
+  kProjectedGravity,     // gravity direction in B (IMU attitude)
+  kBaseOrientation,      // full IMU attitude R_WB (yaw included: drifts on a real robot)
+  kJointPositions,       // q [rad]
+  kJointVelocities,      // q̇ [rad/s]
+  kLastAction,           // the policy's previous action
+  kVelocityCommand,
+  kGaitCommand,
+  kBaseLinearVelocity,   // privileged: true v_B [m/s]
+  kHeightScan,           // privileged: 187 heights around the base
+  kFootContacts,         // privileged on Ask1 (no foot sensors): contact flags FL, FR, RL, RR
+};
+
+// One control step's inputs. Only the declared terms are guaranteed to be filled; joint vectors are in the robot's
+// RobotModel q order (a policy with another order maps by joint name).
+struct Observation {
+  double time_s = 0.0;
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d projected_gravity_B = Eigen::Vector3d(0.0, 0.0, -1.0);
+  Eigen::Vector4d R_WB_wxyz = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);
+  Eigen::VectorXd q;
+  Eigen::VectorXd qd;
+  Eigen::VectorXd last_action;
+  VelocityCommand command;
+  GaitCommand gait;
+  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();
+  Eigen::VectorXd height_scan;
+  std::array<bool, 4> foot_contacts{false, false, false, false};
+};
+
+// Joint-space output. sim/ computes tau = kp (q_target - q) - kd q̇ + tau_ff at every physics step, then clamps it to
+// the effort limits.
+struct Action {
+  Eigen::VectorXd q_target;  // [rad] (nq)
+  Eigen::VectorXd kp;        // [N m/rad] (nq)
+  Eigen::VectorXd kd;        // [N m s/rad] (nq)
+  Eigen::VectorXd tau_ff;    // [N m] (nq)
+  Eigen::VectorXd raw;       // the policy's own output before mapping (for kLastAction and records)
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<ObservationTerm> required_terms() const = 0;
+  virtual double control_dt_s() const { return 0.02; }
+  // Start of an episode. Policies with internal state (gait clock, estimators, history) clear it here.
+  virtual void Reset(std::uint64_t seed) = 0;
+  virtual Action Act(const Observation& observation) = 0;
+};
+
+}  // namespace locobench::policies
