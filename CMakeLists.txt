@@ -29,7 +29,10 @@ find_package(Threads REQUIRED)
 # Where robots/ and suites/ live, so the command finds built-in robots by name from any working directory.
 set(LOCOBENCH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-foreach(room common robots terrains sim policies bench)
+# The rooms to build, in dependency order. A developer working on one room may configure with a subset
+# (-DLOCOBENCH_ROOMS="common;robots;terrains") so that another room's work in progress does not block them.
+set(LOCOBENCH_ROOMS "common;robots;terrains;sim;policies;metrics;reports;bench" CACHE STRING "Rooms to build")
+foreach(room IN LISTS LOCOBENCH_ROOMS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
     add_subdirectory(${room})
   endif()

@@ -13,7 +13,7 @@ function(locobench_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(room common robots terrains sim policies bench)
+foreach(room IN LISTS LOCOBENCH_ROOMS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
     add_subdirectory(${room})
   endif()
