@@ -1,0 +1,67 @@
+// sim::World: one robot in one Bullet world over flat ground or a Heightfield. This is the only place (with the rest
+// of sim/) where Bullet appears; the header keeps it behind a pointer.
+//
+// A World is per-episode state (the "Data" of the Model/Data split): it borrows an immutable RobotModel and
+// Heightfield, which must outlive it, and owns everything Bullet. Stepping is deterministic: the same inputs give
+// bit-identical states.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "robots/robot_model.h"
+#include "robots/robot_state.h"
+
+namespace locobench::terrains {
+class Heightfield;
+}
+
+namespace locobench::sim {
+
+struct WorldConfig {
+  double dt_s = 0.005;               // physics step [s]
+  double friction = 1.0;             // ground and feet friction coefficient (Bullet multiplies the two: set both)
+  int solver_iterations = 10;        // PGS iterations
+  double gravity_mps2 = 9.81;
+};
+
+struct InitialState {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond R_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_WB_W = Eigen::Vector3d::Zero();
+  Eigen::VectorXd q;   // (nq); empty: the model's default pose
+  Eigen::VectorXd qd;  // (nq); empty: zero
+};
+
+class World {
+ public:
+  // terrain == nullptr: a flat ground plane at z = 0.
+  World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  void Reset(const InitialState& initial);
+
+  // One physics step with explicit joint torques, clamped to the model's effort limits.
+  void StepTorque(const Eigen::VectorXd& tau);
+  // One physics step of PD actuation: tau = kp ∘ (q_target − q) − kd ∘ q̇ + tau_ff, evaluated on this step's state,
+  // then clamped.
+  void StepPd(const Eigen::VectorXd& q_target, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
+              const Eigen::VectorXd& tau_ff);
+
+  // Sets the base velocity (pushes in domain randomisation).
+  void SetBaseVelocity(const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& w_WB_W);
+
+  // State after the last step (or reset); contact forces are those of the last step.
+  const robots::RobotState& state() const;
+  const robots::RobotModel& model() const;
+  const WorldConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace locobench::sim
