@@ -1,0 +1,56 @@
+// EpisodeRecord: everything metrics need from one episode, recorded at the control rate by the episode loop
+// (bench/). Metrics are pure functions of it (metrics/*.h); it holds no Bullet and no policy types.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "robots/robot_state.h"
+
+namespace locobench::metrics {
+
+// Commanded base motion in the yaw-aligned base frame.
+struct CommandSample {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+struct EpisodeSample {
+  robots::RobotState state;        // after the control step's physics substeps
+  CommandSample command;           // the command in force during this step
+  int command_segment = 0;         // index of the command schedule segment
+  Eigen::VectorXd action;          // the policy's raw output (empty if none)
+  Eigen::VectorXd q_target;        // joint targets sent to the PD [rad]
+  std::array<double, 4> terrain_height_under_foot_m{0.0, 0.0, 0.0, 0.0};  // terrain z under each foot (x, y)
+  double terrain_height_under_base_m = 0.0;
+  // Commanded contact probability per foot (WTW C(t)) when the policy follows a gait clock; NaN otherwise.
+  std::array<double, 4> desired_contact{std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
+};
+
+enum class Termination { kNone, kContact, kTilt, kBaseHeight, kDiverged, kError };
+
+struct EpisodeRecord {
+  std::string robot;
+  double control_dt_s = 0.02;
+  double episode_length_s = 20.0;         // requested length
+  double total_mass_kg = 0.0;
+  double settle_window_s = 1.0;           // excluded after the start and after each command change
+  double nominal_base_height_m = 0.0;
+  Eigen::VectorXd effort_limit;           // [N m] (nq)
+  Eigen::VectorXd joint_lower;            // [rad] (nq)
+  Eigen::VectorXd joint_upper;            // [rad] (nq)
+  std::vector<double> command_change_times_s;  // start times of command segments after the first
+  std::vector<EpisodeSample> samples;     // one per control step
+  Termination termination = Termination::kNone;
+  double termination_time_s = std::numeric_limits<double>::quiet_NaN();
+  std::string termination_detail;         // e.g. "FL_thigh touched the ground", the error message
+};
+
+}  // namespace locobench::metrics
