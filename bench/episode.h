@@ -1,0 +1,49 @@
+// One episode: a robot in a World over a terrain, driven by a Policy at the control rate with PD at the physics rate,
+// recorded into an EpisodeRecord. This is the loop of design.md "One episode, as data".
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "metrics/episode_record.h"
+#include "policies/policy.h"
+#include "robots/robot_model.h"
+#include "sim/world.h"
+
+namespace locobench::terrains {
+class Heightfield;
+}
+
+namespace locobench::bench {
+
+struct CommandSegment {
+  double start_s = 0.0;
+  policies::VelocityCommand command;
+};
+
+struct InitialRandomisation {
+  bool random_yaw = true;            // initial yaw uniform in [-π, π)
+  double joint_noise_rad = 0.0;      // uniform ± on every joint of the default pose
+  double base_xy_noise_m = 0.0;      // uniform ± on the spawn position
+};
+
+struct EpisodeSetup {
+  const robots::RobotModel* robot = nullptr;
+  const terrains::Heightfield* terrain = nullptr;  // nullptr: flat ground
+  Eigen::Vector2d spawn_xy_m = Eigen::Vector2d::Zero();
+  policies::Policy* policy = nullptr;              // Reset(seed) is called by RunEpisode
+  sim::WorldConfig world;
+  int decimation = 4;                              // physics steps per control step
+  double length_s = 20.0;
+  double settle_window_s = 1.0;
+  std::vector<CommandSegment> commands;            // sorted by start_s; the first starts at 0
+  policies::GaitCommand gait;
+  InitialRandomisation init;
+  std::uint64_t seed = 0;                          // seeds the episode generator and the policy
+};
+
+// Runs to the end or to the first termination (robot.json rules, non-finite state, policy exception).
+// Never throws for simulation or policy failures: they become the record's termination.
+metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup);
+
+}  // namespace locobench::bench
