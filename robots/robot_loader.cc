@@ -1,0 +1,198 @@
+#include "robots/robot_loader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "robots/kinematics.h"
+#include "robots/urdf_import.h"
+
+#ifndef LOCOBENCH_SOURCE_DIR
+#define LOCOBENCH_SOURCE_DIR "."
+#endif
+
+namespace locobench::robots {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Values of robot.json that are keyed by joint or link name; they are resolved once the URDF is known.
+struct RobotJson {
+  RobotConfig config;
+  std::string base_link;
+  std::map<std::string, double> default_joint_angles_rad;
+  std::map<std::string, double> effort_limits_nm;
+  double kp = 20.0;
+  double kd = 0.5;
+};
+
+template <typename T>
+T Get(const json& object, const std::string& key, const std::string& file, const std::string& field, T fallback) {
+  if (!object.contains(key)) return fallback;
+  try {
+    return object.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw InputError(file, field.empty() ? key : field + "." + key, "has the wrong type (" +
+                                                                        std::string(object.at(key).type_name()) + ")");
+  }
+}
+
+RobotJson ReadRobotJson(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "", "cannot open");
+  json doc;
+  try {
+    doc = json::parse(file);
+  } catch (const json::parse_error& error) {
+    throw InputError(path, "", std::string("not valid JSON: ") + error.what());
+  }
+  if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
+  const int version = Get<int>(doc, "schema_version", path, "", 1);
+  if (version != 1) throw InputError(path, "schema_version", "unsupported version " + std::to_string(version));
+
+  RobotJson out;
+  const fs::path dir = fs::path(path).parent_path();
+  out.config.robot_json_path = fs::absolute(path).lexically_normal().string();
+  out.config.name = Get<std::string>(doc, "name", path, "", dir.filename().string());
+  const std::string urdf = Get<std::string>(doc, "urdf", path, "", "");
+  if (urdf.empty()) throw InputError(path, "urdf", "is required");
+  out.config.urdf_path = fs::absolute(dir / urdf).lexically_normal().string();
+  for (const auto& [name, package_dir] :
+       Get<std::map<std::string, std::string>>(doc, "package_dirs", path, "", {})) {
+    out.config.package_dirs[name] = fs::absolute(dir / package_dir).lexically_normal().string();
+  }
+  out.base_link = Get<std::string>(doc, "base_link", path, "", "");
+  const auto feet = Get<std::vector<std::string>>(doc, "foot_links", path, "", {});
+  if (!feet.empty() && feet.size() != 4) throw InputError(path, "foot_links", "needs 4 names (FL, FR, RL, RR)");
+  for (size_t i = 0; i < feet.size(); ++i) out.config.foot_frames[i] = feet[i];
+  out.default_joint_angles_rad = Get<std::map<std::string, double>>(doc, "default_joint_angles_rad", path, "", {});
+  out.effort_limits_nm = Get<std::map<std::string, double>>(doc, "effort_limits_nm", path, "", {});
+  if (doc.contains("pd_gains")) {
+    const json& gains = doc.at("pd_gains");
+    out.kp = Get<double>(gains, "kp", path, "pd_gains", out.kp);
+    out.kd = Get<double>(gains, "kd", path, "pd_gains", out.kd);
+    if (!(out.kp >= 0.0)) throw InputError(path, "pd_gains.kp", "must be non-negative");
+    if (!(out.kd >= 0.0)) throw InputError(path, "pd_gains.kd", "must be non-negative");
+  }
+  RobotConfig& c = out.config;
+  c.nominal_base_height_m = Get<double>(doc, "nominal_base_height_m", path, "", c.nominal_base_height_m);
+  c.spawn_base_height_m = Get<double>(doc, "spawn_base_height_m", path, "", c.spawn_base_height_m);
+  if (!(c.nominal_base_height_m > 0.0)) throw InputError(path, "nominal_base_height_m", "must be positive");
+  if (!(c.spawn_base_height_m > 0.0)) throw InputError(path, "spawn_base_height_m", "must be positive");
+  c.gravity_compensation = Get<bool>(doc, "gravity_compensation", path, "", false);
+  if (doc.contains("termination")) {
+    const json& t = doc.at("termination");
+    c.termination.contact_links = Get<std::vector<std::string>>(t, "contact_links", path, "termination", {});
+    c.termination.max_tilt_rad = Get<double>(t, "max_tilt_rad", path, "termination", c.termination.max_tilt_rad);
+    c.termination.min_base_height_m =
+        Get<double>(t, "min_base_height_m", path, "termination", c.termination.min_base_height_m);
+  }
+  return out;
+}
+
+// Feet of a bare URDF: leaf frames whose name contains "foot" (case-insensitive), sorted into FL, FR, RL, RR by the
+// sign of their zero-pose position (x forward, y left).
+void GuessFeet(const UrdfTree& tree, RobotConfig* config) {
+  const RobotModel zero_model(tree.links, tree.joints, tree.frames, RobotConfig{});
+  const auto X_WL = ComputeLinkPoses(zero_model, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(zero_model.nq()));
+  for (size_t f = 0; f < tree.frames.size(); ++f) {
+    std::string lower = tree.frames[f].name;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower.find("foot") == std::string::npos) continue;
+    const Eigen::Vector3d p = FramePose(zero_model, X_WL, static_cast<int>(f)).translation();
+    const int slot = (p.x() > 0 ? 0 : 2) + (p.y() > 0 ? 0 : 1);
+    auto& name = config->foot_frames[static_cast<size_t>(slot)];
+    if (name.empty()) name = tree.frames[f].name;
+  }
+}
+
+RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
+  RobotConfig& config = robot_json.config;
+  const std::string& file = config.robot_json_path.empty() ? config.urdf_path : config.robot_json_path;
+  if (!robot_json.base_link.empty() && robot_json.base_link != tree.links[0].name) {
+    throw InputError(file, "base_link",
+                     "is " + robot_json.base_link + " but the URDF's root link is " + tree.links[0].name);
+  }
+  if (config.robot_json_path.empty()) GuessFeet(tree, &config);
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string& foot = config.foot_frames[i];
+    if (foot.empty()) continue;
+    bool found = false;
+    for (const Frame& frame : tree.frames) found = found || frame.name == foot;
+    if (!found) throw InputError(file, "foot_links[" + std::to_string(i) + "]", "no URDF link named " + foot);
+  }
+  const int nq = static_cast<int>(tree.joints.size());
+  auto joint_index = [&](const std::string& name, const std::string& field) {
+    for (const Joint& joint : tree.joints) {
+      if (joint.name == name) return joint.q_index;
+    }
+    throw InputError(file, field + "." + name, "the URDF has no movable joint of that name");
+  };
+  config.default_q = Eigen::VectorXd::Zero(nq);
+  for (const auto& [name, angle] : robot_json.default_joint_angles_rad) {
+    config.default_q[joint_index(name, "default_joint_angles_rad")] = angle;
+  }
+  config.kp = Eigen::VectorXd::Constant(nq, robot_json.kp);
+  config.kd = Eigen::VectorXd::Constant(nq, robot_json.kd);
+  config.effort_limit.resize(nq);
+  for (const Joint& joint : tree.joints) config.effort_limit[joint.q_index] = joint.effort_limit;
+  for (const auto& [name, effort] : robot_json.effort_limits_nm) {
+    if (!(effort > 0.0)) throw InputError(file, "effort_limits_nm." + name, "must be positive");
+    config.effort_limit[joint_index(name, "effort_limits_nm")] = effort;
+  }
+  for (const std::string& link : config.termination.contact_links) {
+    bool found = false;
+    for (const Frame& frame : tree.frames) found = found || frame.name == link;
+    if (!found) throw InputError(file, "termination.contact_links", "no URDF link named " + link);
+  }
+  return RobotModel(std::move(tree.links), std::move(tree.joints), std::move(tree.frames), std::move(config));
+}
+
+std::function<void(const std::string&)> WarnOrStderr(const LoadOptions& options) {
+  if (options.warn) return options.warn;
+  return [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
+}
+
+RobotModel Build(RobotJson robot_json, const LoadOptions& options) {
+  for (const auto& [name, dir] : options.package_dirs) robot_json.config.package_dirs[name] = dir;
+  UrdfTree tree = ImportUrdf(robot_json.config.urdf_path, robot_json.config.package_dirs, options.load_visual_meshes,
+                             WarnOrStderr(options));
+  return Resolve(std::move(tree), std::move(robot_json));
+}
+
+}  // namespace
+
+std::string BuiltinRobotsDir() {
+  if (const char* home = std::getenv("LOCOBENCH_HOME"); home != nullptr && *home != '\0') {
+    return (fs::path(home) / "robots").string();
+  }
+  return (fs::path(LOCOBENCH_SOURCE_DIR) / "robots").string();
+}
+
+RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const LoadOptions& options) {
+  RobotJson robot_json;
+  robot_json.config = std::move(config);
+  robot_json.config.urdf_path = fs::absolute(urdf_path).lexically_normal().string();
+  if (robot_json.config.name.empty()) robot_json.config.name = fs::path(urdf_path).stem().string();
+  return Build(std::move(robot_json), options);
+}
+
+RobotModel LoadRobot(const std::string& robot, const LoadOptions& options) {
+  fs::path path(robot);
+  if (!fs::exists(path) && path.extension().empty() && robot.find('/') == std::string::npos) {
+    const std::string dir = options.robots_dir.empty() ? BuiltinRobotsDir() : options.robots_dir;
+    path = fs::path(dir) / robot;
+    if (!fs::exists(path)) throw InputError(robot, "", "no such robot (looked for " + path.string() + ")");
+  }
+  if (fs::is_directory(path)) path /= "robot.json";
+  if (!fs::exists(path)) throw InputError(path.string(), "", "no such file");
+  if (path.extension() == ".urdf" || path.extension() == ".xml") return LoadUrdf(path.string(), RobotConfig{}, options);
+  return Build(ReadRobotJson(path.string()), options);
+}
+
+}  // namespace locobench::robots

@@ -1,0 +1,274 @@
+#include "robots/urdf_import.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include "common/error.h"
+#include "robots/mesh_loader.h"
+
+namespace locobench::robots {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// urdfdom reports why a file is malformed only through console_bridge's global log; capture it for the error.
+// console_bridge's handler is process-global, hence the lock.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+  }
+  std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "", "cannot open the URDF file");
+  std::stringstream xml;
+  xml << file.rdbuf();
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  CapturingHandler handler;
+  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml.str());
+  console_bridge::useOutputHandler(previous);
+  if (!model) {
+    throw InputError(path, "", "malformed URDF: " + (handler.messages.empty() ? "urdfdom rejected it" : handler.messages));
+  }
+  return model;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+struct MassContribution {
+  double mass_kg;
+  Eigen::Vector3d p_LCom;
+  Eigen::Matrix3d I_Com_L;
+};
+
+double SmallestEigenvalue(const Eigen::Matrix3d& I) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff();
+}
+
+class TreeBuilder {
+ public:
+  TreeBuilder(std::string path, const std::map<std::string, std::string>& package_dirs, bool load_visuals,
+              const std::function<void(const std::string&)>& warn)
+      : path_(std::move(path)),
+        urdf_dir_(std::filesystem::path(path_).parent_path().string()),
+        package_dirs_(package_dirs),
+        load_visuals_(load_visuals),
+        warn_(warn) {}
+
+  UrdfTree Build(const urdf::ModelInterface& model) {
+    const urdf::LinkConstSharedPtr root = model.getRoot();
+    if (!root) throw InputError(path_, "", "the URDF has no root link");
+    tree_.links.push_back(Link{});
+    tree_.links[0].name = root->name;
+    contributions_.emplace_back();
+    Visit(*root, 0, Eigen::Isometry3d::Identity());
+    for (size_t i = 0; i < tree_.links.size(); ++i) Combine(i);
+    return std::move(tree_);
+  }
+
+ private:
+  // Adds URDF link `urdf_link` to model link `owner`, whose frame sees it at X_OU.
+  void Visit(const urdf::Link& urdf_link, int owner, const Eigen::Isometry3d& X_OU) {
+    Link& link = tree_.links[static_cast<size_t>(owner)];
+    if (urdf_link.name != link.name) link.merged_links.push_back(urdf_link.name);
+    tree_.frames.push_back(Frame{urdf_link.name, owner, X_OU});
+    AddInertial(urdf_link, owner, X_OU);
+    for (const auto& collision : urdf_link.collision_array) {
+      if (auto geometry = MakeGeometry(urdf_link.name, *collision->geometry, X_OU * ToIsometry(collision->origin), true)) {
+        tree_.links[static_cast<size_t>(owner)].collisions.push_back(std::move(*geometry));
+      }
+    }
+    for (const auto& visual : urdf_link.visual_array) {
+      if (auto geometry = MakeGeometry(urdf_link.name, *visual->geometry, X_OU * ToIsometry(visual->origin), false)) {
+        tree_.links[static_cast<size_t>(owner)].visuals.push_back(std::move(*geometry));
+      }
+    }
+    for (const auto& urdf_joint : urdf_link.child_joints) {
+      const urdf::LinkConstSharedPtr child = FindChild(urdf_link, urdf_joint->child_link_name);
+      const Eigen::Isometry3d X_OJ = X_OU * ToIsometry(urdf_joint->parent_to_joint_origin_transform);
+      if (urdf_joint->type == urdf::Joint::FIXED) {
+        Visit(*child, owner, X_OJ);
+        continue;
+      }
+      Joint joint;
+      joint.name = urdf_joint->name;
+      joint.parent_link = owner;
+      joint.X_PJ = X_OJ;
+      joint.axis_J = Eigen::Vector3d(urdf_joint->axis.x, urdf_joint->axis.y, urdf_joint->axis.z);
+      const std::string field = "joint[" + joint.name + "]";
+      if (joint.axis_J.norm() < 1e-12) throw InputError(path_, field + ".axis", "must not be zero");
+      joint.axis_J.normalize();
+      switch (urdf_joint->type) {
+        case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
+        case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
+        case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
+        default:
+          throw InputError(path_, field + ".type", "only revolute, continuous, prismatic and fixed joints are supported");
+      }
+      joint.lower = -kInf;
+      joint.upper = kInf;
+      joint.effort_limit = kInf;
+      joint.velocity_limit = kInf;
+      if (const auto& limits = urdf_joint->limits) {
+        if (joint.type != JointType::kContinuous) {
+          joint.lower = limits->lower;
+          joint.upper = limits->upper;
+          if (joint.lower > joint.upper) throw InputError(path_, field + ".limit", "lower is above upper");
+        }
+        // URDF uses effort 0 / velocity 0 for "not given".
+        if (limits->effort > 0.0) joint.effort_limit = limits->effort;
+        if (limits->velocity > 0.0) joint.velocity_limit = limits->velocity;
+      }
+      const int child_index = static_cast<int>(tree_.links.size());
+      joint.child_link = child_index;
+      joint.q_index = static_cast<int>(tree_.joints.size());
+      tree_.joints.push_back(joint);
+      Link child_link;
+      child_link.name = child->name;
+      child_link.parent_link = owner;
+      child_link.joint = joint.q_index;
+      tree_.links.push_back(std::move(child_link));
+      contributions_.emplace_back();
+      Visit(*child, child_index, Eigen::Isometry3d::Identity());
+    }
+  }
+
+  urdf::LinkConstSharedPtr FindChild(const urdf::Link& parent, const std::string& name) const {
+    for (const auto& child : parent.child_links) {
+      if (child->name == name) return child;
+    }
+    LOCO_DEMAND(false, "urdfdom child link " + name + " missing");
+    return nullptr;
+  }
+
+  void AddInertial(const urdf::Link& urdf_link, int owner, const Eigen::Isometry3d& X_OU) {
+    if (!urdf_link.inertial) return;
+    const urdf::Inertial& inertial = *urdf_link.inertial;
+    const std::string field = "link[" + urdf_link.name + "].inertial";
+    if (!(inertial.mass >= 0.0)) {
+      throw InputError(path_, field + ".mass", "must be positive, got " + std::to_string(inertial.mass));
+    }
+    Eigen::Matrix3d I_U;
+    I_U << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz,
+        inertial.iyz, inertial.izz;
+    // Real URDFs give dummy links singular inertias (Unitree's base: every entry 1e-6); that is harmless once the
+    // link is merged into a real body, so a single inertial only has to be positive semi-definite. The merged body
+    // must be positive definite (Combine).
+    if (SmallestEigenvalue(I_U) < -1e-12 * I_U.norm()) {
+      throw InputError(path_, field + ".inertia", "is not positive definite (negative principal moment)");
+    }
+    const Eigen::Isometry3d X_OI = X_OU * ToIsometry(inertial.origin);
+    contributions_[static_cast<size_t>(owner)].push_back(
+        MassContribution{inertial.mass, X_OI.translation(), X_OI.linear() * I_U * X_OI.linear().transpose()});
+  }
+
+  // Sum of rigid bodies about their common centre of mass (parallel-axis theorem).
+  void Combine(size_t index) {
+    Link& link = tree_.links[index];
+    double mass_kg = 0.0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (const auto& c : contributions_[index]) {
+      mass_kg += c.mass_kg;
+      moment += c.mass_kg * c.p_LCom;
+    }
+    const std::string field = "link[" + link.name + "]";
+    if (!(mass_kg > 0.0)) {
+      throw InputError(path_, field + ".inertial.mass",
+                       "must be positive (a moving body, with the links fixed to it, has no mass)");
+    }
+    link.mass_kg = mass_kg;
+    link.p_LCom = moment / mass_kg;
+    link.I_Com_L.setZero();
+    for (const auto& c : contributions_[index]) {
+      const Eigen::Vector3d d = c.p_LCom - link.p_LCom;
+      link.I_Com_L += c.I_Com_L + c.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    if (!(SmallestEigenvalue(link.I_Com_L) > 0.0)) {
+      throw InputError(path_, field + ".inertial.inertia", "is not positive definite (with the links fixed to it)");
+    }
+  }
+
+  std::optional<Geometry> MakeGeometry(const std::string& link_name, const urdf::Geometry& urdf_geometry,
+                                       const Eigen::Isometry3d& X_LG, bool is_collision) {
+    Geometry geometry;
+    geometry.X_LG = X_LG;
+    geometry.source_link = link_name;
+    switch (urdf_geometry.type) {
+      case urdf::Geometry::SPHERE:
+        geometry.kind = Geometry::Kind::kSphere;
+        geometry.radius_m = static_cast<const urdf::Sphere&>(urdf_geometry).radius;
+        return geometry;
+      case urdf::Geometry::BOX: {
+        const auto& dim = static_cast<const urdf::Box&>(urdf_geometry).dim;
+        geometry.kind = Geometry::Kind::kBox;
+        geometry.box_size_m = Eigen::Vector3d(dim.x, dim.y, dim.z);
+        return geometry;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(urdf_geometry);
+        geometry.kind = Geometry::Kind::kCylinder;
+        geometry.radius_m = cylinder.radius;
+        geometry.length_m = cylinder.length;
+        return geometry;
+      }
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
+        geometry.kind = Geometry::Kind::kMesh;
+        geometry.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+        geometry.mesh_path = ResolveMeshUri(mesh.filename, urdf_dir_, package_dirs_);
+        const std::string field =
+            "link[" + link_name + "]." + (is_collision ? "collision" : "visual") + ".mesh[" + mesh.filename + "]";
+        if (!is_collision && !load_visuals_) return geometry;
+        try {
+          if (geometry.mesh_path.empty()) throw std::runtime_error("unknown package (pass --package NAME=DIR)");
+          std::vector<Eigen::Vector3d> vertices = LoadMeshVertices(geometry.mesh_path, geometry.mesh_scale);
+          if (is_collision) geometry.mesh_vertices_G = std::move(vertices);
+        } catch (const std::runtime_error& error) {
+          if (is_collision) throw InputError(path_, field, error.what());
+          warn_(path_ + ": " + field + ": " + error.what() + " (visual mesh skipped)");
+          return std::nullopt;
+        }
+        return geometry;
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::string path_;
+  std::string urdf_dir_;
+  const std::map<std::string, std::string>& package_dirs_;
+  bool load_visuals_;
+  const std::function<void(const std::string&)>& warn_;
+  UrdfTree tree_;
+  std::vector<std::vector<MassContribution>> contributions_;
+};
+
+}  // namespace
+
+UrdfTree ImportUrdf(const std::string& urdf_path, const std::map<std::string, std::string>& package_dirs,
+                    bool load_visual_meshes, const std::function<void(const std::string&)>& warn) {
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_path);
+  return TreeBuilder(urdf_path, package_dirs, load_visual_meshes, warn).Build(*model);
+}
+
+}  // namespace locobench::robots
