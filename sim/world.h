@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "robots/robot_model.h"
 #include "robots/robot_state.h"
@@ -42,6 +43,8 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  // Builds the Bullet world anew (nothing is carried over from an earlier episode, so a reset World behaves exactly
+  // like a new one) and places the robot.
   void Reset(const InitialState& initial);
 
   // One physics step with explicit joint torques, clamped to the model's effort limits.
@@ -56,6 +59,8 @@ class World {
 
   // State after the last step (or reset); contact forces are those of the last step.
   const robots::RobotState& state() const;
+  // X_WL of every model link as Bullet has them after the last step (for checks against robots::ComputeLinkPoses).
+  const std::vector<Eigen::Isometry3d>& link_poses() const;
   const robots::RobotModel& model() const;
   const WorldConfig& config() const;
 
