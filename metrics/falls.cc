@@ -1,0 +1,39 @@
+#include "metrics/falls.h"
+
+#include <cmath>
+
+#include "metrics/progress.h"
+
+namespace locobench::metrics {
+
+bool IsFall(Termination termination) {
+  return termination == Termination::kContact || termination == Termination::kTilt ||
+         termination == Termination::kBaseHeight;
+}
+
+MetricValue TimeToFallS(const EpisodeRecord& record) {
+  if (IsFall(record.termination)) {
+    if (!std::isfinite(record.termination_time_s)) return MetricValue::Missing("fall without a termination time");
+    return MetricValue::Of(record.termination_time_s);
+  }
+  switch (record.termination) {
+    case Termination::kDiverged: return MetricValue::Missing("diverged");
+    case Termination::kError: return MetricValue::Missing("error");
+    default: return MetricValue::Missing("no fall");
+  }
+}
+
+MetricValue Fell(const EpisodeRecord& record) {
+  if (record.termination == Termination::kDiverged) return MetricValue::Missing("diverged");
+  if (record.termination == Termination::kError) return MetricValue::Missing("error");
+  return MetricValue::Of(IsFall(record.termination) ? 1.0 : 0.0);
+}
+
+MetricValue Success(const EpisodeRecord& record) {
+  if (record.termination != Termination::kNone) return MetricValue::Of(0.0);
+  const MetricValue progress = ProgressRatio(record);
+  if (!progress.has_value()) return MetricValue::Of(1.0);  // no commanded translation: surviving is success
+  return MetricValue::Of(*progress.value >= kSuccessMinProgressRatio ? 1.0 : 0.0);
+}
+
+}  // namespace locobench::metrics

@@ -1,0 +1,44 @@
+// Difficulty threshold: where the success rate of one robot × policy × terrain type falls through a level (50 %)
+// as terrain difficulty increases (the sweep curve's crossing).
+//
+// Points are sorted by difficulty. The estimate is the first crossing of the success-rate curve r(d): the first k
+// with r_k < level and r_{k−1} ≥ level, interpolated linearly between the two points:
+//   d* = d_{k−1} + (r_{k−1} − level) / (r_{k−1} − r_k) · (d_k − d_{k−1}).
+// Its interval takes the same first crossing of the Wilson bound curves (statistics.h): the lower Wilson bound falls
+// through the level first and gives the interval's lower end, the upper Wilson bound gives its upper end. This is a
+// pointwise construction (not a simultaneous band), adequate for reading a sweep, documented as such.
+// A curve already below the level at the first difficulty has no crossing in range ("below_range"), one that never
+// falls below it neither ("above_range"); such ends are missing, meaning "beyond the tested difficulties".
+// A non-monotone curve (success recovering at a harder level) reports its first crossing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace locobench::metrics {
+
+struct SuccessPoint {
+  double difficulty = 0.0;
+  int successes = 0;
+  int n = 0;  // points with n == 0 are ignored
+};
+
+enum class ThresholdStatus { kCrossed, kBelowRange, kAboveRange, kNoData };
+std::string ToString(ThresholdStatus status);  // "crossed", "below_range", "above_range", "no_data"
+
+struct Threshold {
+  ThresholdStatus status = ThresholdStatus::kNoData;
+  double level = 0.5;
+  std::optional<double> difficulty;  // d*
+  std::optional<double> lower;       // from the Wilson lower bounds
+  std::optional<double> upper;       // from the Wilson upper bounds
+};
+
+Threshold SuccessThreshold(std::vector<SuccessPoint> points, double level = 0.5);
+
+// First crossing of a curve (d_k, r_k) through level as above; missing if none. Exposed for tests.
+std::optional<double> FirstFallThrough(const std::vector<double>& difficulty, const std::vector<double>& rate,
+                                       double level);
+
+}  // namespace locobench::metrics
