@@ -1,0 +1,34 @@
+#include "terrains/random.h"
+
+#include "common/error.h"
+
+namespace locobench::terrains {
+
+std::int64_t Rng::UniformInt(std::int64_t lo, std::int64_t hi) {
+  LOCO_DEMAND(lo <= hi, "empty integer range");
+  const std::uint64_t span = static_cast<std::uint64_t>(hi - lo) + 1;  // 0 means the full 2^64 range
+  if (span == 0) return static_cast<std::int64_t>(Next());
+  // Reject the top partial block so every value is equally likely.
+  const std::uint64_t limit = UINT64_MAX - (UINT64_MAX % span + 1) % span;
+  std::uint64_t draw = Next();
+  while (draw > limit) draw = Next();
+  return lo + static_cast<std::int64_t>(draw % span);
+}
+
+std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t HashName(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : name) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace locobench::terrains

@@ -1,0 +1,80 @@
+#include "terrains/stairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+
+namespace locobench::terrains {
+
+std::vector<ParamField> StairsParams::Fields() {
+  return {
+      {"step_height_m", &step_height_m, 0.0, 10.0, false, "riser height [m]; 0.05 + 0.18·d"},
+      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]"},
+      {"platform_m", &platform_m, 0.0, 1000.0, false, "minimum side of the central platform [m]"},
+  };
+}
+
+std::vector<ParamField> StraightStairsParams::Fields() {
+  return {
+      {"step_height_m", &step_height_m, 0.0, 10.0, false, "riser height [m]; 0.05 + 0.18·d"},
+      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]"},
+      {"num_steps", &num_steps, 1.0, 1000.0, false, "risers per flight (an integer)"},
+      {"landing_m", &landing_m, 0.0, 1000.0, false, "landing between the flights [m]"},
+      {"start_m", &start_m, 0.0, 1000.0, false, "tile centre to first riser, along +x [m]"},
+  };
+}
+
+namespace {
+
+// Number of risers at or before a distance s along a flight whose risers sit at k·tread, k = 0..count−1: the riser
+// at k·tread belongs to the first sample at or after it. Tolerance: s and k·tread are both sums of a few doubles.
+int RisersPassed(double s_m, double tread_m, int count) {
+  if (s_m < -1e-9) return 0;
+  return std::min(count, static_cast<int>(std::floor(s_m / tread_m + 1e-9)) + 1);
+}
+
+}  // namespace
+
+Heightfield MakePyramidStairs(const StairsParams& p, Climb climb, const TileGeometry& geometry) {
+  TileGridBuilder b(geometry);
+  const double cap_m = PlatformBorderDistance(b, p.platform_m);
+  const int rings = static_cast<int>(std::floor(cap_m / p.tread_m + 1e-9));
+  const double sign = climb == Climb::kUp ? -1.0 : 1.0;
+  for (int iy = 0; iy < b.ny(); ++iy) {
+    for (int ix = 0; ix < b.nx(); ++ix) {
+      // Ring k covers border distances [k·tread, (k+1)·tread); the border ring is at z = 0.
+      const int ring = std::min(rings, static_cast<int>(std::floor(b.BorderDistance(ix, iy) / p.tread_m + 1e-9)));
+      b.h(ix, iy) = sign * p.step_height_m * ring;
+    }
+  }
+  return b.Build();
+}
+
+Heightfield MakeStraightStairs(const StraightStairsParams& p, const TileGeometry& geometry) {
+  TileGridBuilder b(geometry);
+  const int n = static_cast<int>(std::lround(p.num_steps));
+  if (std::abs(p.num_steps - n) > 1e-9)
+    throw InputError("", "params.num_steps", "must be an integer, got " + std::to_string(p.num_steps));
+  // First up riser at start, the last one (n−1) treads later; the landing; then n risers down.
+  const double up_begin_m = p.start_m;
+  const double down_begin_m = up_begin_m + (n - 1) * p.tread_m + p.landing_m;
+  const double end_m = down_begin_m + (n - 1) * p.tread_m;
+  // Keep at least one tread of flat ground after the last riser so the flight ends on a full step.
+  if (end_m + p.tread_m > b.half_length_m() + 1e-9) {
+    throw InputError("", "length_m",
+                     "stairs_straight needs a tile of at least " + std::to_string(2.0 * (end_m + p.tread_m)) +
+                         " m for these params, got " + std::to_string(2.0 * b.half_length_m()));
+  }
+  for (int ix = 0; ix < b.nx(); ++ix) {
+    const double x = b.x(ix);
+    const int up = RisersPassed(x - up_begin_m, p.tread_m, n);
+    const int down = RisersPassed(x - down_begin_m, p.tread_m, n);
+    const double height_m = p.step_height_m * (up - down);
+    for (int iy = 0; iy < b.ny(); ++iy) b.h(ix, iy) = height_m;
+  }
+  return b.Build();
+}
+
+}  // namespace locobench::terrains

@@ -1,0 +1,287 @@
+#include "terrains/terrain_registry.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "terrains/discrete_obstacles.h"
+#include "terrains/flat.h"
+#include "terrains/gaps.h"
+#include "terrains/pits.h"
+#include "terrains/random_uniform.h"
+#include "terrains/slopes.h"
+#include "terrains/stairs.h"
+#include "terrains/stepping_stones.h"
+#include "terrains/waves.h"
+
+namespace locobench::terrains {
+
+std::string FormatNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+namespace {
+
+// One registered type: its description plus a type-erased "resolve, then optionally generate".
+struct Entry {
+  TerrainTypeInfo info;
+  std::function<std::optional<Heightfield>(const TerrainSpec&, std::uint64_t, bool, ResolvedTerrain*)> run;
+};
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+void CheckRange(const ParamField& field, double value, const std::string& field_name) {
+  if (!std::isfinite(value)) throw InputError("", field_name, "must be a finite number");
+  const bool below = field.min_exclusive ? value <= field.min : value < field.min;
+  if (below || value > field.max) {
+    throw InputError("", field_name,
+                     "must be in " + std::string(field.min_exclusive ? "(" : "[") + FormatNumber(field.min) + ", " +
+                         FormatNumber(field.max) + "], got " + FormatNumber(value));
+  }
+}
+
+// Geometry from the spec's size fields (0 = default), checked.
+TileGeometry ResolveGeometry(const TerrainSpec& spec, TileGeometry g) {
+  const std::pair<const char*, double> sizes[] = {
+      {"length_m", spec.length_m}, {"width_m", spec.width_m}, {"cell_size_m", spec.cell_size_m}};
+  double* targets[] = {&g.length_m, &g.width_m, &g.cell_size_m};
+  for (int i = 0; i < 3; ++i) {
+    const auto& [name, value] = sizes[i];
+    if (!std::isfinite(value) || value < 0.0)
+      throw InputError("", name, "must be positive (or 0 for the type's default), got " + FormatNumber(value));
+    if (value > 0.0) *targets[i] = value;
+  }
+  return g;
+}
+
+template <class Params, class Make>
+Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geometry, bool directional, Make make) {
+  Entry entry;
+  entry.info.name = name;
+  entry.info.summary = std::move(summary);
+  entry.info.default_geometry = default_geometry;
+  entry.info.directional = directional;
+  Params defaults = Params::FromDifficulty(0.0);
+  for (const ParamField& field : defaults.Fields()) {
+    entry.info.param_names.push_back(field.name);
+    entry.info.param_docs.push_back(field.doc);
+  }
+  entry.run = [name, default_geometry, directional, make](const TerrainSpec& spec, std::uint64_t seed,
+                                                          bool generate, ResolvedTerrain* out) {
+    if (!std::isfinite(spec.difficulty) || spec.difficulty < 0.0 || spec.difficulty > 1.0)
+      throw InputError("", "difficulty", "must be in [0, 1], got " + FormatNumber(spec.difficulty));
+    Params params = Params::FromDifficulty(spec.difficulty);
+    TileGeometry geometry = ResolveGeometry(spec, default_geometry);
+    std::vector<ParamField> fields = params.Fields();
+    std::vector<ParamField> settable = fields;  // the type's own parameters, then the geometry
+    for (const ParamField& field : GeometryFields(geometry)) {
+      CheckRange(field, *field.value, field.name);
+      settable.push_back(field);
+    }
+    for (const auto& [key, value] : spec.params) {
+      const auto target = std::find_if(settable.begin(), settable.end(),
+                                       [&key](const ParamField& field) { return field.name == key; });
+      if (target == settable.end()) {
+        std::vector<std::string> known;
+        for (const ParamField& field : settable) known.push_back(field.name);
+        throw InputError("", "params." + key, "unknown parameter of terrain type '" + name + "' (known: " +
+                                                   Join(known) + ")");
+      }
+      CheckRange(*target, value, "params." + key);
+      *target->value = value;
+    }
+    if (out != nullptr) {
+      out->type = name;
+      out->difficulty = spec.difficulty;
+      out->geometry = geometry;
+      out->params.clear();
+      for (const ParamField& field : fields) out->params.emplace_back(field.name, *field.value);
+      out->goal_yaw_rad = directional ? std::optional<double>(0.0) : std::nullopt;
+    }
+    if (!generate) return std::optional<Heightfield>();
+    return std::optional<Heightfield>(make(params, geometry, seed));
+  };
+  return entry;
+}
+
+const std::vector<Entry>& Entries() {
+  static const std::vector<Entry> entries = [] {
+    const TileGeometry standard;  // 8 × 8 m, 0.1 m cells, 0.005 m quantum: legged_gym
+    TileGeometry stairs = standard;
+    stairs.cell_size_m = kStairsCellSize_m;
+    TileGeometry straight = stairs;
+    straight.length_m = 24.0;  // 20 s at 1 m/s from the centre
+    std::vector<Entry> e;
+    e.push_back(MakeEntry<FlatParams>("flat", "flat ground at z = 0", standard, false,
+                                      [](const FlatParams& p, const TileGeometry& g, std::uint64_t) {
+                                        return MakeFlat(p, g);
+                                      }));
+    e.push_back(MakeEntry<RandomUniformParams>(
+        "random_uniform", "uniform random heights on a 0.2 m grid, interpolated", standard, false,
+        [](const RandomUniformParams& p, const TileGeometry& g, std::uint64_t s) { return MakeRandomUniform(p, g, s); }));
+    e.push_back(MakeEntry<SlopeParams>("pyramid_slope_up", "pyramid slope, centre at the bottom: walking out climbs",
+                                       standard, false, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
+                                         return MakePyramidSlope(p, Climb::kUp, g);
+                                       }));
+    e.push_back(MakeEntry<SlopeParams>("pyramid_slope_down", "pyramid slope, centre on top: walking out descends",
+                                       standard, false, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
+                                         return MakePyramidSlope(p, Climb::kDown, g);
+                                       }));
+    e.push_back(MakeEntry<RoughSlopeParams>(
+        "rough_slope", "pyramid slope (centre on top) plus ±0.05 m uniform noise", standard, false,
+        [](const RoughSlopeParams& p, const TileGeometry& g, std::uint64_t s) { return MakeRoughSlope(p, g, s); }));
+    e.push_back(MakeEntry<StairsParams>("pyramid_stairs_up", "pyramid stairs, centre at the bottom: walking out climbs",
+                                        stairs, false, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
+                                          return MakePyramidStairs(p, Climb::kUp, g);
+                                        }));
+    e.push_back(MakeEntry<StairsParams>("pyramid_stairs_down", "pyramid stairs, centre on top: walking out descends",
+                                        stairs, false, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
+                                          return MakePyramidStairs(p, Climb::kDown, g);
+                                        }));
+    e.push_back(MakeEntry<StraightStairsParams>(
+        "stairs_straight", "a flight up, a landing and a flight down along +x, starting 1 m ahead of the spawn",
+        straight, true,
+        [](const StraightStairsParams& p, const TileGeometry& g, std::uint64_t) { return MakeStraightStairs(p, g); }));
+    e.push_back(MakeEntry<DiscreteObstaclesParams>(
+        "discrete_obstacles", "20 raised or lowered rectangles of 1-2 m around a 3 m platform", standard, false,
+        [](const DiscreteObstaclesParams& p, const TileGeometry& g, std::uint64_t s) {
+          return MakeDiscreteObstacles(p, g, s);
+        }));
+    e.push_back(MakeEntry<SteppingStonesParams>(
+        "stepping_stones", "rows of square stones over 10 m holes around a 4 m platform", standard, false,
+        [](const SteppingStonesParams& p, const TileGeometry& g, std::uint64_t s) {
+          return MakeSteppingStones(p, g, s);
+        }));
+    e.push_back(MakeEntry<GapParams>("gaps", "a square ring 5 m deep around a 3 m platform", standard, false,
+                                     [](const GapParams& p, const TileGeometry& g, std::uint64_t) {
+                                       return MakeGap(p, g);
+                                     }));
+    e.push_back(MakeEntry<PitParams>("pits", "the central 4 m square lowered", standard, false,
+                                     [](const PitParams& p, const TileGeometry& g, std::uint64_t) {
+                                       return MakePit(p, g);
+                                     }));
+    e.push_back(MakeEntry<WavesParams>("waves", "two crossed cosine waves, crest at the centre", standard, false,
+                                       [](const WavesParams& p, const TileGeometry& g, std::uint64_t) {
+                                         return MakeWaves(p, g);
+                                       }));
+    return e;
+  }();
+  return entries;
+}
+
+const Entry& FindEntry(const std::string& name) {
+  for (const Entry& entry : Entries())
+    if (entry.info.name == name) return entry;
+  throw InputError("", "type", "unknown terrain type '" + name + "' (known: " + Join(TerrainTypeNames()) + ")");
+}
+
+}  // namespace
+
+const std::vector<TerrainTypeInfo>& TerrainTypes() {
+  static const std::vector<TerrainTypeInfo> infos = [] {
+    std::vector<TerrainTypeInfo> out;
+    for (const Entry& entry : Entries()) out.push_back(entry.info);
+    return out;
+  }();
+  return infos;
+}
+
+std::vector<std::string> TerrainTypeNames() {
+  std::vector<std::string> names;
+  for (const Entry& entry : Entries()) names.push_back(entry.info.name);
+  return names;
+}
+
+const TerrainTypeInfo& FindTerrainType(const std::string& name) { return FindEntry(name).info; }
+
+ResolvedTerrain ResolveTerrain(const TerrainSpec& spec) {
+  ResolvedTerrain resolved;
+  FindEntry(spec.type).run(spec, 0, false, &resolved);
+  return resolved;
+}
+
+Heightfield MakeTerrain(const TerrainSpec& spec, std::uint64_t seed) {
+  return *FindEntry(spec.type).run(spec, seed, true, nullptr);
+}
+
+namespace {
+
+double ReadNumber(const nlohmann::json& value, const std::string& file, const std::string& field) {
+  if (!value.is_number()) throw InputError(file, field, "must be a number, got " + value.dump());
+  return value.get<double>();
+}
+
+}  // namespace
+
+TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, const std::string& field) {
+  const std::string prefix = field.empty() ? "" : field + ".";
+  if (!j.is_object()) throw InputError(file, field, "must be an object, got " + j.dump());
+  TerrainSpec spec;
+  if (!j.contains("type") || !j.at("type").is_string())
+    throw InputError(file, prefix + "type", "required string (one of " + Join(TerrainTypeNames()) + ")");
+  for (const auto& [key, value] : j.items()) {
+    if (key == "type") {
+      spec.type = value.get<std::string>();
+    } else if (key == "difficulty") {
+      spec.difficulty = ReadNumber(value, file, prefix + key);
+    } else if (key == "length_m") {
+      spec.length_m = ReadNumber(value, file, prefix + key);
+    } else if (key == "width_m") {
+      spec.width_m = ReadNumber(value, file, prefix + key);
+    } else if (key == "cell_size_m") {
+      spec.cell_size_m = ReadNumber(value, file, prefix + key);
+    } else if (key == "params") {
+      if (!value.is_object()) throw InputError(file, prefix + key, "must be an object of name: number");
+      for (const auto& [name, number] : value.items()) spec.params[name] = ReadNumber(number, file, prefix + key + "." + name);
+    } else if (key == "schema_version" || key == "comment") {
+      // Tolerated: suites may annotate their terrains.
+    } else {
+      throw InputError(file, prefix + key,
+                       "unknown key (known: type, difficulty, params, length_m, width_m, cell_size_m)");
+    }
+  }
+  // Check everything now, so that a suite fails when it is read rather than in the middle of a run.
+  try {
+    ResolveTerrain(spec);
+  } catch (const InputError& error) {
+    // what() is "field: message"; re-issue with the file and the prefix.
+    const std::string what = error.what();
+    const std::string message = what.substr(error.field().empty() ? 0 : error.field().size() + 2);
+    throw InputError(file, prefix + error.field(), message);
+  }
+  return spec;
+}
+
+nlohmann::json TerrainSpecToJson(const TerrainSpec& spec) {
+  nlohmann::json j = {{"type", spec.type}, {"difficulty", spec.difficulty}};
+  if (!spec.params.empty()) j["params"] = spec.params;
+  if (spec.length_m > 0) j["length_m"] = spec.length_m;
+  if (spec.width_m > 0) j["width_m"] = spec.width_m;
+  if (spec.cell_size_m > 0) j["cell_size_m"] = spec.cell_size_m;
+  return j;
+}
+
+nlohmann::json ResolvedTerrainToJson(const ResolvedTerrain& r) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [name, value] : r.params) params[name] = value;
+  nlohmann::json j = {{"type", r.type},
+                      {"difficulty", r.difficulty},
+                      {"length_m", r.geometry.length_m},
+                      {"width_m", r.geometry.width_m},
+                      {"cell_size_m", r.geometry.cell_size_m},
+                      {"vertical_quantum_m", r.geometry.vertical_quantum_m},
+                      {"params", params}};
+  if (r.goal_yaw_rad) j["goal_yaw_rad"] = *r.goal_yaw_rad;
+  return j;
+}
+
+}  // namespace locobench::terrains
