@@ -3,10 +3,13 @@
 
 The Ask1 quadruped of the seed paper (Zhang et al., "Ask1: Development and Reinforcement Learning-Based Control of a
 Custom Quadruped Robot", Table I and Section II) has no public model. robots/ask1/README.md explains the design; this
-script holds its numbers and derives everything else from them:
+script holds its numbers and derives everything else from them. It also writes the project's Go1 URDF from the
+numbers of Unitree's go1_description (rotors folded into their carrier links), so both files are reproducible:
 
-  python3 scripts/ask1_mass_budget.py                        # print the budget, link inertials, pose, envelope
+  python3 scripts/ask1_mass_budget.py                        # Ask1: budget, link inertials, pose, velocity limit
   python3 scripts/ask1_mass_budget.py --write-urdf robots/ask1/ask1.urdf
+  python3 scripts/ask1_mass_budget.py --print-go1            # Go1 link inertials with the rotors folded in
+  python3 scripts/ask1_mass_budget.py --write-go1-urdf robots/go1/go1.urdf
   python3 scripts/ask1_mass_budget.py --check robots/ask1/robot.json robots/go1/robot.json
 
 --check works on any robot.json of this project whose URDF uses primitive collisions: it prints the total mass,
@@ -167,10 +170,6 @@ def thin_box_shell(m, a, b, c):
     return diag(ixx, iyy, izz)
 
 
-def point_mass(m):
-    return diag(0.0, 0.0, 0.0)
-
-
 class Part:
     """A mass item of the budget: mass [kg], centre of mass in the link frame [m], inertia about its COM [kg m^2]."""
 
@@ -235,7 +234,6 @@ def trunk_parts():
     """Trunk: structure (the remainder of the 20 kg), battery, electronics, sensors and the four hip actuators.
 
     Positions are in the trunk frame (origin midway between the four abduction joints, at their height)."""
-    lx, ly, lz = TRUNK_BOX_M
     items = []
     for sx in (1.0, -1.0):
         for sy in (1.0, -1.0):
@@ -433,6 +431,112 @@ def write_ask1_urdf(path):
                       "calf: tube and knee hub")
         s += joint_xml(f"{leg}_foot_fixed", "fixed", f"{leg}_calf", f"{leg}_foot", [0, 0, -CALF_LENGTH_M])
         s += link_xml(f"{leg}_foot", links[f"{leg}_foot"], [("sphere", (FOOT_RADIUS_M,), [0, 0, 0], "0 0 0")])
+    s += "</robot>\n"
+    with open(path, "w") as f:
+        f.write(s)
+
+
+# --------------------------------------------------------------------------------------------------------------------
+# Go1 (robots/go1/go1.urdf) from the numbers of Unitree's go1_description as listed in the project's reference facts
+# (unitreerobotics/unitree_ros robots/go1_description/urdf/go1.urdf). The FR leg is given; the rotors (0.089 kg each,
+# fixed links in Unitree's file) are folded into their carrier links as small discs: Unitree's rotor inertia, 1.11842e-4
+# kg m^2 about the rotor axis and 5.9647e-5 kg m^2 about the two transverse axes (Unitree's go1.urdf rotor links, read
+# in the example-robot-data copy under /work/shared/urdf-corpus), plus the parallel-axis term of the offset.
+
+GO1_ROTOR_KG = 0.089
+GO1_ROTOR_AXIAL_KGM2 = 1.11842e-4
+GO1_ROTOR_TRANSVERSE_KGM2 = 5.9647e-5
+
+
+def _tensor(d, off):
+    (ixx, iyy, izz), (ixy, ixz, iyz) = d, off
+    return [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
+
+
+GO1_TRUNK = (5.204, [0.0223, 0.002, -0.0005],
+             _tensor((0.0168129, 0.0630096, 0.0716547), (-2.2968e-4, -2.9453e-4, -4.187e-5)))
+GO1_HIP = (0.591, [-0.005657, 0.008752, -0.000102],
+           _tensor((3.34008e-4, 6.19101e-4, 4.00576e-4), (1.0826e-5, 1.2907e-6, -1.6432e-6)))
+GO1_THIGH = (0.92, [-0.003342, 0.018054, -0.033451],
+             _tensor((4.43176e-3, 4.48567e-3, 7.40309e-4), (-5.75e-5, -2.1846e-4, -5.72e-4)))
+GO1_CALF = (0.135862, [0.006197, 0.001408, -0.116695],
+            _tensor((1.08879e-3, 1.10043e-3, 2.4787e-5), (-2.6e-7, 7.12e-6, 2.08e-6)))
+GO1_FOOT = (0.06, [0.0, 0.0, 0.0], _tensor((9.6e-6,) * 3, (0.0, 0.0, 0.0)))
+
+
+def go1_mirror(body, flip_y, flip_x):
+    """Left legs flip COM y, ixy and iyz; rear hips also flip COM x, ixy and ixz (thigh and calf are the same part
+    front and rear, as in Unitree's file)."""
+    m, c, I = body
+    c = list(c)
+    I = [row[:] for row in I]
+    if flip_y:
+        c[1] = -c[1]
+        for a, b in ((0, 1), (1, 2)):
+            I[a][b] = I[b][a] = -I[a][b]
+    if flip_x:
+        c[0] = -c[0]
+        for a, b in ((0, 1), (0, 2)):
+            I[a][b] = I[b][a] = -I[a][b]
+    return (m, c, I)
+
+
+def go1_rotor_inertia(axis):
+    d = [GO1_ROTOR_TRANSVERSE_KGM2] * 3
+    d[AXES[axis]] = GO1_ROTOR_AXIAL_KGM2
+    return diag(*d)
+
+
+def go1_fold(body, rotor_positions, axis):
+    """Fold rotors (discs with their axis along `axis`) at the given points into a link (mass, COM, inertia)."""
+    m, c, I = body
+    parts = [Part("link", m, c, I, "")]
+    parts += [Part("rotor", GO1_ROTOR_KG, p, go1_rotor_inertia(axis), "disc") for p in rotor_positions]
+    return combine(parts)
+
+
+def go1_links():
+    """Rotor positions (Unitree): hip rotors on the trunk at (+-0.11215, +-0.04675, 0), same signs as the hip joint;
+    thigh rotor on the hip at (0, +-0.00015, 0) and calf rotor on the thigh at (0, +-0.03235, 0), + for right legs."""
+    out = {"trunk": go1_fold(GO1_TRUNK, [[sx * 0.11215, sy * 0.04675, 0.0] for _, sx, sy in LEGS], "x")}
+    for leg, sx, sy in LEGS:
+        left, rear = sy > 0, sx < 0
+        out[f"{leg}_hip"] = go1_fold(go1_mirror(GO1_HIP, left, rear), [[0.0, -sy * 0.00015, 0.0]], "y")
+        out[f"{leg}_thigh"] = go1_fold(go1_mirror(GO1_THIGH, left, False), [[0.0, -sy * 0.03235, 0.0]], "y")
+        out[f"{leg}_calf"] = go1_mirror(GO1_CALF, left, False)
+        out[f"{leg}_foot"] = GO1_FOOT
+    return out
+
+
+def write_go1_urdf(path):
+    links = go1_links()
+    s = ('<?xml version="1.0"?>\n'
+         '<!-- Unitree Go1, written for locobench from the numbers of Unitree\'s go1_description\n'
+         '     (unitreerobotics/unitree_ros robots/go1_description, as collected in the project\'s reference facts).\n'
+         '     Rotors (0.089 kg each) folded into their carrier links as small discs; primitive collisions only.\n'
+         '     Generated by scripts/ask1_mass_budget.py (option write-go1-urdf); see README.md next to this file.\n'
+         '     Frames: x forward, y left, z up; leg order FR, FL, RR, RL (Unitree). -->\n'
+         '<robot name="go1">\n')
+    s += link_xml("trunk", links["trunk"], [("box", (0.3762, 0.0935, 0.114), [0, 0, 0], "0 0 0")],
+                  "trunk (floating base) with the four hip rotors folded in")
+    for leg, sx, sy in LEGS:
+        s += f"\n  <!-- ===== {leg} leg ===== -->\n"
+        s += joint_xml(f"{leg}_hip_joint", "revolute", "trunk", f"{leg}_hip", [sx * 0.1881, sy * 0.04675, 0],
+                       [1, 0, 0], (-0.863, 0.863, 23.7, 30.1))
+        s += link_xml(f"{leg}_hip", links[f"{leg}_hip"],
+                      [("cylinder", (0.046, 0.04), [0, sy * 0.08, 0], f"{HALF_PI} 0 0")],
+                      "hip with the thigh rotor folded in")
+        s += joint_xml(f"{leg}_thigh_joint", "revolute", f"{leg}_hip", f"{leg}_thigh", [0, sy * 0.08, 0], [0, 1, 0],
+                       (-0.686, 4.501, 23.7, 30.1))
+        s += link_xml(f"{leg}_thigh", links[f"{leg}_thigh"],
+                      [("box", (0.213, 0.0245, 0.034), [0, 0, -0.1065], f"0 {HALF_PI} 0")],
+                      "thigh with the calf rotor folded in")
+        s += joint_xml(f"{leg}_calf_joint", "revolute", f"{leg}_thigh", f"{leg}_calf", [0, 0, -0.213], [0, 1, 0],
+                       (-2.818, -0.888, 35.55, 20.06))
+        s += link_xml(f"{leg}_calf", links[f"{leg}_calf"],
+                      [("box", (0.213, 0.016, 0.016), [0, 0, -0.1065], f"0 {HALF_PI} 0")])
+        s += joint_xml(f"{leg}_foot_fixed", "fixed", f"{leg}_calf", f"{leg}_foot", [0, 0, -0.213])
+        s += link_xml(f"{leg}_foot", links[f"{leg}_foot"], [("sphere", (0.02,), [0, 0, 0], "0 0 0")])
     s += "</robot>\n"
     with open(path, "w") as f:
         f.write(s)
@@ -671,19 +775,37 @@ def print_budget():
           f"{ACTUATOR_PEAK_TORQUE_NM / GEAR_RATIO / 0.9 / kt_motor:.1f} A")
 
 
+def print_go1():
+    print("Go1 links with the rotors folded in (discs); FR leg shown [kg, m, kg m^2]")
+    total = 0.0
+    for name, (m, com, I) in go1_links().items():
+        total += m
+        if name == "trunk" or name.startswith("FR"):
+            print(f"  {name:9s} m {m:.6f}  COM ({com[0]:+.6f}, {com[1]:+.6f}, {com[2]:+.6f})  ixx {I[0][0]:.6g} "
+                  f"iyy {I[1][1]:.6g} izz {I[2][2]:.6g} ixy {I[0][1]:.4g} ixz {I[0][2]:.4g} iyz {I[1][2]:.4g}")
+    print(f"  total {total:.6f} kg")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--write-urdf", metavar="PATH", help="write the Ask1 URDF to PATH")
+    parser.add_argument("--write-go1-urdf", metavar="PATH", help="write the Go1 URDF to PATH")
+    parser.add_argument("--print-go1", action="store_true", help="print Go1's link inertials with the rotors folded in")
     parser.add_argument("--check", metavar="ROBOT_JSON", nargs="+", help="check robot.json files and their URDFs")
     args = parser.parse_args()
     if args.write_urdf:
         write_ask1_urdf(args.write_urdf)
         print(f"wrote {args.write_urdf}")
+    if args.write_go1_urdf:
+        write_go1_urdf(args.write_go1_urdf)
+        print(f"wrote {args.write_go1_urdf}")
+    if args.print_go1:
+        print_go1()
     if args.check:
         ok = all([check(path) for path in args.check])
         print("all checks passed" if ok else "SOME CHECKS FAILED")
         return 0 if ok else 1
-    if not args.write_urdf:
+    if not (args.write_urdf or args.write_go1_urdf or args.print_go1 or args.check):
         print_budget()
     return 0
 
