@@ -1,0 +1,176 @@
+// The ONNX evaluator against references computed elsewhere: torch (the exporter's own framework) for the rsl_rl-style
+// fixtures, an independent float64 numpy re-implementation for the MuJoCo Playground Go1 policy, and OpenCV dnn as a
+// second C++ evaluator. Agreement required: 1e-5 on every output of 100 random inputs.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "policies/neural/onnx_model.h"
+#include "policies/neural/opencv_onnx.h"
+
+namespace locobench::policies::neural {
+namespace {
+
+constexpr double kTolerance = 1e-5;
+
+struct Reference {
+  std::vector<std::vector<float>> inputs, outputs;
+};
+
+Reference ReadReference(const std::string& path) {
+  std::ifstream file(path);
+  EXPECT_TRUE(file.good()) << path;
+  const nlohmann::json j = nlohmann::json::parse(file);
+  Reference r;
+  for (const auto& row : j.at("inputs")) r.inputs.push_back(row.get<std::vector<float>>());
+  for (const auto& row : j.at("outputs")) r.outputs.push_back(row.get<std::vector<float>>());
+  return r;
+}
+
+std::string Data(const std::string& name) { return std::string(LOCOBENCH_TEST_DATA_DIR) + "/" + name; }
+std::string PlaygroundOnnx() {
+  return std::string(LOCOBENCH_SHARED_DIR) + "/external-policies/playground-go1/go1_policy.onnx";
+}
+
+// Max |ours − reference| over all outputs of all samples.
+double MaxError(const std::string& onnx_path, const Reference& ref) {
+  OnnxSession session(OnnxModel::Load(onnx_path));
+  double max_error = 0.0;
+  for (size_t s = 0; s < ref.inputs.size(); ++s) {
+    const std::vector<float>& out = session.Evaluate(ref.inputs[s]);
+    EXPECT_EQ(out.size(), ref.outputs[s].size());
+    for (size_t k = 0; k < out.size() && k < ref.outputs[s].size(); ++k) {
+      max_error = std::max(max_error, std::abs(static_cast<double>(out[k]) - ref.outputs[s][k]));
+    }
+  }
+  return max_error;
+}
+
+TEST(OnnxModel, TorchExportOpset11MatchesTorch) {
+  const Reference ref = ReadReference(Data("rsl_mlp_opset11.ref.json"));
+  ASSERT_EQ(ref.inputs.size(), 100u);
+  const double err = MaxError(Data("rsl_mlp_opset11.onnx"), ref);
+  RecordProperty("max_abs_error", std::to_string(err));
+  EXPECT_LT(err, kTolerance);
+}
+
+TEST(OnnxModel, TorchExportOpset17MatchesTorch) {
+  const Reference ref = ReadReference(Data("rsl_mlp_opset17.ref.json"));
+  ASSERT_EQ(ref.inputs.size(), 100u);
+  const double err = MaxError(Data("rsl_mlp_opset17.onnx"), ref);
+  RecordProperty("max_abs_error", std::to_string(err));
+  EXPECT_LT(err, kTolerance);
+}
+
+TEST(OnnxModel, OperatorMixMatchesTorch) {
+  const Reference ref = ReadReference(Data("ops_mix_opset13.ref.json"));
+  const double err = MaxError(Data("ops_mix_opset13.onnx"), ref);
+  EXPECT_LT(err, kTolerance);
+}
+
+TEST(OnnxModel, PlaygroundGo1MatchesNumpy) {
+  if (!std::filesystem::exists(PlaygroundOnnx())) GTEST_SKIP() << "no ../shared/ Playground policy";
+  const Reference ref = ReadReference(Data("playground_go1.ref.json"));
+  ASSERT_EQ(ref.inputs.size(), 100u);
+  const double err = MaxError(PlaygroundOnnx(), ref);
+  RecordProperty("max_abs_error", std::to_string(err));
+  EXPECT_LT(err, kTolerance);
+}
+
+TEST(OnnxModel, ShippedPlaygroundCopyMatchesNumpy) {
+  const std::string path = std::string(LOCOBENCH_SOURCE_DIR) + "/policies/playground-go1/go1_policy.onnx";
+  const Reference ref = ReadReference(Data("playground_go1.ref.json"));
+  EXPECT_LT(MaxError(path, ref), kTolerance);
+}
+
+TEST(OnnxModel, DescribesThePlaygroundGraph) {
+  if (!std::filesystem::exists(PlaygroundOnnx())) GTEST_SKIP() << "no ../shared/ Playground policy";
+  const auto model = OnnxModel::Load(PlaygroundOnnx());
+  ASSERT_EQ(model->inputs().size(), 1u);
+  EXPECT_EQ(model->inputs()[0].name, "obs");
+  EXPECT_EQ(model->inputs()[0].numel(), 48);
+  ASSERT_EQ(model->outputs().size(), 1u);
+  EXPECT_EQ(model->outputs()[0].name, "continuous_actions");
+  EXPECT_EQ(model->output_shapes()[0], (std::vector<std::int64_t>{1, 12}));
+  EXPECT_EQ(model->opset(), 11);
+  EXPECT_EQ(model->operator_counts().at("Gemm"), 4);
+  EXPECT_EQ(model->operator_counts().at("Split"), 1);
+}
+
+// OpenCV dnn and our evaluator agree with each other on the fixtures OpenCV 4.6 can import.
+TEST(OnnxModel, AgreesWithOpenCvDnn) {
+  std::vector<std::pair<std::string, std::string>> models = {
+      {Data("rsl_mlp_opset11.onnx"), Data("rsl_mlp_opset11.ref.json")},
+      {Data("rsl_mlp_opset17.onnx"), Data("rsl_mlp_opset17.ref.json")}};
+  if (std::filesystem::exists(PlaygroundOnnx())) models.emplace_back(PlaygroundOnnx(), Data("playground_go1.ref.json"));
+  for (const auto& [onnx_path, ref_path] : models) {
+    const Reference ref = ReadReference(ref_path);
+    OnnxSession ours(OnnxModel::Load(onnx_path));
+    OpenCvOnnxModel theirs(onnx_path);
+    double max_error = 0.0;
+    for (size_t s = 0; s < ref.inputs.size(); ++s) {
+      const std::vector<float> a = ours.Evaluate(ref.inputs[s]);
+      const std::vector<float> b = theirs.Evaluate(ref.inputs[s]);
+      ASSERT_EQ(a.size(), b.size()) << onnx_path;
+      for (size_t k = 0; k < a.size(); ++k) max_error = std::max(max_error, std::abs(double(a[k]) - b[k]));
+    }
+    EXPECT_LT(max_error, kTolerance) << onnx_path;
+  }
+}
+
+// Recorded in docs/policies.md: OpenCV 4.6 rejects a torch-exported Div whose operands broadcast on a middle axis. If
+// this starts passing, OpenCV improved and the docs should say so.
+TEST(OnnxModel, OpenCvDnnRejectsTheOperatorMix) {
+  EXPECT_THROW(OpenCvOnnxModel(Data("ops_mix_opset13.onnx")), InputError);
+}
+
+TEST(OnnxModel, CorruptFileIsAnInputError) {
+  const std::string bytes = "\x08\x07\x12\x05pytorch garbage that is not a protobuf \xff\xff\xff";
+  try {
+    OnnxModel::FromBytes(bytes, "corrupt.onnx");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "corrupt.onnx");
+    EXPECT_NE(std::string(e.what()).find("ONNX"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(OnnxModel::Load("/nonexistent/model.onnx"), InputError);
+}
+
+TEST(OnnxModel, TruncatedFileIsAnInputError) {
+  std::ifstream file(Data("rsl_mlp_opset11.onnx"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_THROW(OnnxModel::FromBytes(bytes.substr(0, bytes.size() / 2), "truncated.onnx"), InputError);
+}
+
+TEST(OnnxModel, WrongInputSizeIsAnInputError) {
+  OnnxSession session(OnnxModel::Load(Data("rsl_mlp_opset11.onnx")));
+  const std::vector<float> too_short(44, 0.0f);
+  try {
+    session.Evaluate(too_short);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "input 'obs'");
+    EXPECT_NE(std::string(e.what()).find("takes 45 values"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got 44"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OnnxModel, SessionsOfOneModelAreIndependent) {
+  const auto model = OnnxModel::Load(Data("rsl_mlp_opset17.onnx"));
+  const Reference ref = ReadReference(Data("rsl_mlp_opset17.ref.json"));
+  OnnxSession a(model), b(model);
+  const std::vector<float> first = a.Evaluate(ref.inputs[0]);
+  b.Evaluate(ref.inputs[1]);
+  EXPECT_EQ(a.Evaluate(ref.inputs[0]), first);
+}
+
+}  // namespace
+}  // namespace locobench::policies::neural
