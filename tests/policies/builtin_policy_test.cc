@@ -1,0 +1,140 @@
+// builtin:stand and builtin:trot without a simulator: parameters, declared observations, and actions that make sense.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "builtin_test_robots.h"
+#include "common/error.h"
+#include "policies/builtin/builtin_policy.h"
+#include "policies/builtin/leg_ik.h"
+#include "policies/builtin/trot_params.h"
+#include "policies/builtin/trot_policy.h"
+#include "robots/kinematics.h"
+
+namespace locobench::policies::builtin {
+namespace {
+
+TEST(TrotParams, JsonOverridesAndRejectsUnknownKeys) {
+  TrotParams p;
+  FromJson(nlohmann::json::parse(R"({"frequency_hz": 2.5, "body": {"kp_height": 100}, "privileged": true})"), &p);
+  EXPECT_DOUBLE_EQ(p.frequency_hz, 2.5);
+  EXPECT_DOUBLE_EQ(p.body.kp_height, 100.0);
+  EXPECT_TRUE(p.privileged);
+  EXPECT_DOUBLE_EQ(p.stance_ratio, 0.5);  // untouched default
+  EXPECT_THROW(FromJson(nlohmann::json::parse(R"({"frequency": 2.5})"), &p, "x.json"), InputError);
+  EXPECT_THROW(FromJson(nlohmann::json::parse(R"({"body": {"kp": 1}})"), &p), InputError);
+  EXPECT_THROW(FromJson(nlohmann::json::parse(R"({"stance_ratio": 1.5})"), &p), InputError);
+  EXPECT_THROW(FromJson(nlohmann::json::parse(R"({"frequency_hz": "fast"})"), &p), InputError);
+  try {
+    FromJson(nlohmann::json::parse(R"({"body": {"kp": 1}})"), &p, "go1.json");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "go1.json: trot.body.kp: unknown parameter");
+  }
+  // Round trip.
+  TrotParams q;
+  FromJson(ToJson(p), &q);
+  EXPECT_EQ(ToJson(q), ToJson(p));
+}
+
+TEST(TrotParams, ShippedTuningFilesParse) {
+  for (const char* robot : {"go1", "ask1"}) {
+    const nlohmann::json j = LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, robot);
+    ASSERT_TRUE(j.contains("trot")) << robot;
+    TrotParams t;
+    FromJson(j["trot"], &t, robot);
+    StandParams s;
+    if (j.contains("stand")) FromJson(j["stand"], &s, robot);
+  }
+}
+
+class BuiltinPolicyTest : public ::testing::TestWithParam<testing::TestRobot> {};
+
+// An observation of the robot standing still at its default pose, level.
+Observation StandingObservation(const robots::RobotModel& model) {
+  Observation obs;
+  obs.q = model.config().default_q;
+  obs.qd = Eigen::VectorXd::Zero(model.nq());
+  return obs;
+}
+
+TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  auto policy = MakeBuiltinPolicy("builtin:stand", *model, nlohmann::json());
+  policy->Reset(1);
+  const Action a = policy->Act(StandingObservation(*model));
+  EXPECT_EQ(a.q_target, model->config().default_q);
+  // The feed-forward torques are those of feet pushing the ground with the body weight: Σ f = m g.
+  const auto X_BL = robots::ComputeLinkPoses(*model, Eigen::Isometry3d::Identity(), model->config().default_q);
+  double total_fz = 0.0;
+  for (int foot = 0; foot < 4; ++foot) {
+    const LegGeometry leg = ExtractLegGeometry(*model, foot);
+    const Eigen::Matrix3Xd J = robots::FramePositionJacobian(*model, X_BL, model->foot_frame(foot));
+    Eigen::Matrix3d J_leg;
+    Eigen::Vector3d tau;
+    for (int k = 0; k < 3; ++k) {
+      J_leg.col(k) = J.col(leg.q_index[static_cast<size_t>(k)]);
+      tau[k] = a.tau_ff[leg.q_index[static_cast<size_t>(k)]];
+    }
+    // τ = −Jᵀ f  ⇒  f = −J⁻ᵀ τ.
+    const Eigen::Vector3d f = -J_leg.transpose().colPivHouseholderQr().solve(tau);
+    total_fz += f.z();
+  }
+  EXPECT_NEAR(total_fz, model->total_mass_kg() * 9.81, 1e-6 * model->total_mass_kg());
+}
+
+TEST_P(BuiltinPolicyTest, TrotDeclaresProprioceptionOnlyUnlessPrivileged) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  auto policy = MakeBuiltinPolicy("trot", *model, nlohmann::json::object());
+  for (ObservationTerm t : policy->required_terms()) {
+    EXPECT_NE(t, ObservationTerm::kBaseLinearVelocity);
+    EXPECT_NE(t, ObservationTerm::kHeightScan);
+    EXPECT_NE(t, ObservationTerm::kFootContacts);
+  }
+  auto privileged = MakeBuiltinPolicy("trot", *model, nlohmann::json::parse(R"({"privileged": true})"));
+  const auto terms = privileged->required_terms();
+  EXPECT_NE(std::find(terms.begin(), terms.end(), ObservationTerm::kBaseLinearVelocity), terms.end());
+  EXPECT_THROW(MakeBuiltinPolicy("gallop", *model, nlohmann::json()), InputError);
+}
+
+TEST_P(BuiltinPolicyTest, TrotStepsThroughAGaitCycleWithFiniteBoundedActions) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  auto policy = MakeBuiltinPolicy("trot", *model, nlohmann::json::parse(R"({"stand_time_s": 0.0})"));
+  auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
+  ASSERT_NE(trot, nullptr);
+  policy->Reset(3);
+  Observation obs = StandingObservation(*model);
+  obs.command = {0.5, 0.0, 0.0};
+  int swing_steps = 0;
+  for (int k = 0; k < 50; ++k) {  // one second: two gait cycles at 2 Hz
+    const Action a = policy->Act(obs);
+    ASSERT_TRUE(a.q_target.allFinite() && a.tau_ff.allFinite() && a.kp.allFinite() && a.kd.allFinite());
+    for (int j = 0; j < model->nq(); ++j) {
+      EXPECT_GE(a.q_target[j], model->joints()[static_cast<size_t>(j)].lower - 1e-12);
+      EXPECT_LE(a.q_target[j], model->joints()[static_cast<size_t>(j)].upper + 1e-12);
+    }
+    const auto& s = trot->schedule();
+    // A trot: diagonal pairs share their phase.
+    EXPECT_EQ(s[0].stance, s[3].stance);
+    EXPECT_EQ(s[1].stance, s[2].stance);
+    EXPECT_NE(s[0].stance, s[1].stance);
+    for (int i = 0; i < 4; ++i) {
+      if (!s[static_cast<size_t>(i)].stance) {
+        ++swing_steps;
+        // Swing feet are lifted above the stance height (except right at lift-off and touchdown).
+        EXPECT_GE(trot->foot_targets_H()[static_cast<size_t>(i)].z(), trot->desired_foot_z_H() - 1e-12);
+      }
+    }
+    obs.q = a.q_target;  // as if the joints tracked perfectly
+    obs.time_s += 0.02;
+  }
+  EXPECT_GT(swing_steps, 80);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, BuiltinPolicyTest, ::testing::ValuesIn(testing::CandidateRobots()),
+                         [](const ::testing::TestParamInfo<testing::TestRobot>& info) { return info.param.label; });
+
+}  // namespace
+}  // namespace locobench::policies::builtin
