@@ -1,0 +1,66 @@
+// A terrains::Heightfield as Bullet ground. No Bullet type appears here (bench/ and tests include this header
+// without Bullet's include paths); the Bullet side is in heightfield_ground_bullet.h, for sim/*.cc only.
+//
+// Shape choice (measured, see docs/terrains.md): btHeightfieldTerrainShape by default. A btBvhTriangleMeshShape of
+// the same triangles is available for comparison (GroundShape::kTriangleMesh).
+//
+// The measurement API below (sphere drops, ray casts) builds its own Bullet world, so tests and benchmarks can check
+// Bullet against Heightfield::HeightAt without touching Bullet types.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "terrains/heightfield.h"
+
+namespace locobench::sim {
+
+// Owns the Bullet shape, the collision object and a copy of the heights (Bullet reads them in place). Complete in
+// heightfield_ground_bullet.h: only a .cc that includes that header can hold and destroy one.
+struct HeightfieldGround;
+
+enum class GroundShape {
+  kHeightfield,   // btHeightfieldTerrainShape on the heights (double precision, no copy inside Bullet)
+  kTriangleMesh,  // btBvhTriangleMeshShape, two triangles per cell split as the heightfield shape splits them
+};
+
+// The collision object is placed so that its surface is Heightfield::HeightAt in world coordinates.
+std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightfield& heightfield,
+                                                         GroundShape shape = GroundShape::kHeightfield);
+
+struct SphereDropOptions {
+  double radius_m = 0.02;     // a Go1 foot
+  double mass_kg = 0.06;
+  double dt_s = 0.005;        // the physics rate of an episode
+  int settle_steps = 200;     // steps before the rest height is read (1 s)
+  int timed_steps = 100;      // further steps at rest, timed for the step cost
+  GroundShape shape = GroundShape::kHeightfield;
+};
+
+struct SphereDropResult {
+  std::vector<double> z_rest_m;      // centre height after settling, one per sphere [m]
+  double max_speed_mps = 0.0;        // largest |v_z| after settling (small: the spheres are at rest)
+  double build_cpu_s = 0.0;          // CPU time to build the ground shape [s]
+  double step_cpu_us = 0.0;          // CPU time of one stepSimulation with all spheres resting [µs]
+};
+
+// Drops one sphere per xy from its start height z_start_m (centre), moving vertically only (no rolling, so a
+// sphere on a slope stays over its point), not colliding with each other; all in one btDiscreteDynamicsWorld.
+SphereDropResult DropSpheres(const terrains::Heightfield& heightfield, const std::vector<Eigen::Vector2d>& p_W_xy_m,
+                             const std::vector<double>& z_start_m, const SphereDropOptions& options = {});
+
+// Downward ray casts from above the highest point to below the lowest: the hit height, or nullopt for a miss
+// (outside the grid).
+std::vector<std::optional<double>> RayCastDown(const terrains::Heightfield& heightfield,
+                                               const std::vector<Eigen::Vector2d>& p_W_xy_m,
+                                               GroundShape shape = GroundShape::kHeightfield);
+
+// Where a sphere of radius r over (x, y), moving vertically only, comes to rest on the piecewise-linear surface of
+// the heightfield: max over the disc |p − c| ≤ r of HeightAt(p) + √(r² − |p − c|²) (a grid search over the disc,
+// refined around the best point; error well below 0.01 mm). On flat ground it is HeightAt + r; on a plane of slope s
+// it is HeightAt + r·√(1 + s²). The reference for DropSpheres.
+double SphereRestHeight(const terrains::Heightfield& heightfield, const Eigen::Vector2d& p_W_xy_m, double radius_m);
+
+}  // namespace locobench::sim
