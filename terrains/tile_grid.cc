@@ -22,8 +22,9 @@ Eigen::Vector3d SpawnPoint(const Heightfield& hf, const Eigen::Vector2d& p_W_cen
   const Eigen::Vector2d hi = (p_W_centre.array() + half_extent_m - hf.origin_m().array()) / cell;
   const int ix0 = std::clamp(static_cast<int>(std::ceil(lo.x() - 1e-9)), 0, hf.nx() - 1);
   const int iy0 = std::clamp(static_cast<int>(std::ceil(lo.y() - 1e-9)), 0, hf.ny() - 1);
-  const int ix1 = std::clamp(static_cast<int>(std::floor(hi.x() + 1e-9)), 0, hf.nx() - 1);
-  const int iy1 = std::clamp(static_cast<int>(std::floor(hi.y() + 1e-9)), 0, hf.ny() - 1);
+  // Half-open [c − e, c + e) like legged_gym's slice, so a riser exactly 1 m ahead is not under the spawn.
+  const int ix1 = std::clamp(static_cast<int>(std::ceil(hi.x() - 1e-9)) - 1, 0, hf.nx() - 1);
+  const int iy1 = std::clamp(static_cast<int>(std::ceil(hi.y() - 1e-9)) - 1, 0, hf.ny() - 1);
   double z = -std::numeric_limits<double>::infinity();
   for (int iy = iy0; iy <= iy1; ++iy)
     for (int ix = ix0; ix <= ix1; ++ix) z = std::max(z, hf.at(ix, iy));

@@ -49,8 +49,8 @@ double LevelDifficulty(int level, int num_levels);
 // "columns[i]....").
 TileGrid MakeTileGrid(const TileGridSpec& spec, std::uint64_t seed);
 
-// Spawn point over a tile centre: z is the highest sample within the square of half side half_extent_m [m]
-// (legged_gym: the central 2 × 2 m).
+// Spawn point over a tile centre: z is the highest sample within the square [c − e, c + e) with e = half_extent_m
+// [m] (legged_gym: the central 2 × 2 m, half-open as its array slice).
 Eigen::Vector3d SpawnPoint(const Heightfield& heightfield, const Eigen::Vector2d& p_W_centre,
                            double half_extent_m = 1.0);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "terrains/tile_grid.h"
 #include "terrain_test_util.h"
 
 namespace locobench::terrains {
@@ -73,6 +74,7 @@ TEST(Stairs, StraightStartsAheadOfTheSpawnAndIsDirectional) {
   EXPECT_DOUBLE_EQ(hf.HeightAt(0.95, 0.0), 0.0);
   EXPECT_NEAR(hf.HeightAt(1.05, 0.0), 0.14, 1e-9);
   EXPECT_NEAR(hf.max_height_m(), 8 * 0.14, 1e-9);
+  EXPECT_DOUBLE_EQ(SpawnPoint(hf, hf.centre_m()).z(), 0.0);  // the first riser is 1 m ahead, outside the 2 × 2 m
   ASSERT_TRUE(ResolveTerrain(spec).goal_yaw_rad.has_value());
   EXPECT_EQ(*ResolveTerrain(spec).goal_yaw_rad, 0.0);
 }

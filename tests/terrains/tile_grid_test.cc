@@ -46,6 +46,9 @@ TEST(TileGrid, SpawnIsHighestPointOfCentralSquare) {
   EXPECT_NEAR(SpawnPoint(hf, {0.0, 0.0}, 0.5).z(), 0.0, 1e-12);
   EXPECT_NEAR(SpawnPoint(hf, {0.0, 0.0}, 0.7).z(), 0.3, 1e-12);
   EXPECT_NEAR(SpawnPoint(hf, {0.0, 0.0}).z(), 0.5, 1e-12);
+  // Half-open: a sample exactly e ahead is outside, one exactly e behind is inside.
+  EXPECT_NEAR(SpawnPoint(hf, {0.0, 0.0}, 0.9).z(), 0.3, 1e-12);
+  EXPECT_NEAR(SpawnPoint(hf, {1.5, 0.0}, 0.6).z(), 0.5, 1e-12);
 }
 
 TEST(TileGrid, DeterministicAndErrorsNameTheColumn) {
