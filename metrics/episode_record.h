@@ -46,6 +46,7 @@ struct EpisodeRecord {
   Eigen::VectorXd effort_limit;           // [N m] (nq)
   Eigen::VectorXd joint_lower;            // [rad] (nq)
   Eigen::VectorXd joint_upper;            // [rad] (nq)
+  std::vector<std::string> joint_names;   // (nq) in q order; optional, names the joint columns of trace CSVs
   std::vector<double> command_change_times_s;  // start times of command segments after the first
   std::vector<EpisodeSample> samples;     // one per control step
   Termination termination = Termination::kNone;

@@ -1,0 +1,316 @@
+#include "reports/plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+
+#include "common/error.h"
+#include "metrics/foot_contact.h"
+#include "reports/plot_canvas.h"
+
+namespace locobench::reports {
+namespace {
+
+using plot::Axes;
+using plot::LineStyle;
+using plot::Panel;
+using plot::Series;
+
+constexpr int kFigureTitleHeight = 36;
+
+Series Line(std::string label, std::vector<double> x, std::vector<double> y, const cv::Scalar& color, LineStyle style,
+            int thickness) {
+  Series s;
+  s.label = std::move(label);
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.color = color;
+  s.line = style;
+  s.thickness = thickness;
+  return s;
+}
+
+void RequireColumns(const Trace& trace, const std::vector<std::string>& names, const std::string& png_path) {
+  for (const std::string& n : names) {
+    if (!trace.Has(n)) throw InputError(png_path, n, "trace column missing");
+  }
+  if (trace.rows.empty()) throw InputError(png_path, "", "trace has no samples");
+}
+
+cv::Mat BlankFigure(int width, int height, const std::string& title) {
+  cv::Mat img(height, width, CV_8UC3, plot::kWhite);
+  plot::PutText(img, title, {width / 2, 25}, 0.7, plot::kBlack, plot::Align::kCenter, 2);
+  return img;
+}
+
+// Times at which the command segment changes (for vertical marker lines).
+std::vector<double> SegmentChangeTimes(const Trace& trace) {
+  std::vector<double> out;
+  if (!trace.Has("segment")) return out;
+  const std::vector<double> t = trace.Column("time_s"), seg = trace.Column("segment");
+  for (size_t i = 1; i < t.size(); ++i) {
+    if (seg[i] != seg[i - 1]) out.push_back(t[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+void PlotVelocityTracking(const Trace& trace, const std::string& title, const std::string& png_path) {
+  RequireColumns(trace,
+                 {"time_s", "cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps", "vx_mps", "vy_mps", "yaw_rate_radps"},
+                 png_path);
+  constexpr int kWidth = 1100, kPanelHeight = 290;
+  cv::Mat img = BlankFigure(kWidth, kFigureTitleHeight + 3 * kPanelHeight, title);
+  const std::vector<double> t = trace.Column("time_s");
+  const std::vector<double> changes = SegmentChangeTimes(trace);
+  struct Row {
+    const char* cmd;
+    const char* meas;
+    const char* name;
+    const char* y_label;
+  };
+  const Row rows[] = {{"cmd_vx_mps", "vx_mps", "forward velocity vx", "vx [m/s]"},
+                      {"cmd_vy_mps", "vy_mps", "lateral velocity vy", "vy [m/s]"},
+                      {"cmd_yaw_rate_radps", "yaw_rate_radps", "yaw rate", "yaw rate [rad/s]"}};
+  for (int k = 0; k < 3; ++k) {
+    Panel p;
+    p.title = rows[k].name;
+    p.x_label = "time [s]";
+    p.y_label = rows[k].y_label;
+    p.series.push_back(Line("measured", t, trace.Column(rows[k].meas), plot::PaletteColor(0), LineStyle::kSolid, 2));
+    p.series.push_back(Line("commanded", t, trace.Column(rows[k].cmd), plot::PaletteColor(1), LineStyle::kDashed, 2));
+    if (!changes.empty()) {
+      p.underlay = [changes](cv::Mat& m, const Axes& a) {
+        for (double x : changes) plot::DrawVLine(m, a, x, plot::kGray);
+      };
+      p.extra_legend.push_back({"command change", plot::kGray, LineStyle::kDashed, false});
+    }
+    plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight + k * kPanelHeight, kWidth, kPanelHeight), p);
+  }
+  plot::WritePng(img, png_path);
+}
+
+void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path) {
+  std::vector<std::string> needed{"time_s"};
+  for (std::string_view f : metrics::kFootNames) {
+    needed.push_back(std::string(f) + "_z_m");
+    needed.push_back(std::string(f) + "_terrain_m");
+  }
+  RequireColumns(trace, needed, png_path);
+  constexpr int kPanelWidth = 620, kPanelHeight = 330;
+  cv::Mat img = BlankFigure(2 * kPanelWidth, kFigureTitleHeight + 2 * kPanelHeight, title);
+  const std::vector<double> t = trace.Column("time_s");
+  const cv::Scalar kStanceShade(238, 226, 214);  // light blue-gray
+  for (int f = 0; f < 4; ++f) {
+    const std::string foot(metrics::kFootNames[static_cast<size_t>(f)]);
+    Panel p;
+    p.title = foot + " foot";
+    p.x_label = "time [s]";
+    p.y_label = "height [m]";
+    p.series.push_back(Line("terrain under foot", t, trace.Column(foot + "_terrain_m"), plot::kGray,
+                            LineStyle::kSolid, 2));
+    p.series.push_back(Line("foot z", t, trace.Column(foot + "_z_m"), plot::PaletteColor(0), LineStyle::kSolid, 2));
+    if (trace.Has(foot + "_force_N")) {
+      const std::vector<double> force = trace.Column(foot + "_force_N");
+      p.underlay = [t, force, kStanceShade](cv::Mat& m, const Axes& a) {
+        // One band per sample in contact, reaching to the next sample time.
+        for (size_t i = 0; i + 1 < t.size(); ++i) {
+          if (force[i] > metrics::kContactForceThresholdN) plot::ShadeXSpan(m, a, t[i], t[i + 1], kStanceShade);
+        }
+      };
+      p.extra_legend.push_back({"stance (contact > 1 N)", kStanceShade, LineStyle::kSolid, false});
+    }
+    plot::DrawPanel(img, cv::Rect((f % 2) * kPanelWidth, kFigureTitleHeight + (f / 2) * kPanelHeight, kPanelWidth,
+                                  kPanelHeight),
+                    p);
+  }
+  plot::WritePng(img, png_path);
+}
+
+void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const std::vector<ThresholdRow>& thresholds,
+                             const std::string& terrain_type, const std::string& command, const std::string& png_path) {
+  // Curves keyed by label, points in difficulty order (aggregates come sorted by key, but do not rely on it).
+  std::map<std::string, std::vector<const AggregateRow*>> curves;
+  std::set<std::string> commands;
+  for (const AggregateRow& a : aggregates) {
+    if (a.key.terrain_type != terrain_type || (!command.empty() && a.key.command != command)) continue;
+    commands.insert(a.key.command);
+  }
+  for (const AggregateRow& a : aggregates) {
+    if (a.key.terrain_type != terrain_type || (!command.empty() && a.key.command != command)) continue;
+    std::string label = a.key.robot + " / " + a.key.policy;
+    if (commands.size() > 1) label += " / " + a.key.command;
+    curves[label].push_back(&a);
+  }
+  if (curves.empty()) throw InputError(png_path, "aggregates", "no rows for terrain type \"" + terrain_type + "\"");
+
+  constexpr int kWidth = 1000, kHeight = 620;
+  const std::string title = "success rate vs difficulty: " + terrain_type + (command.empty() ? "" : ", " + command);
+  cv::Mat img = BlankFigure(kWidth, kHeight, title);
+  Panel p;
+  p.title = "95 % Wilson intervals";
+  p.x_label = "terrain difficulty [0-1]";
+  p.y_label = "success rate";
+  p.x_range = plot::Range{-0.04, 1.04};
+  p.y_range = plot::Range{0.0, 1.0};
+  p.hlines.push_back({0.5, "50 %", plot::kGray});
+  int k = 0;
+  std::vector<std::pair<const ThresholdRow*, cv::Scalar>> marks;
+  for (auto& [label, rows] : curves) {
+    std::sort(rows.begin(), rows.end(), [](const AggregateRow* a, const AggregateRow* b) {
+      return a->key.difficulty < b->key.difficulty;
+    });
+    Series s;
+    s.label = label;
+    s.color = plot::PaletteColor(k);
+    s.markers = true;
+    // Curves side by side at each difficulty (dodge) so their interval bars stay apart.
+    const double dodge = (k - (static_cast<double>(curves.size()) - 1.0) / 2.0) * 0.006;
+    for (const AggregateRow* a : rows) {
+      const auto val = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
+      s.x.push_back(a->key.difficulty + dodge);
+      s.y.push_back(val(a->success_rate.rate));
+      s.err_low.push_back(val(a->success_rate.lower));
+      s.err_high.push_back(val(a->success_rate.upper));
+    }
+    for (const ThresholdRow& t : thresholds) {
+      if (t.terrain_type == terrain_type && rows.front()->key.robot == t.robot &&
+          rows.front()->key.policy == t.policy && rows.front()->key.command == t.command) {
+        marks.push_back({&t, s.color});
+      }
+    }
+    p.series.push_back(std::move(s));
+    ++k;
+  }
+  if (!marks.empty()) {
+    p.underlay = [marks](cv::Mat& m, const Axes& a) {
+      // Threshold d* on the 50 % line, with its interval as a thick horizontal bar.
+      for (const auto& [t, color] : marks) {
+        if (!t->threshold.difficulty) continue;
+        const double lo = t->threshold.lower.value_or(a.x0), hi = t->threshold.upper.value_or(a.x1);
+        const cv::Point2d pl = a.ToPixel(lo, t->threshold.level), ph = a.ToPixel(hi, t->threshold.level);
+        cv::line(m, pl, ph, color * 0.35 + cv::Scalar(166, 166, 166), 7);
+        const cv::Point2d c = a.ToPixel(*t->threshold.difficulty, t->threshold.level);
+        const std::vector<cv::Point> diamond{{static_cast<int>(c.x), static_cast<int>(c.y) - 8},
+                                             {static_cast<int>(c.x) + 8, static_cast<int>(c.y)},
+                                             {static_cast<int>(c.x), static_cast<int>(c.y) + 8},
+                                             {static_cast<int>(c.x) - 8, static_cast<int>(c.y)}};
+        cv::fillConvexPoly(m, diamond, color, cv::LINE_AA);
+      }
+    };
+    p.extra_legend.push_back({"50 % threshold and interval", plot::kGray, LineStyle::kSolid, true});
+  }
+  plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight, kWidth, kHeight - kFigureTitleHeight), p);
+  plot::WritePng(img, png_path);
+}
+
+void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::string& title,
+                        const std::string& png_path) {
+  if (grid.nx <= 0 || grid.ny <= 0 || grid.heights_m.size() != static_cast<size_t>(grid.nx) * grid.ny ||
+      !(grid.cell_m > 0.0)) {
+    throw InputError(png_path, "grid", "height grid is empty or inconsistent (nx * ny != heights)");
+  }
+  RequireColumns(trace, {"p_WB_x_m", "p_WB_y_m"}, png_path);
+  double h_min = INFINITY, h_max = -INFINITY;
+  for (double h : grid.heights_m) {
+    if (!std::isfinite(h)) continue;
+    h_min = std::min(h_min, h);
+    h_max = std::max(h_max, h);
+  }
+  if (!std::isfinite(h_min)) h_min = h_max = 0.0;
+  if (h_max - h_min < 1e-6) {  // flat: a band around the level so the colour bar has a scale
+    h_min -= 0.05;
+    h_max += 0.05;
+  }
+
+  // Equal axis scales: fit the grid's aspect ratio into the space left of the colour bar.
+  constexpr int kWidth = 1000, kHeight = 860, kColorbarSpace = 110;
+  cv::Mat img = BlankFigure(kWidth, kHeight, title);
+  const cv::Rect avail = plot::PlotRectIn(cv::Rect(0, kFigureTitleHeight, kWidth - kColorbarSpace, kHeight - kFigureTitleHeight));
+  const double sx = grid.size_x_m(), sy = grid.size_y_m();
+  const double px_per_m = std::min(avail.width / sx, avail.height / sy);
+  const cv::Rect plot_px(avail.x, avail.y, std::max(10, static_cast<int>(sx * px_per_m)),
+                         std::max(10, static_cast<int>(sy * px_per_m)));
+  const Axes axes = plot::DrawAxes(img, plot_px, "heightfield and base path (top view)", "x [m]", "y [m]",
+                                   {grid.origin_W.x(), grid.origin_W.x() + sx}, {grid.origin_W.y(), grid.origin_W.y() + sy});
+
+  // Heights → 8-bit → viridis; image row 0 is the top, world y grows upward, hence the flip.
+  cv::Mat levels(grid.ny, grid.nx, CV_8UC1);
+  for (int iy = 0; iy < grid.ny; ++iy) {
+    for (int ix = 0; ix < grid.nx; ++ix) {
+      const double h = grid.At(ix, iy);
+      const double u = std::isfinite(h) ? (h - h_min) / (h_max - h_min) : 0.0;
+      levels.at<uchar>(grid.ny - 1 - iy, ix) = static_cast<uchar>(std::clamp(std::lround(u * 255.0), 0L, 255L));
+    }
+  }
+  cv::Mat colored, scaled;
+  cv::applyColorMap(levels, colored, cv::COLORMAP_VIRIDIS);
+  cv::resize(colored, scaled, plot_px.size(), 0, 0, cv::INTER_NEAREST);
+  scaled.copyTo(img(plot_px));
+  cv::rectangle(img, plot_px, plot::kBlack, 1);
+
+  // Colour bar with its own ticks.
+  const cv::Rect bar(plot_px.x + plot_px.width + 22, plot_px.y, 18, plot_px.height);
+  cv::Mat ramp(bar.height, 1, CV_8UC1);
+  for (int r = 0; r < bar.height; ++r) ramp.at<uchar>(r, 0) = static_cast<uchar>(255 - (255 * r) / std::max(1, bar.height - 1));
+  cv::Mat ramp_c, ramp_s;
+  cv::applyColorMap(ramp, ramp_c, cv::COLORMAP_VIRIDIS);
+  cv::resize(ramp_c, ramp_s, bar.size(), 0, 0, cv::INTER_NEAREST);
+  ramp_s.copyTo(img(bar));
+  cv::rectangle(img, bar, plot::kBlack, 1);
+  const plot::Ticks ht = plot::NiceTicks(h_min, h_max, 6);
+  for (double v : ht.values) {
+    const int y = bar.y + bar.height - static_cast<int>(std::lround((v - h_min) / (h_max - h_min) * bar.height));
+    cv::line(img, {bar.x + bar.width, y}, {bar.x + bar.width + 5, y}, plot::kBlack, 1);
+    plot::PutText(img, plot::FormatTick(v, ht.step), {bar.x + bar.width + 8, y + 5}, 0.42, plot::kBlack);
+  }
+  plot::PutTextVertical(img, "terrain height [m]", {bar.x + bar.width + 62, bar.y + bar.height / 2}, 0.5, plot::kBlack);
+
+  // Base path: a white line with a dark outline reads on every viridis colour.
+  const std::vector<double> x = trace.Column("p_WB_x_m"), y = trace.Column("p_WB_y_m");
+  const Series outline = Line("", x, y, plot::kBlack, LineStyle::kSolid, 5);
+  const Series path = Line("base path", x, y, plot::kWhite, LineStyle::kSolid, 2);
+  plot::DrawSeries(img, axes, outline);
+  plot::DrawSeries(img, axes, path);
+  const auto first = std::find_if(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+  const auto last = std::find_if(x.rbegin(), x.rend(), [](double v) { return std::isfinite(v); });
+  const cv::Scalar kStart(115, 158, 0), kEnd(0, 94, 213);
+  if (first != x.end()) {
+    const size_t i0 = static_cast<size_t>(first - x.begin());
+    const size_t i1 = x.size() - 1 - static_cast<size_t>(last - x.rbegin());
+    cv::circle(img, axes.ToPixel(x[i0], y[i0]), 7, kStart, cv::FILLED, cv::LINE_AA);
+    cv::circle(img, axes.ToPixel(x[i0], y[i0]), 7, plot::kBlack, 1, cv::LINE_AA);
+    const cv::Point2d e = axes.ToPixel(x[i1], y[i1]);
+    cv::drawMarker(img, e, plot::kBlack, cv::MARKER_TILTED_CROSS, 18, 5, cv::LINE_AA);
+    cv::drawMarker(img, e, kEnd, cv::MARKER_TILTED_CROSS, 16, 3, cv::LINE_AA);
+  }
+  plot::DrawLegend(img, axes,
+                   {{"base path", plot::kWhite, LineStyle::kSolid, false},
+                    {"start", kStart, LineStyle::kNone, true},
+                    {"end", kEnd, LineStyle::kNone, true}});
+  plot::WritePng(img, png_path);
+}
+
+PngInfo InspectPng(const std::string& png_path) {
+  const cv::Mat img = cv::imread(png_path, cv::IMREAD_COLOR);
+  if (img.empty()) throw InputError(png_path, "", "missing or not a decodable image");
+  PngInfo info;
+  info.width = img.cols;
+  info.height = img.rows;
+  std::set<int> colors;
+  for (int r = 0; r < img.rows; ++r) {
+    for (int c = 0; c < img.cols; ++c) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(r, c);
+      if (p[0] != 255 || p[1] != 255 || p[2] != 255) ++info.non_background_pixels;
+      if (colors.size() < 4096) colors.insert((p[0] << 16) | (p[1] << 8) | p[2]);
+    }
+  }
+  info.distinct_colors = static_cast<int>(colors.size());
+  return info;
+}
+
+}  // namespace locobench::reports

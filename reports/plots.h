@@ -1,0 +1,47 @@
+// The PNG figures of a results directory, drawn with OpenCV (plot_canvas.h): axes, ticks, labels and legends.
+// Episode figures read a Trace (trace.h: from a trace CSV or straight from an EpisodeRecord), sweep figures read
+// aggregate rows: never the live simulation.
+//
+// Each function writes one PNG atomically and throws InputError(path, …) when it cannot, or when the input lacks what
+// the figure needs (a trace without the columns, no aggregates for the terrain type).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "reports/height_grid.h"
+#include "reports/results_model.h"
+#include "reports/trace.h"
+
+namespace locobench::reports {
+
+// Commanded (dashed) vs measured (solid) vx, vy and yaw rate over time, three stacked panels (the seed's Fig. 8).
+// Command changes are marked with vertical lines.
+void PlotVelocityTracking(const Trace& trace, const std::string& title, const std::string& png_path);
+
+// Foot height over time, one panel per foot (FL, FR, RL, RR): the foot frame's world z and the terrain height under
+// the foot, with stance (contact force > 1 N) shaded (the seed's Fig. 7).
+void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path);
+
+// Success rate vs difficulty with 95 % Wilson interval bars, one curve per robot × policy, for one terrain type and
+// command (empty command: every command, each its own curve). The 50 % level is drawn; thresholds, when given,
+// are marked on it.
+void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const std::vector<ThresholdRow>& thresholds,
+                             const std::string& terrain_type, const std::string& command, const std::string& png_path);
+
+// Top view of a terrain height grid (colour = height, with a colour bar) and the base path (p_WB_x_m, p_WB_y_m of
+// the trace) with start and end markers; equal axis scales.
+void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::string& title,
+                        const std::string& png_path);
+
+// What a PNG file holds, for tests and sanity checks: size, and pixels that differ from the white background.
+struct PngInfo {
+  int width = 0;
+  int height = 0;
+  long non_background_pixels = 0;  // pixels that are not pure white
+  int distinct_colors = 0;         // distinct BGR values (capped at 4096)
+};
+// Throws InputError when the file is missing or not a decodable image.
+PngInfo InspectPng(const std::string& png_path);
+
+}  // namespace locobench::reports

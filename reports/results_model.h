@@ -1,0 +1,106 @@
+// The results.json model (schema_version 1; docs/results.md describes every field, docs/results-schema.json is its
+// JSON Schema). Plain records, as google/benchmark's Run: writers and readers only format them (results_json.h).
+//
+// Layout: {schema_version, context, episodes, aggregates, thresholds}. The schema version is independent of the
+// software version; readers ignore unknown fields.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "metrics/aggregate.h"
+#include "metrics/episode_record.h"
+#include "metrics/metric_value.h"
+#include "metrics/threshold.h"
+
+namespace locobench::reports {
+
+inline constexpr int kResultsSchemaVersion = 1;
+
+// How the run was made: enough to reproduce it and to tell two runs apart.
+struct Context {
+  std::string locobench_version;  // project version (CMake)
+  std::string git_commit;         // full SHA, "+dirty" appended for uncommitted changes; "" unknown
+  std::string build_type;         // CMAKE_BUILD_TYPE
+  std::string bullet_version;     // e.g. "3.24"
+  std::string host;
+  std::string cpu;                // model name and core count
+  std::string created_utc;        // ISO 8601, e.g. "2026-12-13T13:40:00Z"
+  int jobs = 1;                   // worker threads (does not change episodes)
+  nlohmann::json suite = nlohmann::json::object();  // the suite as resolved (defaults filled in)
+  std::vector<std::uint64_t> seeds;
+};
+
+enum class EpisodeStatus { kCompleted, kFell, kDiverged, kError };
+std::string_view ToString(EpisodeStatus status);  // "completed", "fell", "diverged", "error"
+std::optional<EpisodeStatus> ParseEpisodeStatus(std::string_view text);
+// kNone → completed; a fall (metrics::IsFall) → fell; kDiverged → diverged; kError → error.
+EpisodeStatus StatusFromTermination(metrics::Termination termination);
+
+struct CommandSegment {
+  double start_s = 0.0;  // segment start time [s]
+  double vx_mps = 0.0;   // yaw-aligned base frame
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+struct Command {
+  std::string name;                      // the suite's name for the schedule ("forward_0.5")
+  std::vector<CommandSegment> segments;  // in time order; the first starts at 0
+};
+
+struct EpisodeRow {
+  std::string id;  // unique in the run, stable across runs of the same suite
+  std::string robot;
+  std::string policy;
+  std::string terrain_type;
+  double difficulty = 0.0;  // [0, 1]
+  Command command;
+  std::uint64_t seed = 0;
+  EpisodeStatus status = EpisodeStatus::kCompleted;
+  std::string message;               // termination detail or error message; may be empty
+  metrics::MetricMap metrics;        // name → value or (null + status)
+  std::string trace;                 // trace CSV path relative to the results directory; "" if none kept
+};
+
+// Cell of the aggregate table: one robot × policy × terrain type × difficulty × command name.
+struct AggregateKey {
+  std::string robot;
+  std::string policy;
+  std::string terrain_type;
+  double difficulty = 0.0;
+  std::string command;
+  auto operator<=>(const AggregateKey&) const = default;
+};
+
+struct AggregateRow {
+  AggregateKey key;
+  int n_episodes = 0;
+  std::map<std::string, int> status_counts;                 // "completed" → n, … (every status, zeros included)
+  metrics::SuccessRate success_rate;                        // over episodes whose status is not "error"
+  std::map<std::string, metrics::MetricSummary> metrics;    // name → n, mean, std, median, 95 % t-interval
+};
+
+// Per robot × policy × terrain type × command: where success falls through `level` as difficulty grows.
+struct ThresholdRow {
+  std::string robot;
+  std::string policy;
+  std::string terrain_type;
+  std::string command;
+  metrics::Threshold threshold;
+};
+
+struct Results {
+  int schema_version = kResultsSchemaVersion;
+  Context context;
+  std::vector<EpisodeRow> episodes;
+  std::vector<AggregateRow> aggregates;
+  std::vector<ThresholdRow> thresholds;
+};
+
+}  // namespace locobench::reports

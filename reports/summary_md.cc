@@ -1,0 +1,112 @@
+#include "reports/summary_md.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "reports/atomic_file.h"
+
+namespace locobench::reports {
+namespace {
+
+std::string Cell(const metrics::MetricSummary& s) {
+  if (!s.mean) return "–";
+  std::string out = FormatSignificant(*s.mean);
+  if (s.ci_low && s.ci_high) out += " [" + FormatSignificant(*s.ci_low) + ", " + FormatSignificant(*s.ci_high) + "]";
+  if (s.n_missing > 0) out += " (n=" + std::to_string(s.n) + ")";
+  return out;
+}
+
+std::string SuccessCell(const metrics::SuccessRate& r) {
+  if (!r.rate) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%d/%d = %.0f %% [%.0f, %.0f]", r.successes, r.n, 100.0 * *r.rate,
+                100.0 * r.lower.value_or(0.0), 100.0 * r.upper.value_or(1.0));
+  return buf;
+}
+
+std::string StatusCell(const AggregateRow& a) {
+  std::string out;
+  for (const char* s : {"fell", "diverged", "error"}) {
+    const auto it = a.status_counts.find(s);
+    if (it == a.status_counts.end() || it->second == 0) continue;
+    if (!out.empty()) out += ", ";
+    out += std::string(s) + " " + std::to_string(it->second);
+  }
+  return out.empty() ? "all completed" : out;
+}
+
+// A `|` inside a cell would split the Markdown table.
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+std::string OptionalCell(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
+
+}  // namespace
+
+std::string FormatSignificant(double value, int digits) {
+  if (!std::isfinite(value)) return "–";
+  char buf[48];
+  const double mag = value == 0.0 ? 0.0 : std::floor(std::log10(std::abs(value)));
+  if (value != 0.0 && (mag >= 5 || mag < -3)) {
+    std::snprintf(buf, sizeof(buf), "%.*e", digits - 1, value);
+  } else {
+    const int decimals = std::max(0, digits - 1 - static_cast<int>(mag));
+    std::snprintf(buf, sizeof(buf), "%.*f", decimals, value);
+  }
+  return buf;
+}
+
+std::string SummaryMarkdown(const Results& results, const SummaryOptions& options) {
+  const Context& c = results.context;
+  std::string md = "# locobench results\n\n";
+  md += "- commit: `" + (c.git_commit.empty() ? std::string("unknown") : c.git_commit) + "`, build " +
+        c.build_type + ", locobench " + c.locobench_version + ", Bullet " + c.bullet_version + "\n";
+  md += "- host: " + c.host + " (" + c.cpu + "), " + std::to_string(c.jobs) + " jobs, " + c.created_utc + "\n";
+  md += "- episodes: " + std::to_string(results.episodes.size()) + "; intervals are 95 %: Wilson for success rates, "
+        "Student t for metric means\n\n";
+
+  md += "## Aggregates\n\n| robot | policy | terrain | difficulty | command | n | statuses | success |";
+  for (const std::string& m : options.metric_columns) md += ' ' + m + " |";
+  md += "\n|---|---|---|---:|---|---:|---|---|";
+  for (size_t i = 0; i < options.metric_columns.size(); ++i) md += "---|";
+  md += "\n";
+  for (const AggregateRow& a : results.aggregates) {
+    md += "| " + Escape(a.key.robot) + " | " + Escape(a.key.policy) + " | " + Escape(a.key.terrain_type) + " | " +
+          FormatSignificant(a.key.difficulty, 2) + " | " + Escape(a.key.command) + " | " +
+          std::to_string(a.n_episodes) + " | " + StatusCell(a) + " | " + SuccessCell(a.success_rate) + " |";
+    for (const std::string& m : options.metric_columns) {
+      const auto it = a.metrics.find(m);
+      // Appended piecewise: `" " + temporary` trips a false GCC 12 -Wrestrict warning.
+      md += ' ';
+      md += it == a.metrics.end() ? std::string("–") : Cell(it->second);
+      md += " |";
+    }
+    md += "\n";
+  }
+
+  if (!results.thresholds.empty()) {
+    md += "\n## Difficulty at which success falls through 50 %\n\n";
+    md += "| robot | policy | terrain | command | difficulty | interval | status |\n|---|---|---|---|---:|---|---|\n";
+    for (const ThresholdRow& t : results.thresholds) {
+      md += "| " + Escape(t.robot) + " | " + Escape(t.policy) + " | " + Escape(t.terrain_type) + " | " +
+            Escape(t.command) + " | " + OptionalCell(t.threshold.difficulty) + " | [" +
+            OptionalCell(t.threshold.lower) + ", " + OptionalCell(t.threshold.upper) + "] | " +
+            metrics::ToString(t.threshold.status) + " |\n";
+    }
+    md += "\n\"–\" in an interval: beyond the tested difficulties on that side.\n";
+  }
+  return md;
+}
+
+void WriteSummaryMarkdown(const Results& results, const std::string& path, const SummaryOptions& options) {
+  WriteFileAtomically(path, SummaryMarkdown(results, options));
+}
+
+}  // namespace locobench::reports
