@@ -36,6 +36,8 @@ std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightf
                                                              /*flipQuadEdges=*/false);
     // Grid spacing is 1 unless scaled; z stays in metres.
     shape->setLocalScaling(btVector3(cell, cell, 1.0));
+    // Min/max bounds per 16 × 16 chunk: ray casts skip chunks they pass above (built after the scaling is set).
+    shape->buildAccelerator();
     ground->shape = std::move(shape);
   } else {
     // Same vertices and the same diagonal as btHeightfieldTerrainShape's default split, (ix+1, iy)–(ix, iy+1),
