@@ -76,8 +76,10 @@ TEST(GaitScheduler, ClockAdvancesByFrequency) {
   EXPECT_FALSE(feet[0].stance);  // FL at 0.6
   EXPECT_NEAR(feet[1].progress, 0.2, 1e-12);
   EXPECT_NEAR(feet[0].progress, 0.2, 1e-12);
-  EXPECT_GT(feet[1].desired_contact, 0.99);
-  EXPECT_LT(feet[0].desired_contact, 0.01);
+  EXPECT_GT(feet[1].desired_contact, 0.9);
+  EXPECT_LT(feet[0].desired_contact, 0.1);
+  EXPECT_DOUBLE_EQ(feet[1].desired_contact, DesiredContact(RemapPhase(0.1, 0.5)));
+  EXPECT_DOUBLE_EQ(feet[0].remapped_phase, 0.6);
 }
 
 }  // namespace

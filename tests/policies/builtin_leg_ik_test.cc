@@ -40,6 +40,8 @@ TEST_P(LegIkTest, RandomReachableTargetsRoundTrip) {
       for (int k = 0; k < 3; ++k) {
         within &= q_leg[k] >= leg.lower[static_cast<size_t>(k)] && q_leg[k] <= leg.upper[static_cast<size_t>(k)];
       }
+      // The foot hangs below the hip, clear of the abduction axis (the abduction branch IK chooses).
+      within &= (LegForwardKinematics(leg, Eigen::Vector3d(0.0, q_leg[1], q_leg[2])) - leg.p_BA).z() < -0.1;
       if (!within) continue;
       for (int k = 0; k < 3; ++k) q[leg.q_index[static_cast<size_t>(k)]] = q_leg[k];
       const Eigen::Vector3d p_BF = ModelFootPosition(*model, q, foot);

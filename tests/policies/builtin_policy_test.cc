@@ -62,10 +62,17 @@ TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
   auto policy = MakeBuiltinPolicy("builtin:stand", *model, nlohmann::json());
   policy->Reset(1);
-  const Action a = policy->Act(StandingObservation(*model));
+  // A bent pose (a bare URDF's default pose has straight legs, where vertical forces need no torque).
+  Observation obs = StandingObservation(*model);
+  for (int foot = 0; foot < 4; ++foot) {
+    const LegGeometry leg = ExtractLegGeometry(*model, foot);
+    const double bent[3] = {0.0, 0.8, -1.5};
+    for (int k = 0; k < 3; ++k) obs.q[leg.q_index[static_cast<size_t>(k)]] = bent[k] * leg.axis_sign[static_cast<size_t>(k)];
+  }
+  const Action a = policy->Act(obs);
   EXPECT_EQ(a.q_target, model->config().default_q);
   // The feed-forward torques are those of feet pushing the ground with the body weight: Σ f = m g.
-  const auto X_BL = robots::ComputeLinkPoses(*model, Eigen::Isometry3d::Identity(), model->config().default_q);
+  const auto X_BL = robots::ComputeLinkPoses(*model, Eigen::Isometry3d::Identity(), obs.q);
   double total_fz = 0.0;
   for (int foot = 0; foot < 4; ++foot) {
     const LegGeometry leg = ExtractLegGeometry(*model, foot);
@@ -80,7 +87,8 @@ TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
     const Eigen::Vector3d f = -J_leg.transpose().colPivHouseholderQr().solve(tau);
     total_fz += f.z();
   }
-  EXPECT_NEAR(total_fz, model->total_mass_kg() * 9.81, 1e-6 * model->total_mass_kg());
+  // Exact but for the least-squares regulariser (relative bias ~ λ).
+  EXPECT_NEAR(total_fz, model->total_mass_kg() * 9.81, 1e-3 * model->total_mass_kg() * 9.81);
 }
 
 TEST_P(BuiltinPolicyTest, TrotDeclaresProprioceptionOnlyUnlessPrivileged) {

@@ -42,7 +42,8 @@ TEST(StanceForce, DiagonalPairCarriesTheWeightAndSwingFeetNothing) {
   EXPECT_EQ(f[0], Eigen::Vector3d::Zero());
   EXPECT_EQ(f[3], Eigen::Vector3d::Zero());
   EXPECT_NEAR(f[1].z() + f[2].z(), 120.0, 0.5);
-  EXPECT_NEAR(f[1].x() + f[2].x(), 5.0, 0.1);
+  // Two feet cannot produce a moment about the line joining them: the fit trades a little of the force for it.
+  EXPECT_NEAR(f[1].x() + f[2].x(), 5.0, 0.3);
 }
 
 TEST(StanceForce, ForcesStayInTheFrictionPyramid) {

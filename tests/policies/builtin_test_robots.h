@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,9 @@ struct TestRobot {
   std::string path;  // robot.json folder or URDF
   std::map<std::string, std::string> package_dirs;
 };
+
+// Readable test names and failure messages instead of a byte dump.
+inline void PrintTo(const TestRobot& r, std::ostream* os) { *os << r.label; }
 
 inline std::vector<TestRobot> CandidateRobots() {
   const std::string src = LOCOBENCH_SOURCE_DIR;

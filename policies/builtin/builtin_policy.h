@@ -1,0 +1,23 @@
+// Factory of the built-in controllers named in suites as builtin:NAME.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "policies/policy.h"
+#include "robots/robot_model.h"
+
+namespace locobench::policies::builtin {
+
+// NAME is "stand" or "trot" (a leading "builtin:" is accepted). `params` may be empty (null or {}): defaults; an object
+// with "stand"/"trot" sections (the per-robot file format) or the fields of that policy's params directly.
+// Throws InputError for an unknown name or bad parameters.
+std::unique_ptr<Policy> MakeBuiltinPolicy(const std::string& name, const robots::RobotModel& model,
+                                          const nlohmann::json& params);
+
+// policies/builtin/params/<robot>.json under data_root (the source tree or $LOCOBENCH_HOME), parsed; an empty object
+// when the robot has no tuning file.
+nlohmann::json LoadBuiltinParams(const std::string& data_root, const std::string& robot_name);
+
+}  // namespace locobench::policies::builtin

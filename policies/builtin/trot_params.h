@@ -1,0 +1,67 @@
+// Parameters of builtin:trot and builtin:stand as plain structs with defaults (configuration is data): every field
+// can be set from JSON under the same name, nested objects for the sub-structs. Per-robot tuning lives in
+// policies/builtin/params/<robot>.json ({"stand": {...}, "trot": {...}}); unknown keys are errors, so a typo in a tuning
+// file does not silently fall back to a default.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "policies/builtin/stance_force.h"
+#include "policies/builtin/velocity_estimator.h"
+
+namespace locobench::policies::builtin {
+
+struct TrotParams {
+  // Gait (walk-these-ways parameters).
+  std::string gait = "trot";      // trot, pace, bound, pronk
+  double frequency_hz = 2.0;      // f [Hz]
+  double stance_ratio = 0.5;      // d: duty factor
+  double swing_height_m = 0.08;   // peak foot clearance above the lift-off/touchdown line [m]
+  double contact_sigma = 0.07;    // σ of the desired-contact smoothing
+  bool use_gait_command = false;  // take f, offsets, d, swing and body height from Observation::gait instead
+  double stand_time_s = 0.5;      // all feet in stance at the start of an episode, to settle [s]
+
+  // Stance shape and height (0: derived from the model's default pose and nominal base height).
+  double stance_width_m = 0.0;    // W [m]
+  double stance_length_m = 0.0;   // L [m]
+  double stance_x_offset_m = 0.0; // added to the default-pose stance centre [m]
+  double body_height_m = 0.0;     // base origin above the ground [m]
+
+  // Foot placement: touchdown = p_norm + Raibert offset (φ = +0.5, gain d) + k_v·(v − v_cmd).
+  double velocity_feedback_s = 0.05;  // k_v [s]
+  double max_feedback_step_m = 0.10;  // bound on the feedback term [m]
+
+  // Command ramp: the controller's internal command follows the commanded one at bounded acceleration.
+  double max_linear_accel_mps2 = 2.0;
+  double max_yaw_accel_radps2 = 4.0;
+
+  // Joint PD gains chosen by the controller, per leg phase [N m/rad], [N m s/rad].
+  double stance_kp = 20.0;
+  double stance_kd = 0.6;
+  double swing_kp = 30.0;
+  double swing_kd = 0.8;
+  bool force_feed_forward = true;  // add −Jᵀ f of the stance forces
+  double extension_ratio = 0.97;   // IK keeps the leg below this fraction of full extension
+
+  BodyPdGains body;
+  StanceForceParams force;
+  VelocityEstimatorParams estimator;
+  bool privileged = false;  // use the simulator's true base velocity instead of the estimate
+};
+
+struct StandParams {
+  double kp = 0.0;                  // 0: the robot's robot.json gains
+  double kd = 0.0;
+  bool gravity_feed_forward = true;  // −Jᵀ f with f carrying the body weight
+  StanceForceParams force;
+};
+
+// Overrides the fields present in `j` (a JSON object). Throws InputError(file, "trot.<key>", ...) on unknown keys or
+// wrong types; `file` names the source in messages.
+void FromJson(const nlohmann::json& j, TrotParams* params, const std::string& file = "");
+void FromJson(const nlohmann::json& j, StandParams* params, const std::string& file = "");
+nlohmann::json ToJson(const TrotParams& params);
+nlohmann::json ToJson(const StandParams& params);
+
+}  // namespace locobench::policies::builtin

@@ -1,0 +1,219 @@
+#include "policies/builtin/trot_policy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+#include "policies/builtin/foot_placement.h"
+#include "policies/builtin/stance_force.h"
+#include "policies/builtin/swing_trajectory.h"
+
+namespace locobench::policies::builtin {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+Gait ParseGait(const std::string& name) {
+  if (name == "pace") return Gait::kPace;
+  if (name == "bound") return Gait::kBound;
+  if (name == "pronk") return Gait::kPronk;
+  return Gait::kTrot;
+}
+
+double RampTowards(double current, double target, double max_step) {
+  return current + std::clamp(target - current, -max_step, max_step);
+}
+
+}  // namespace
+
+TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params) : robot_(model), params_(params) {
+  // Stance shape from the default pose unless the tuning file sets it.
+  const auto& p = robot_.default_p_BF_B();
+  const double x_front = 0.5 * (p[0].x() + p[1].x()), x_rear = 0.5 * (p[2].x() + p[3].x());
+  const double y_left = 0.5 * (p[0].y() + p[2].y()), y_right = 0.5 * (p[1].y() + p[3].y());
+  stance_.length_m = params_.stance_length_m > 0.0 ? params_.stance_length_m : x_front - x_rear;
+  stance_.width_m = params_.stance_width_m > 0.0 ? params_.stance_width_m : y_left - y_right;
+  stance_.x_offset_m = 0.5 * (x_front + x_rear) + params_.stance_x_offset_m;
+  body_height_m_ = params_.body_height_m > 0.0 ? params_.body_height_m : model.config().nominal_base_height_m;
+  estimator_ = VelocityEstimator(params_.estimator);
+  Reset(0);
+}
+
+std::vector<ObservationTerm> TrotPolicy::required_terms() const {
+  std::vector<ObservationTerm> terms{ObservationTerm::kBaseAngularVelocity, ObservationTerm::kProjectedGravity,
+                                     ObservationTerm::kJointPositions, ObservationTerm::kJointVelocities,
+                                     ObservationTerm::kVelocityCommand};
+  if (params_.use_gait_command) terms.push_back(ObservationTerm::kGaitCommand);
+  if (params_.privileged) terms.push_back(ObservationTerm::kBaseLinearVelocity);
+  return terms;
+}
+
+double TrotPolicy::desired_foot_z_H() const { return -(body_height_m_ - robot_.foot_radius_m()); }
+
+void TrotPolicy::Reset(std::uint64_t /*seed*/) {
+  clock_.Reset(0.0);
+  estimator_.Reset();
+  time_s_ = 0.0;
+  first_step_ = true;
+  command_ = VelocityCommand{};
+  v_H_.setZero();
+  was_stance_.fill(true);
+  for (int i = 0; i < kNumFeet; ++i) {
+    const Eigen::Vector2d xy = NominalFootPosition(stance_, i);
+    p_target_H_[static_cast<size_t>(i)] = Eigen::Vector3d(xy.x(), xy.y(), desired_foot_z_H());
+    p_liftoff_H_[static_cast<size_t>(i)] = p_target_H_[static_cast<size_t>(i)];
+  }
+}
+
+Action TrotPolicy::Act(const Observation& obs) {
+  const robots::RobotModel& model = robot_.model();
+  const int nq = model.nq();
+  LOCO_DEMAND(obs.q.size() == nq && obs.qd.size() == nq, "observation q or q̇ has the wrong size");
+  const double dt = control_dt_s();
+
+  // Gait parameters: the controller's own, or the commanded ones.
+  double frequency_hz = params_.frequency_hz;
+  double stance_ratio = params_.stance_ratio;
+  double swing_height_m = params_.swing_height_m;
+  std::array<double, 3> offsets = GaitPhaseOffsets(ParseGait(params_.gait));
+  double body_height_m = body_height_m_;
+  if (params_.use_gait_command) {
+    frequency_hz = obs.gait.frequency_hz;
+    stance_ratio = obs.gait.stance_ratio;
+    swing_height_m = obs.gait.swing_height_m;
+    offsets = obs.gait.phase_offsets;
+    if (obs.gait.body_height_m > 0.0) body_height_m = obs.gait.body_height_m;
+  }
+  const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
+
+  // IMU and kinematics.
+  const Attitude att = AttitudeFromGravity(obs.projected_gravity_B);
+  const Eigen::Vector3d w_H = att.R_HB * obs.w_B;
+  std::array<Eigen::Vector3d, kNumFeet> q_leg, p_BF_B, v_BF_B;
+  std::array<Eigen::Matrix3d, kNumFeet> J;
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    const int foot = static_cast<int>(i);
+    q_leg[i] = robot_.LegAngles(obs.q, foot);
+    p_BF_B[i] = LegForwardKinematics(robot_.leg(foot), q_leg[i]);
+    J[i] = LegJacobian(robot_.leg(foot), q_leg[i]);
+    v_BF_B[i] = J[i] * robot_.LegAngles(obs.qd, foot);
+  }
+  if (first_step_) {
+    // Start the foot targets where the feet are, at the stance height, so the first targets do not jump.
+    for (size_t i = 0; i < kNumFeet; ++i) {
+      const Eigen::Vector3d p_H = att.R_HB * p_BF_B[i];
+      p_target_H_[i] = Eigen::Vector3d(p_H.x(), p_H.y(), foot_z_H);
+    }
+    first_step_ = false;
+  }
+
+  // Gait clock: all feet stand during the settling time, then the clock runs.
+  const bool walking = time_s_ >= params_.stand_time_s;
+  if (walking) {
+    clock_.Advance(dt, frequency_hz);
+    schedule_ = clock_.Evaluate(offsets, stance_ratio, params_.contact_sigma);
+  } else {
+    for (auto& s : schedule_) s = FootSchedule{};
+  }
+  std::array<double, kNumFeet> stance_weight{};
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    stance_weight[i] = schedule_[i].stance ? std::max(schedule_[i].desired_contact, params_.force.min_weight) : 0.0;
+  }
+
+  // Velocity: leg odometry (or privileged truth), in H.
+  if (params_.privileged) {
+    v_H_ = att.R_HB * obs.v_B;
+  } else {
+    v_H_ = att.R_HB * estimator_.Update(p_BF_B, v_BF_B, obs.w_B, stance_weight, dt);
+  }
+
+  // Command ramp: bounded acceleration keeps step changes of the schedule from kicking the body.
+  const VelocityCommand& c = obs.command;
+  command_.vx_mps = RampTowards(command_.vx_mps, walking ? c.vx_mps : 0.0, params_.max_linear_accel_mps2 * dt);
+  command_.vy_mps = RampTowards(command_.vy_mps, walking ? c.vy_mps : 0.0, params_.max_linear_accel_mps2 * dt);
+  command_.yaw_rate_radps =
+      RampTowards(command_.yaw_rate_radps, walking ? c.yaw_rate_radps : 0.0, params_.max_yaw_accel_radps2 * dt);
+  const Eigen::Vector2d v_cmd(command_.vx_mps, command_.vy_mps);
+  const Eigen::Vector2d v_err = v_H_.head<2>() - v_cmd;
+
+  // Foot targets in H.
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    const int foot = static_cast<int>(i);
+    Eigen::Vector3d& p = p_target_H_[i];
+    if (schedule_[i].stance) {
+      // A standing foot stays put in the world while the body moves at the command: in H it moves at
+      // −(v_cmd + ω_cmd ẑ × p). The joint PD on this moving target drives the body.
+      const Eigen::Vector2d xy = p.head<2>();
+      const Eigen::Vector2d v_foot = v_cmd + command_.yaw_rate_radps * Eigen::Vector2d(-xy.y(), xy.x());
+      p.head<2>() -= v_foot * dt;
+      p.z() = foot_z_H;
+    } else {
+      if (was_stance_[i]) p_liftoff_H_[i] = p;
+      // Touchdown: eq. (2)–(4) at φ = +0.5 with gain d (the neutral point), plus Raibert's velocity feedback, and the
+      // motion of the body during the rest of this control step.
+      const double gain = stance_ratio;
+      Eigen::Vector2d xy_td =
+          NominalFootPosition(stance_, foot) + RaibertOffset(stance_, foot, command_, frequency_hz, 0.5, gain);
+      xy_td += (params_.velocity_feedback_s * v_err)
+                   .cwiseMax(-params_.max_feedback_step_m)
+                   .cwiseMin(params_.max_feedback_step_m);
+      const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), foot_z_H);
+      // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
+      const double tau = std::min(1.0, schedule_[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
+      p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
+    }
+    was_stance_[i] = schedule_[i].stance;
+  }
+
+  // Stance forces: weight, height, attitude and velocity PD, distributed over the stance feet.
+  double height_sum = 0.0, height_weight = 0.0;
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    if (!schedule_[i].stance) continue;
+    height_sum += stance_weight[i] * (-(att.R_HB * p_BF_B[i]).z() + robot_.foot_radius_m());
+    height_weight += stance_weight[i];
+  }
+  const double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
+  BodyPdInput pd;
+  pd.mass_kg = robot_.mass_kg();
+  pd.gravity_mps2 = kGravity;
+  pd.height_error_m = body_height_m - height_est;
+  pd.vz_mps = v_H_.z();
+  pd.roll_rad = att.roll_rad;
+  pd.pitch_rad = att.pitch_rad;
+  pd.w_H = w_H;
+  pd.v_xy_error_H = -v_err;
+  pd.yaw_rate_error_radps = command_.yaw_rate_radps - w_H.z();
+  const BodyWrench wrench = BodyPdWrench(params_.body, pd);
+  const Eigen::Vector3d p_BC_B = robot_.CenterOfMass_B(obs.q);
+  std::array<Eigen::Vector3d, kNumFeet> p_CF_H;
+  for (size_t i = 0; i < kNumFeet; ++i) p_CF_H[i] = att.R_HB * (p_BF_B[i] - p_BC_B);
+  const auto f_H = DistributeStanceForces(wrench, p_CF_H, stance_weight, params_.force);
+
+  // Joint targets, gains and feed-forward.
+  Action a;
+  a.q_target = model.config().default_q;
+  a.kp = Eigen::VectorXd::Constant(nq, params_.stance_kp);
+  a.kd = Eigen::VectorXd::Constant(nq, params_.stance_kd);
+  a.tau_ff = Eigen::VectorXd::Zero(nq);
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    const LegGeometry& leg = robot_.leg(static_cast<int>(i));
+    const Eigen::Vector3d p_B = att.R_HB.transpose() * p_target_H_[i];
+    const LegIkResult ik = SolveLegIkClamped(leg, p_B, params_.extension_ratio);
+    Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+    if (params_.force_feed_forward) tau = -J[i].transpose() * (att.R_HB.transpose() * f_H[i]);
+    for (size_t k = 0; k < 3; ++k) {
+      const int qi = leg.q_index[k];
+      a.q_target[qi] = ik.q[static_cast<int>(k)];
+      a.tau_ff[qi] = tau[static_cast<int>(k)];
+      if (!schedule_[i].stance) {
+        a.kp[qi] = params_.swing_kp;
+        a.kd[qi] = params_.swing_kd;
+      }
+    }
+  }
+  a.raw = a.q_target - model.config().default_q;
+  time_s_ += dt;
+  return a;
+}
+
+}  // namespace locobench::policies::builtin

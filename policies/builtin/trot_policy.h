@@ -1,0 +1,57 @@
+// builtin:trot — a model-based trot controller: WTW gait clock, Raibert foot placement (seed equations (2)–(4)),
+// minimum-jerk/raised-cosine swing trajectories, analytic leg IK, and stance feet that carry the body through
+// ground-reaction forces applied as −Jᵀ f feed-forward on top of the joint PD. See docs/trot.md.
+//
+// Observes what the robot has: gyro ω_B, projected gravity (IMU roll/pitch), joint positions and velocities, the
+// velocity command (and the gait command when TrotParams::use_gait_command). The base velocity is estimated from leg
+// kinematics (VelocityEstimator); TrotParams::privileged replaces it with the simulator's true v_B, and only then is
+// kBaseLinearVelocity declared.
+#pragma once
+
+#include <array>
+
+#include "policies/builtin/foot_placement.h"
+#include "policies/builtin/gait_scheduler.h"
+#include "policies/builtin/quadruped.h"
+#include "policies/builtin/trot_params.h"
+#include "policies/builtin/velocity_estimator.h"
+#include "policies/policy.h"
+
+namespace locobench::policies::builtin {
+
+class TrotPolicy final : public Policy {
+ public:
+  TrotPolicy(const robots::RobotModel& model, const TrotParams& params);
+
+  std::string name() const override { return "builtin:trot"; }
+  std::vector<ObservationTerm> required_terms() const override;
+  void Reset(std::uint64_t seed) override;
+  Action Act(const Observation& observation) override;
+
+  // Introspection for tests and records.
+  const TrotParams& params() const { return params_; }
+  const std::array<FootSchedule, kNumFeet>& schedule() const { return schedule_; }
+  const Eigen::Vector3d& estimated_v_H() const { return v_H_; }
+  const std::array<Eigen::Vector3d, kNumFeet>& foot_targets_H() const { return p_target_H_; }
+  double desired_foot_z_H() const;
+
+ private:
+  Quadruped robot_;
+  TrotParams params_;
+  StanceShape stance_;
+  double body_height_m_ = 0.0;
+
+  // Per-episode state.
+  GaitScheduler clock_;
+  VelocityEstimator estimator_;
+  double time_s_ = 0.0;
+  bool first_step_ = true;
+  VelocityCommand command_;  // the ramped command
+  Eigen::Vector3d v_H_ = Eigen::Vector3d::Zero();
+  std::array<FootSchedule, kNumFeet> schedule_{};
+  std::array<bool, kNumFeet> was_stance_{true, true, true, true};
+  std::array<Eigen::Vector3d, kNumFeet> p_target_H_;
+  std::array<Eigen::Vector3d, kNumFeet> p_liftoff_H_;
+};
+
+}  // namespace locobench::policies::builtin
