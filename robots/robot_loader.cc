@@ -29,6 +29,8 @@ struct RobotJson {
   std::map<std::string, double> effort_limits_nm;
   double kp = 20.0;
   double kd = 0.5;
+  bool has_nominal_height = false;  // else derived from the default pose (WithStandingHeights)
+  bool has_spawn_height = false;
 };
 
 template <typename T>
@@ -80,6 +82,8 @@ RobotJson ReadRobotJson(const std::string& path) {
     if (!(out.kd >= 0.0)) throw InputError(path, "pd_gains.kd", "must be non-negative");
   }
   RobotConfig& c = out.config;
+  out.has_nominal_height = doc.contains("nominal_base_height_m");
+  out.has_spawn_height = doc.contains("spawn_base_height_m");
   c.nominal_base_height_m = Get<double>(doc, "nominal_base_height_m", path, "", c.nominal_base_height_m);
   c.spawn_base_height_m = Get<double>(doc, "spawn_base_height_m", path, "", c.spawn_base_height_m);
   if (!(c.nominal_base_height_m > 0.0)) throw InputError(path, "nominal_base_height_m", "must be positive");
@@ -109,6 +113,27 @@ void GuessFeet(const UrdfTree& tree, RobotConfig* config) {
     auto& name = config->foot_frames[static_cast<size_t>(slot)];
     if (name.empty()) name = tree.frames[f].name;
   }
+}
+
+// When neither robot.json nor anything else gives the standing heights, the feet's depth below the base at the
+// default pose (plus a foot sphere's radius) is the nominal height, and the robot spawns 3 cm above it.
+RobotModel WithStandingHeights(RobotModel model, bool set_nominal, bool set_spawn) {
+  const auto X_WL = ComputeLinkPoses(model, Eigen::Isometry3d::Identity(), model.config().default_q);
+  double depth_m = 0.0;
+  for (int foot = 0; foot < 4; ++foot) {
+    if (model.foot_frame(foot) < 0) return model;
+    const Frame& frame = model.frames()[static_cast<size_t>(model.foot_frame(foot))];
+    double radius_m = 0.0;
+    for (const Geometry& geometry : model.links()[static_cast<size_t>(frame.link)].collisions) {
+      if (geometry.kind == Geometry::Kind::kSphere && geometry.source_link == frame.name) radius_m = geometry.radius_m;
+    }
+    depth_m = std::max(depth_m, radius_m - FramePose(model, X_WL, model.foot_frame(foot)).translation().z());
+  }
+  if (depth_m <= 0.0) return model;
+  RobotConfig config = model.config();
+  if (set_nominal) config.nominal_base_height_m = depth_m;
+  if (set_spawn) config.spawn_base_height_m = config.nominal_base_height_m + 0.03;
+  return RobotModel(model.links(), model.joints(), model.frames(), std::move(config));
 }
 
 RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
@@ -150,7 +175,9 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
     for (const Frame& frame : tree.frames) found = found || frame.name == link;
     if (!found) throw InputError(file, "termination.contact_links", "no URDF link named " + link);
   }
-  return RobotModel(std::move(tree.links), std::move(tree.joints), std::move(tree.frames), std::move(config));
+  RobotModel model(std::move(tree.links), std::move(tree.joints), std::move(tree.frames), std::move(config));
+  if (robot_json.has_nominal_height && robot_json.has_spawn_height) return model;
+  return WithStandingHeights(std::move(model), !robot_json.has_nominal_height, !robot_json.has_spawn_height);
 }
 
 std::function<void(const std::string&)> WarnOrStderr(const LoadOptions& options) {

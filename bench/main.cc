@@ -1,0 +1,38 @@
+// locobench: the command line. Each subcommand lives in bench/<name>_command.cc.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "bench/robot_command.h"
+#include "common/error.h"
+
+#ifndef LOCOBENCH_VERSION
+#define LOCOBENCH_VERSION "0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"locobench: a benchmark for legged-robot locomotion policies in Bullet"};
+  app.set_version_flag("--version", LOCOBENCH_VERSION);
+  app.require_subcommand(1);
+  locobench::bench::AddRobotCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& error) {
+    return error.get_exit_code();
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
+  } catch (const CLI::ParseError& error) {
+    app.exit(error);  // prints the message and the usage hint
+    return 2;
+  } catch (const locobench::InputError& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "internal error: " << error.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

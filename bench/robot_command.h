@@ -1,0 +1,18 @@
+// `locobench robot inspect ROBOT` and `locobench robot stand ROBOT`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "bench/stand.h"
+#include "robots/robot_model.h"
+
+namespace locobench::bench {
+
+void AddRobotCommand(CLI::App& root);
+
+// The JSON written by `robot inspect --json` and `robot stand --json` (documented in docs/commands.md).
+nlohmann::json RobotSummaryJson(const robots::RobotModel& model);
+nlohmann::json StandReportJson(const robots::RobotModel& model, const StandReport& report);
+
+}  // namespace locobench::bench

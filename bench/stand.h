@@ -1,0 +1,50 @@
+// Holding a robot standing on flat ground (or a terrain): the `locobench robot stand` experiment.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "robots/robot_model.h"
+#include "sim/world.h"
+
+namespace locobench::terrains {
+class Heightfield;
+}
+
+namespace locobench::bench {
+
+struct StandOptions {
+  double seconds = 10.0;
+  double settle_s = 1.0;                // statistics start after this (the drop from spawn height)
+  sim::WorldConfig world;
+  const terrains::Heightfield* terrain = nullptr;  // nullptr: flat ground
+  Eigen::Vector2d spawn_xy_m = Eigen::Vector2d::Zero();
+};
+
+struct StandReport {
+  double seconds = 0.0;
+  double settle_s = 0.0;
+  double nominal_base_height_m = 0.0;
+  double ground_height_m = 0.0;         // terrain height under the spawn point
+  double base_height_min_m = 0.0;       // over t ≥ settle_s, above ground_height_m
+  double base_height_mean_m = 0.0;
+  double base_height_final_m = 0.0;
+  double max_tilt_rad = 0.0;            // over t ≥ settle_s
+  std::array<double, 4> foot_contact_fraction{0, 0, 0, 0};  // share of steps after settle with contact force > 0
+  std::array<double, 4> final_foot_force_N{0, 0, 0, 0};
+  std::vector<std::string> other_links_in_contact;          // any time after settle
+  bool non_finite = false;              // any state value went NaN or infinite
+  bool gravity_compensation = false;
+
+  // The standing criteria: tilt < 5°, base height within 15 % of nominal, all four feet in contact at the
+  // end, no other link on the ground, everything finite.
+  bool stood() const;
+};
+
+// Spawns the robot at its spawn height in the default pose and holds that pose with the robot's PD gains (plus the
+// standing feed-forward when robot.json asks for it) for options.seconds. Each state of the run is passed to
+// `on_state` if given (determinism tests record them).
+StandReport RunStand(const robots::RobotModel& model, const StandOptions& options,
+                     const std::function<void(const robots::RobotState&)>& on_state = {});
+
+}  // namespace locobench::bench

@@ -1,0 +1,63 @@
+#include "policies/standing_feedforward.h"
+
+#include <Eigen/Dense>
+
+#include "robots/kinematics.h"
+
+namespace locobench::policies {
+
+std::array<double, 4> DistributeWeightOverFeet(double weight_N, const std::array<Eigen::Vector3d, 4>& p_WF,
+                                               const Eigen::Vector3d& p_WCom) {
+  // Rows: Σ f = W; Σ f (x − x_com) = 0; Σ f (y − y_com) = 0.
+  Eigen::Matrix<double, 3, 4> A;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d d = p_WF[static_cast<size_t>(i)] - p_WCom;
+    A.col(i) << 1.0, d.x(), d.y();
+  }
+  const Eigen::Vector3d b(weight_N, 0.0, 0.0);
+  const Eigen::Vector4d f = A.transpose() * (A * A.transpose()).ldlt().solve(b);
+  return {f[0], f[1], f[2], f[3]};
+}
+
+Eigen::VectorXd StandingFeedforwardTorques(const robots::RobotModel& model, const Eigen::Quaterniond& R_WB,
+                                           const Eigen::VectorXd& q, double gravity_mps2) {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = R_WB.normalized().toRotationMatrix();
+  const auto X_WL = robots::ComputeLinkPoses(model, X_WB, q);
+  const Eigen::Vector3d g_W(0.0, 0.0, -gravity_mps2);
+
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nq());
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < model.links().size(); ++l) {
+    const robots::Link& link = model.links()[l];
+    const Eigen::Vector3d p_WCom = X_WL[l] * link.p_LCom;
+    moment += link.mass_kg * p_WCom;
+    if (link.parent_link < 0) continue;
+    // Jacobian of the link's COM: that of a point fixed to the link.
+    Eigen::Matrix3Xd J = Eigen::Matrix3Xd::Zero(3, model.nq());
+    for (int a = static_cast<int>(l); model.links()[static_cast<size_t>(a)].parent_link >= 0;
+         a = model.links()[static_cast<size_t>(a)].parent_link) {
+      const robots::Joint& joint = model.joints()[static_cast<size_t>(model.links()[static_cast<size_t>(a)].joint)];
+      const Eigen::Vector3d axis_W = X_WL[static_cast<size_t>(a)].linear() * joint.axis_J;
+      J.col(joint.q_index) = joint.type == robots::JointType::kPrismatic
+                                 ? axis_W
+                                 : Eigen::Vector3d(axis_W.cross(p_WCom - X_WL[static_cast<size_t>(a)].translation()));
+    }
+    tau -= J.transpose() * (link.mass_kg * g_W);
+  }
+  const double mass_kg = model.total_mass_kg();
+  const Eigen::Vector3d p_WCom = moment / mass_kg;
+
+  std::array<Eigen::Vector3d, 4> p_WF;
+  for (int foot = 0; foot < 4; ++foot) {
+    p_WF[static_cast<size_t>(foot)] = robots::FramePose(model, X_WL, model.foot_frame(foot)).translation();
+  }
+  const std::array<double, 4> f_N = DistributeWeightOverFeet(mass_kg * gravity_mps2, p_WF, p_WCom);
+  for (int foot = 0; foot < 4; ++foot) {
+    const Eigen::Matrix3Xd J = robots::FramePositionJacobian(model, X_WL, model.foot_frame(foot));
+    tau -= J.transpose() * Eigen::Vector3d(0.0, 0.0, f_N[static_cast<size_t>(foot)]);
+  }
+  return tau;
+}
+
+}  // namespace locobench::policies
