@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# locobench on a fresh Debian 12 machine, as root:
+#   scripts/setup.sh run    install what is missing, build (Release), run the default benchmark suite
+#   scripts/setup.sh test   install what is missing, build (Release), run every test through CTest
+# A repeated call installs nothing that is already there and rebuilds only what changed.
+set -euo pipefail
+
+mode="${1:-run}"
+case "$mode" in run|test) ;; *) echo "usage: $0 run|test" >&2; exit 2 ;; esac
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${LOCOBENCH_BUILD_DIR:-$root/build}"
+jobs="$(nproc)"
+
+# Debian packages the build, the tests and the shipped tools need (docs/building.md says why each is there).
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev libeigen3-dev liburdfdom-dev libassimp-dev nlohmann-json3-dev libopencv-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-jsonschema
+)
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" -j"$jobs" 2>&1 | grep -E "error|warning|Error" || true
+# grep above only filters the noise; the build's own status decides.
+cmake --build "$build" -j"$jobs" >/dev/null
+
+locobench="$build/bench/locobench"
+if [[ "$mode" == test ]]; then
+  cd "$build"
+  exec ctest --output-on-failure -j"$jobs" --timeout 900
+fi
+
+if [[ -f "$root/suites/smoke.json" ]] && "$locobench" run --help >/dev/null 2>&1; then
+  exec "$locobench" run "$root/suites/smoke.json" --out "${LOCOBENCH_OUT:-$root/results/smoke}"
+fi
+# Until `locobench run` exists, the main job is standing both robots.
+"$locobench" robot stand go1
+"$locobench" robot stand ask1
