@@ -219,22 +219,37 @@ void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line) {
   }
 }
 
-void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries) {
+void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries,
+                const std::vector<cv::Point2d>& avoid) {
   if (entries.empty()) return;
   int width = 0, baseline = 0;
   for (const LegendEntry& e : entries) {
     width = std::max(width, cv::getTextSize(e.label, kFont, kTickScale, 1, &baseline).width);
   }
-  constexpr int kRow = 18, kSample = 28, kPad = 7;
-  const cv::Rect box(axes.plot_px.x + axes.plot_px.width - width - kSample - 3 * kPad - 4, axes.plot_px.y + 6,
-                     width + kSample + 3 * kPad, static_cast<int>(entries.size()) * kRow + kPad);
+  constexpr int kRow = 18, kSample = 28, kPad = 7, kInset = 6;
+  const int box_w = width + kSample + 3 * kPad, box_h = static_cast<int>(entries.size()) * kRow + kPad;
+  const cv::Rect& p = axes.plot_px;
+  const int left = p.x + kInset, right = p.x + p.width - box_w - kInset;
+  const int top = p.y + kInset, bottom = p.y + p.height - box_h - kInset;
+  const cv::Rect candidates[] = {{right, top, box_w, box_h}, {left, top, box_w, box_h},
+                                 {right, bottom, box_w, box_h}, {left, bottom, box_w, box_h}};
+  cv::Rect box = candidates[0];
+  long best = -1;
+  for (const cv::Rect& c : candidates) {
+    long covered = 0;
+    for (const cv::Point2d& q : avoid) covered += c.contains(cv::Point(static_cast<int>(q.x), static_cast<int>(q.y)));
+    if (best < 0 || covered < best) {
+      best = covered;
+      box = c;
+    }
+  }
   cv::rectangle(img, box, kWhite, cv::FILLED);
   cv::rectangle(img, box, kGray, 1);
   for (size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const int y = box.y + kPad + static_cast<int>(i) * kRow + kRow / 2 - 2;
     const cv::Point2d a(box.x + kPad, y), b(box.x + kPad + kSample, y);
-    Polyline(img, box, {a, b}, e.color, 2, e.line == LineStyle::kNone ? LineStyle::kSolid : e.line);
+    if (e.line != LineStyle::kNone) Polyline(img, box, {a, b}, e.color, e.thickness, e.line);
     if (e.markers) cv::circle(img, Sub((a + b) * 0.5), static_cast<int>(4 * kSub), e.color, cv::FILLED, cv::LINE_AA, kShift);
     PutText(img, e.label, {box.x + 2 * kPad + kSample, y + 5}, kTickScale, kBlack);
   }
@@ -254,16 +269,27 @@ Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
   const Range xr = panel.x_range ? *panel.x_range : AutoRange(xs, false);
   const Range yr = panel.y_range ? *panel.y_range : AutoRange(ys, true);
   const Axes axes = DrawAxes(img, PlotRectIn(area), panel.title, panel.x_label, panel.y_label, xr, yr);
-  if (panel.underlay) panel.underlay(img, axes);
+  if (panel.underlay) {
+    panel.underlay(img, axes);
+    cv::rectangle(img, axes.plot_px, kBlack, 1);  // shading may have covered the frame
+  }
   for (const HLine& h : panel.hlines) DrawHLine(img, axes, h);
   for (const Series& s : panel.series) DrawSeries(img, axes, s);
   if (panel.legend) {
+    std::vector<cv::Point2d> data_px;
+    for (const Series& s : panel.series) {
+      for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) data_px.push_back(axes.ToPixel(s.x[i], s.y[i]));
+        if (i < s.err_low.size() && std::isfinite(s.err_low[i])) data_px.push_back(axes.ToPixel(s.x[i], s.err_low[i]));
+        if (i < s.err_high.size() && std::isfinite(s.err_high[i])) data_px.push_back(axes.ToPixel(s.x[i], s.err_high[i]));
+      }
+    }
     std::vector<LegendEntry> entries;
     for (const Series& s : panel.series) {
-      if (!s.label.empty()) entries.push_back({s.label, s.color, s.line, s.markers});
+      if (!s.label.empty()) entries.push_back({s.label, s.color, s.line, s.markers, s.thickness});
     }
     entries.insert(entries.end(), panel.extra_legend.begin(), panel.extra_legend.end());
-    DrawLegend(img, axes, entries);
+    DrawLegend(img, axes, entries, data_px);
   }
   return axes;
 }

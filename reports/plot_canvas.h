@@ -41,6 +41,7 @@ struct LegendEntry {
   cv::Scalar color;
   LineStyle line = LineStyle::kSolid;
   bool markers = false;
+  int thickness = 2;  // of the sample line (a wide one stands for a shaded band)
 };
 
 // The mapping from data to pixels of a drawn set of axes.
@@ -86,8 +87,10 @@ void DrawVLine(cv::Mat& img, const Axes& axes, double x, const cv::Scalar& color
 void ShadeXSpan(cv::Mat& img, const Axes& axes, double x0, double x1, const cv::Scalar& color);
 void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line);
 
-// Boxed legend in the plotting rectangle's top-right corner.
-void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries);
+// Boxed legend in the corner of the plotting rectangle that covers the fewest of `avoid` (pixel positions of the
+// data; ties go to top-right, top-left, bottom-right, bottom-left in that order).
+void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries,
+                const std::vector<cv::Point2d>& avoid = {});
 
 // Axes + series + hlines + legend of a panel in `area`.
 Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel);

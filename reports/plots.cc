@@ -57,6 +57,14 @@ std::vector<double> SegmentChangeTimes(const Trace& trace) {
   return out;
 }
 
+std::vector<cv::Point2d> PathPixels(const Axes& axes, const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<cv::Point2d> out;
+  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) out.push_back(axes.ToPixel(x[i], y[i]));
+  }
+  return out;
+}
+
 }  // namespace
 
 void PlotVelocityTracking(const Trace& trace, const std::string& title, const std::string& png_path) {
@@ -87,7 +95,7 @@ void PlotVelocityTracking(const Trace& trace, const std::string& title, const st
       p.underlay = [changes](cv::Mat& m, const Axes& a) {
         for (double x : changes) plot::DrawVLine(m, a, x, plot::kGray);
       };
-      p.extra_legend.push_back({"command change", plot::kGray, LineStyle::kDashed, false});
+      p.extra_legend.push_back({"command change", plot::kGray, LineStyle::kDashed, false, 1});
     }
     plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight + k * kPanelHeight, kWidth, kPanelHeight), p);
   }
@@ -122,7 +130,7 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
           if (force[i] > metrics::kContactForceThresholdN) plot::ShadeXSpan(m, a, t[i], t[i + 1], kStanceShade);
         }
       };
-      p.extra_legend.push_back({"stance (contact > 1 N)", kStanceShade, LineStyle::kSolid, false});
+      p.extra_legend.push_back({"stance (contact > 1 N)", kStanceShade, LineStyle::kSolid, false, 10});
     }
     plot::DrawPanel(img, cv::Rect((f % 2) * kPanelWidth, kFigureTitleHeight + (f / 2) * kPanelHeight, kPanelWidth,
                                   kPanelHeight),
@@ -202,7 +210,7 @@ void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const 
         cv::fillConvexPoly(m, diamond, color, cv::LINE_AA);
       }
     };
-    p.extra_legend.push_back({"50 % threshold and interval", plot::kGray, LineStyle::kSolid, true});
+    p.extra_legend.push_back({"50 % threshold and interval", plot::kGray, LineStyle::kSolid, true, 7});
   }
   plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight, kWidth, kHeight - kFigureTitleHeight), p);
   plot::WritePng(img, png_path);
@@ -289,9 +297,10 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
     cv::drawMarker(img, e, kEnd, cv::MARKER_TILTED_CROSS, 16, 3, cv::LINE_AA);
   }
   plot::DrawLegend(img, axes,
-                   {{"base path", plot::kWhite, LineStyle::kSolid, false},
-                    {"start", kStart, LineStyle::kNone, true},
-                    {"end", kEnd, LineStyle::kNone, true}});
+                   {{"base path", plot::kBlack, LineStyle::kSolid, false, 2},
+                    {"start", kStart, LineStyle::kNone, true, 2},
+                    {"end", kEnd, LineStyle::kNone, true, 2}},
+                   PathPixels(axes, x, y));
   plot::WritePng(img, png_path);
 }
 

@@ -33,9 +33,12 @@ fi
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$build" -j"$jobs" 2>&1 | grep -E "error|warning|Error" || true
-# grep above only filters the noise; the build's own status decides.
-cmake --build "$build" -j"$jobs" >/dev/null
+echo "setup: building in $build (log: $build/build.log)" >&2
+if ! cmake --build "$build" -j"$jobs" >"$build/build.log" 2>&1; then
+  grep -E -A5 "error|Error" "$build/build.log" | head -80 >&2
+  echo "setup: the build failed; the whole log is $build/build.log" >&2
+  exit 1
+fi
 
 locobench="$build/bench/locobench"
 if [[ "$mode" == test ]]; then

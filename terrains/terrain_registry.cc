@@ -118,15 +118,19 @@ const std::vector<Entry>& Entries() {
     const TileGeometry standard;  // 8 × 8 m, 0.1 m cells, 0.005 m quantum: legged_gym
     TileGeometry stairs = standard;
     stairs.cell_size_m = kStairsCellSize_m;
+    // Types used for straight-line walking tests get a long runway along x: 12 m ahead of the centre spawn (and
+    // 12 m behind, for backward commands). Suites that need more set length_m.
+    TileGeometry runway = standard;
+    runway.length_m = 24.0;
     TileGeometry straight = stairs;
-    straight.length_m = 24.0;  // 20 s at 1 m/s from the centre
+    straight.length_m = 24.0;
     std::vector<Entry> e;
-    e.push_back(MakeEntry<FlatParams>("flat", "flat ground at z = 0", standard, false,
+    e.push_back(MakeEntry<FlatParams>("flat", "flat ground at z = 0", runway, false,
                                       [](const FlatParams& p, const TileGeometry& g, std::uint64_t) {
                                         return MakeFlat(p, g);
                                       }));
     e.push_back(MakeEntry<RandomUniformParams>(
-        "random_uniform", "uniform random heights on a 0.2 m grid, interpolated", standard, false,
+        "random_uniform", "uniform random heights on a 0.2 m grid, interpolated", runway, false,
         [](const RandomUniformParams& p, const TileGeometry& g, std::uint64_t s) { return MakeRandomUniform(p, g, s); }));
     e.push_back(MakeEntry<SlopeParams>("pyramid_slope_up", "pyramid slope, centre at the bottom: walking out climbs",
                                        standard, false, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {

@@ -82,17 +82,22 @@ Ask1ActorWeights InitAsk1ActorWeights(const Ask1ActorConfig& config, std::uint64
 
 std::string WriteAsk1ActorOnnx(const Ask1ActorConfig& config, const Ask1ActorWeights& weights,
                                const std::vector<std::pair<std::string, std::string>>& metadata, int opset) {
-  LOCO_DEMAND(opset >= 13, "the actor graph uses Slice and Split with tensor inputs (opset >= 13)");
+  LOCO_DEMAND(opset >= 10, "the actor graph uses Slice with tensor inputs (opset >= 10)");
   OnnxGraphBuilder g("ask1_actor", opset);
   g.SetDocString("Seed actor (Ask1 paper, Table II): history encoder, state estimator, actor MLP with tanh output.");
   for (const auto& [key, value] : metadata) g.AddMetadata(key, value);
   const std::int64_t n_obs = config.obs_size();
   g.AddInput("obs", {1, n_obs});
-  // obs → [history | command, gait]
+  // obs → history, [command, gait]: two Slices rather than one Split, because OpenCV dnn 4.6 cannot import a Split
+  // whose sizes are an input (opset ≥ 13), and the graph should load in other evaluators too.
   const std::int64_t n_hist = config.history_size();
-  const std::string split_sizes = g.AddInitializerInt64("obs_split_sizes", {2}, {n_hist, n_obs - n_hist});
-  const auto parts = g.AddNode("Split", "obs_split", {"obs", split_sizes}, 2, {{"axis", std::int64_t{1}}},
-                               {"history", "command_and_gait"});
+  const std::string axis = g.AddInitializerInt64("slice_axis", {1}, {1});
+  const std::string s0 = g.AddInitializerInt64("history_start", {1}, {0});
+  const std::string s1 = g.AddInitializerInt64("history_end", {1}, {n_hist});
+  const std::string s2 = g.AddInitializerInt64("rest_end", {1}, {n_obs});
+  const std::vector<std::string> parts = {
+      g.AddNode("Slice", "history", {"obs", s0, s1, axis}, 1, {}, {"history"})[0],
+      g.AddNode("Slice", "command_and_gait", {"obs", s1, s2, axis}, 1, {}, {"command_and_gait"})[0]};
   const std::string h = AddMlp(&g, "encoder", weights.encoder, parts[0]);
   const std::string v = AddMlp(&g, "estimator", weights.estimator, parts[0]);
   g.AddNode("Identity", "estimated_base_velocity", {v}, 1, {}, {"estimated_base_velocity"});

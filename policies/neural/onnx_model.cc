@@ -182,6 +182,38 @@ void CopyChunks(const Tensor& in, std::int64_t outer, std::int64_t in_row, std::
   }
 }
 
+// y (N) += x (K) · W (K × N, row-major). The dominant cost of an MLP policy at batch 1. Written as row updates (axpy)
+// so the inner loop is contiguous and vectorises without reassociating a reduction; compiled twice, for x86-64-v3
+// (AVX2, FMA) and for the baseline, and picked at load time by the CPU it runs on. Four rows of W per pass halve the
+// loads and stores of y. Results depend on the order of additions only, which is fixed: deterministic on one machine.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+void GemvAccumulate(const float* __restrict x, const float* __restrict w, std::int64_t k_size, std::int64_t n_size,
+                    float* __restrict y) {
+  std::int64_t k = 0;
+  for (; k + 4 <= k_size; k += 4) {
+    const float x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+    const float* w0 = w + k * n_size;
+    const float* w1 = w0 + n_size;
+    const float* w2 = w1 + n_size;
+    const float* w3 = w2 + n_size;
+    for (std::int64_t n = 0; n < n_size; ++n) y[n] += x0 * w0[n] + x1 * w1[n] + x2 * w2[n] + x3 * w3[n];
+  }
+  for (; k < k_size; ++k) {
+    const float xk = x[k];
+    const float* wk = w + k * n_size;
+    for (std::int64_t n = 0; n < n_size; ++n) y[n] += xk * wk[n];
+  }
+}
+
+// Y (M × N) = A (M × K) · packed B, A row-major and not transposed.
+void PackedProduct(const float* a, std::int64_t m, const OnnxModel::Node& node, float* y) {
+  const std::int64_t k = node.packed_k, n = node.packed_n;
+  std::fill(y, y + m * n, 0.0f);
+  for (std::int64_t r = 0; r < m; ++r) GemvAccumulate(a + r * k, node.packed_b.data(), k, n, y + r * n);
+}
+
 void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tensor* out) {
   const OnnxModel::Node& node = ctx.node;
   const Tensor& a = RequireFloat(ctx, in[0], "A");
@@ -198,7 +230,9 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
                            (node.trans_b ? " (transB)" : ""));
   SetShape(out, Tensor::Type::kFloat, {m, n});
   Eigen::Map<RowMajorMatrixF> Y(out->f.data(), m, n);
-  if (!node.trans_a && !node.trans_b) {
+  if (!node.packed_b.empty() && !node.trans_a) {
+    PackedProduct(a.f.data(), m, node, out->f.data());
+  } else if (!node.trans_a && !node.trans_b) {
     Y.noalias() = A * B;
   } else if (!node.trans_a && node.trans_b) {
     Y.noalias() = A * B.transpose();
@@ -247,6 +281,10 @@ void EvalMatMul(const NodeContext& ctx, const std::vector<const Tensor*>& in, Te
   if (!b_vec) shape.push_back(n);
   SetShape(out, Tensor::Type::kFloat, shape);
   const std::int64_t count = std::max(a_count, b_count);
+  if (!ctx.node.packed_b.empty() && b_count == 1) {
+    PackedProduct(a.f.data(), a_count * m, ctx.node, out->f.data());
+    return;
+  }
   for (std::int64_t batch = 0; batch < count; ++batch) {
     const float* pa = a.f.data() + (a_count == 1 ? 0 : batch * m * k);
     const float* pb = b.f.data() + (b_count == 1 ? 0 : batch * k * n);
@@ -765,6 +803,25 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
         model->is_constant_[v] = true;
       }
     } else {
+      // A constant 2-D B of Gemm or MatMul is packed (K × N) once here.
+      const bool gemm = node.op == Op::kGemm, matmul = node.op == Op::kMatMul;
+      if ((gemm || matmul) && node.inputs.size() >= 2 && node.inputs[1] >= 0 &&
+          model->is_constant_[static_cast<size_t>(node.inputs[1])]) {
+        const Tensor& b = model->constants_[static_cast<size_t>(node.inputs[1])];
+        if (b.type == Tensor::Type::kFloat && b.shape.size() == 2) {
+          const bool transpose = gemm && node.trans_b;
+          const std::int64_t rows = b.shape[0], cols = b.shape[1];
+          node.packed_k = transpose ? cols : rows;
+          node.packed_n = transpose ? rows : cols;
+          node.packed_b.resize(static_cast<size_t>(rows * cols));
+          for (std::int64_t r = 0; r < rows; ++r) {
+            for (std::int64_t c = 0; c < cols; ++c) {
+              const std::int64_t dst = transpose ? c * rows + r : r * cols + c;
+              node.packed_b[static_cast<size_t>(dst)] = b.f[static_cast<size_t>(r * cols + c)];
+            }
+          }
+        }
+      }
       model->nodes_.push_back(std::move(node));
     }
   }

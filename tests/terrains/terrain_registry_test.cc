@@ -46,15 +46,19 @@ TEST(TerrainRegistry, KnownValuesPinTheGeneratorAcrossPlatforms) {
   double checksum_again = 0.0;
   for (std::size_t i = 0; i < again.heights_m().size(); i += 97) checksum_again += again.heights_m()[i];
   EXPECT_EQ(checksum, checksum_again);
-  EXPECT_NEAR(hf.HeightAt(0.0, 0.0), hf.at(40, 40), 0.0);
+  EXPECT_NEAR(hf.HeightAt(0.0, 0.0), hf.at(120, 40), 0.0);
 }
 
 TEST(TerrainRegistry, DefaultTileSizes) {
-  EXPECT_NEAR(MakeTerrain({"flat", 0, {}, 0, 0, 0}, 0).size_m().x(), 8.0, 1e-12);
+  // Runways for straight walking: 24 × 8 m; legged_gym's 8 × 8 m tiles for the others.
+  EXPECT_NEAR(MakeTerrain({"flat", 0, {}, 0, 0, 0}, 0).size_m().x(), 24.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0}, 0).size_m().x(), 24.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0}, 0).size_m().y(), 8.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"waves", 0, {}, 0, 0, 0}, 0).size_m().x(), 8.0, 1e-12);
   const Heightfield stairs = MakeTerrain({"pyramid_stairs_up", 0, {}, 0, 0, 0}, 0);
   EXPECT_EQ(stairs.cell_size_m(), 0.02);
   EXPECT_EQ(stairs.nx(), 401);
-  const Heightfield longer = MakeTerrain({"random_uniform", 0.2, {}, 24.0, 8.0, 0}, 0);
+  const Heightfield longer = MakeTerrain({"pyramid_slope_up", 0.2, {}, 24.0, 8.0, 0}, 0);
   EXPECT_NEAR(longer.size_m().x(), 24.0, 1e-12);
   EXPECT_TRUE(longer.centre_m().isZero(1e-12));  // robots spawn at the centre
 }
@@ -88,8 +92,8 @@ TEST(TerrainRegistry, BadParametersNameTheParameter) {
 }
 
 TEST(TerrainRegistry, GeometryCanBeSetAsParams) {
-  const Heightfield hf = MakeTerrain({"flat", 0, {{"length_m", 24.0}, {"cell_size_m", 0.05}}, 0, 0, 0}, 0);
-  EXPECT_EQ(hf.nx(), 481);
+  const Heightfield hf = MakeTerrain({"flat", 0, {{"length_m", 30.0}, {"cell_size_m", 0.05}}, 0, 0, 0}, 0);
+  EXPECT_EQ(hf.nx(), 601);
 }
 
 TEST(TerrainRegistry, ParsesJsonAndReportsFileAndField) {
