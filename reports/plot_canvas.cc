@@ -215,7 +215,8 @@ void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line) {
   const cv::Point2d a = axes.ToPixel(axes.x0, line.y), b = axes.ToPixel(axes.x1, line.y);
   Polyline(img, axes.plot_px, {a, b}, line.color, 1, LineStyle::kDashed);
   if (!line.label.empty()) {
-    PutText(img, line.label, {axes.plot_px.x + 6, static_cast<int>(a.y) - 5}, kTickScale, line.color);
+    PutText(img, line.label, {axes.plot_px.x + axes.plot_px.width - 6, static_cast<int>(a.y) - 5}, kTickScale,
+            line.color, Align::kRight);
   }
 }
 
@@ -229,10 +230,12 @@ void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& 
   constexpr int kRow = 18, kSample = 28, kPad = 7, kInset = 6;
   const int box_w = width + kSample + 3 * kPad, box_h = static_cast<int>(entries.size()) * kRow + kPad;
   const cv::Rect& p = axes.plot_px;
-  const int left = p.x + kInset, right = p.x + p.width - box_w - kInset;
-  const int top = p.y + kInset, bottom = p.y + p.height - box_h - kInset;
-  const cv::Rect candidates[] = {{right, top, box_w, box_h}, {left, top, box_w, box_h},
-                                 {right, bottom, box_w, box_h}, {left, bottom, box_w, box_h}};
+  const int left = p.x + kInset, right = p.x + p.width - box_w - kInset, centre_x = p.x + (p.width - box_w) / 2;
+  const int top = p.y + kInset, bottom = p.y + p.height - box_h - kInset, middle_y = p.y + (p.height - box_h) / 2;
+  const cv::Rect candidates[] = {{right, top, box_w, box_h},      {left, top, box_w, box_h},
+                                 {right, bottom, box_w, box_h},   {left, bottom, box_w, box_h},
+                                 {centre_x, top, box_w, box_h},   {centre_x, bottom, box_w, box_h},
+                                 {right, middle_y, box_w, box_h}, {left, middle_y, box_w, box_h}};
   cv::Rect box = candidates[0];
   long best = -1;
   for (const cv::Rect& c : candidates) {
@@ -276,12 +279,24 @@ Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
   for (const HLine& h : panel.hlines) DrawHLine(img, axes, h);
   for (const Series& s : panel.series) DrawSeries(img, axes, s);
   if (panel.legend) {
+    // Where ink is: points along every drawn line and error bar (every 4 px), so the legend avoids lines too.
     std::vector<cv::Point2d> data_px;
+    const auto along = [&data_px](cv::Point2d a, cv::Point2d b) {
+      const int steps = std::max(1, static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 4.0));
+      for (int k = 0; k <= steps; ++k) data_px.push_back(a + (b - a) * (static_cast<double>(k) / steps));
+    };
     for (const Series& s : panel.series) {
-      for (size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
-        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) data_px.push_back(axes.ToPixel(s.x[i], s.y[i]));
-        if (i < s.err_low.size() && std::isfinite(s.err_low[i])) data_px.push_back(axes.ToPixel(s.x[i], s.err_low[i]));
-        if (i < s.err_high.size() && std::isfinite(s.err_high[i])) data_px.push_back(axes.ToPixel(s.x[i], s.err_high[i]));
+      const size_t n = std::min(s.x.size(), s.y.size());
+      for (size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        const cv::Point2d q = axes.ToPixel(s.x[i], s.y[i]);
+        data_px.push_back(q);
+        if (s.line != LineStyle::kNone && i + 1 < n && std::isfinite(s.x[i + 1]) && std::isfinite(s.y[i + 1])) {
+          along(q, axes.ToPixel(s.x[i + 1], s.y[i + 1]));
+        }
+        if (i < s.err_low.size() && i < s.err_high.size() && std::isfinite(s.err_low[i]) && std::isfinite(s.err_high[i])) {
+          along(axes.ToPixel(s.x[i], s.err_low[i]), axes.ToPixel(s.x[i], s.err_high[i]));
+        }
       }
     }
     std::vector<LegendEntry> entries;

@@ -235,14 +235,16 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
     h_max += 0.05;
   }
 
-  // Equal axis scales: fit the grid's aspect ratio into the space left of the colour bar.
-  constexpr int kWidth = 1000, kHeight = 860, kColorbarSpace = 110;
-  cv::Mat img = BlankFigure(kWidth, kHeight, title);
-  const cv::Rect avail = plot::PlotRectIn(cv::Rect(0, kFigureTitleHeight, kWidth - kColorbarSpace, kHeight - kFigureTitleHeight));
+  // Equal axis scales: the plot is as wide as the space left of the colour bar allows (at most kMaxPlotHeight
+  // tall), and the figure's height follows from the grid's aspect ratio.
+  constexpr int kWidth = 1000, kMaxPlotHeight = 800, kColorbarSpace = 110;
+  const cv::Rect layout = plot::PlotRectIn(cv::Rect(0, kFigureTitleHeight, kWidth - kColorbarSpace, 1000));
+  const int margin_y = layout.y, margin_below = 1000 + kFigureTitleHeight - layout.y - layout.height;
   const double sx = grid.size_x_m(), sy = grid.size_y_m();
-  const double px_per_m = std::min(avail.width / sx, avail.height / sy);
-  const cv::Rect plot_px(avail.x, avail.y, std::max(10, static_cast<int>(sx * px_per_m)),
+  const double px_per_m = std::min(layout.width / sx, kMaxPlotHeight / sy);
+  const cv::Rect plot_px(layout.x, margin_y, std::max(10, static_cast<int>(sx * px_per_m)),
                          std::max(10, static_cast<int>(sy * px_per_m)));
+  cv::Mat img = BlankFigure(kWidth, margin_y + plot_px.height + margin_below, title);
   const Axes axes = plot::DrawAxes(img, plot_px, "heightfield and base path (top view)", "x [m]", "y [m]",
                                    {grid.origin_W.x(), grid.origin_W.x() + sx}, {grid.origin_W.y(), grid.origin_W.y() + sy});
 

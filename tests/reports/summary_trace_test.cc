@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "reports/atomic_file.h"
+#include "reports/summary_md.h"
+#include "reports/trace.h"
+#include "sample_results.h"
+
+namespace locobench::reports {
+namespace {
+
+TEST(SummaryMarkdown, AggregateTableAndThresholds) {
+  const Results r = testing::MakeSweepResults();
+  const std::string md = SummaryMarkdown(r);
+  EXPECT_NE(md.find("| robot | policy | terrain | difficulty | command | n | statuses | success | lin_vel_error_mps |"),
+            std::string::npos);
+  // One row per aggregate, header and separator lines: 3 cells → 3 rows starting with "| go1 |" in the table.
+  size_t rows = 0;
+  for (size_t pos = md.find("| go1 | builtin:trot | stairs |"); pos != std::string::npos;
+       pos = md.find("| go1 | builtin:trot | stairs |", pos + 1)) {
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3u + 1u);  // three aggregate rows, one threshold row
+  EXPECT_NE(md.find("4/4 = 100 %"), std::string::npos) << md;
+  EXPECT_NE(md.find("2/4 = 50 %"), std::string::npos);
+  EXPECT_NE(md.find("0/5 = 0 %"), std::string::npos);  // the error episode is not counted
+  EXPECT_NE(md.find("fell 4, diverged 1, error 1"), std::string::npos);
+  EXPECT_NE(md.find("crossed"), std::string::npos);
+  EXPECT_EQ(md.find("nan"), std::string::npos);
+  const std::string path = testing::TestOutputDir("summary") + "/summary.md";
+  WriteSummaryMarkdown(r, path);
+  EXPECT_EQ(ReadFileToString(path), md);
+}
+
+TEST(SummaryMarkdown, SignificantDigits) {
+  EXPECT_EQ(FormatSignificant(0.123456), "0.123");
+  EXPECT_EQ(FormatSignificant(12.3456), "12.3");
+  EXPECT_EQ(FormatSignificant(0.0), "0.00");
+  EXPECT_EQ(FormatSignificant(123456.0), "1.23e+05");
+  EXPECT_EQ(FormatSignificant(std::nan("")), "–");
+}
+
+TEST(Trace, ColumnsFromAnEpisodeRecord) {
+  const metrics::EpisodeRecord rec = testing::MakeWalkingRecord();
+  const Trace t = MakeTrace(rec);
+  ASSERT_EQ(t.rows.size(), rec.samples.size());
+  for (const char* c : {"time_s", "cmd_vx_mps", "vx_mps", "yaw_rate_radps", "p_WB_x_m", "FL_z_m", "RR_terrain_m",
+                        "FL_force_N", "FL_desired_contact", "FL_hip_q_rad", "RR_calf_tau_nm"}) {
+    EXPECT_TRUE(t.Has(c)) << c;
+  }
+  EXPECT_EQ(t.columns.size(), 15u + 4u * 6u + 12u * 3u);
+  EXPECT_DOUBLE_EQ(t.Column("time_s")[9], rec.samples[9].state.time_s);
+  EXPECT_DOUBLE_EQ(t.Column("FL_z_m")[9], rec.samples[9].state.p_WF[0].z());
+  EXPECT_DOUBLE_EQ(t.Column("cmd_yaw_rate_radps").back(), 0.4);
+}
+
+TEST(Trace, CsvRoundTripWithBlankNonFinite) {
+  metrics::EpisodeRecord rec = testing::MakeWalkingRecord(0.05, 2.0);
+  for (metrics::EpisodeSample& s : rec.samples) s.desired_contact[1] = std::nan("");
+  const Trace a = MakeTrace(rec);
+  const std::string path = testing::TestOutputDir("trace") + "/trace.csv";
+  WriteTraceCsv(a, path);
+  const std::string csv = ReadFileToString(path);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_NE(csv.find(",,"), std::string::npos);  // the blank FR_desired_contact
+  const Trace b = ReadTraceCsv(path);
+  ASSERT_EQ(b.columns, a.columns);
+  ASSERT_EQ(b.rows.size(), a.rows.size());
+  const int fr = a.ColumnIndex("FR_desired_contact");
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    for (size_t c = 0; c < a.columns.size(); ++c) {
+      if (static_cast<int>(c) == fr) {
+        EXPECT_TRUE(std::isnan(b.rows[i][c]));
+      } else {
+        EXPECT_EQ(b.rows[i][c], a.rows[i][c]) << a.columns[c];  // %.17g: exact
+      }
+    }
+  }
+}
+
+TEST(Trace, MalformedCsvNamesTheLine) {
+  try {
+    TraceFromCsv("time_s,x\n0.0,1\n0.02\n", "t.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "line 3");
+  }
+  try {
+    TraceFromCsv("time_s,x\n0.0,abc\n", "t.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "line 2, column x");
+  }
+}
+
+}  // namespace
+}  // namespace locobench::reports
