@@ -61,15 +61,18 @@ struct NodeContext {
   [[noreturn]] void Fail(const std::string& message) const {
     throw InputError(source, "node '" + node.name + "' (" + node.op_type + ")", message);
   }
-  void Require(bool condition, const std::string& message) const {
-    if (!condition) Fail(message);
-  }
 };
+
+// Checks a condition; the message is built only when it fails (these checks run on every call).
+#define LOCO_NODE_REQUIRE(ctx, condition, message) \
+  do {                                             \
+    if (!(condition)) (ctx).Fail(message);         \
+  } while (false)
 
 std::int64_t NormaliseAxis(const NodeContext& ctx, std::int64_t axis, size_t rank) {
   const auto r = static_cast<std::int64_t>(rank);
   if (axis < 0) axis += r;
-  ctx.Require(axis >= 0 && axis < r, "axis out of range for rank " + std::to_string(rank));
+  LOCO_NODE_REQUIRE(ctx, axis >= 0 && axis < r, "axis out of range for rank " + std::to_string(rank));
   return axis;
 }
 
@@ -87,14 +90,14 @@ void SetShape(Tensor* t, Tensor::Type type, const Shape& shape) {
 }
 
 const Tensor& RequireFloat(const NodeContext& ctx, const Tensor* t, const char* what) {
-  ctx.Require(t != nullptr, std::string("missing input ") + what);
-  ctx.Require(t->type == Tensor::Type::kFloat, std::string("input ") + what + " must be float32");
+  LOCO_NODE_REQUIRE(ctx, t != nullptr, std::string("missing input ") + what);
+  LOCO_NODE_REQUIRE(ctx, t->type == Tensor::Type::kFloat, std::string("input ") + what + " must be float32");
   return *t;
 }
 
 std::vector<std::int64_t> RequireInts(const NodeContext& ctx, const Tensor* t, const char* what) {
-  ctx.Require(t != nullptr, std::string("missing input ") + what);
-  ctx.Require(t->type == Tensor::Type::kInt64, std::string("input ") + what + " must be an int64 tensor");
+  LOCO_NODE_REQUIRE(ctx, t != nullptr, std::string("missing input ") + what);
+  LOCO_NODE_REQUIRE(ctx, t->type == Tensor::Type::kInt64, std::string("input ") + what + " must be an int64 tensor");
   return t->i;
 }
 
@@ -107,7 +110,7 @@ void Broadcast(const NodeContext& ctx, const Tensor& a, const Tensor& b, Tensor*
   std::copy(a.shape.begin(), a.shape.end(), a_dims.begin() + static_cast<std::ptrdiff_t>(rank - a.shape.size()));
   std::copy(b.shape.begin(), b.shape.end(), b_dims.begin() + static_cast<std::ptrdiff_t>(rank - b.shape.size()));
   for (size_t k = 0; k < rank; ++k) {
-    ctx.Require(a_dims[k] == b_dims[k] || a_dims[k] == 1 || b_dims[k] == 1,
+    LOCO_NODE_REQUIRE(ctx, a_dims[k] == b_dims[k] || a_dims[k] == 1 || b_dims[k] == 1,
                 "shapes " + ShapeString(a.shape) + " and " + ShapeString(b.shape) + " do not broadcast");
     shape[k] = std::max(a_dims[k], b_dims[k]);
   }
@@ -218,7 +221,7 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
   const OnnxModel::Node& node = ctx.node;
   const Tensor& a = RequireFloat(ctx, in[0], "A");
   const Tensor& b = RequireFloat(ctx, in.size() > 1 ? in[1] : nullptr, "B");
-  ctx.Require(a.shape.size() == 2 && b.shape.size() == 2,
+  LOCO_NODE_REQUIRE(ctx, a.shape.size() == 2 && b.shape.size() == 2,
               "A and B must be matrices, got " + ShapeString(a.shape) + " and " + ShapeString(b.shape));
   const Eigen::Map<const RowMajorMatrixF> A(a.f.data(), a.shape[0], a.shape[1]);
   const Eigen::Map<const RowMajorMatrixF> B(b.f.data(), b.shape[0], b.shape[1]);
@@ -226,7 +229,7 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
   const std::int64_t k = node.trans_a ? a.shape[0] : a.shape[1];
   const std::int64_t kb = node.trans_b ? b.shape[1] : b.shape[0];
   const std::int64_t n = node.trans_b ? b.shape[0] : b.shape[1];
-  ctx.Require(k == kb, "inner dimensions differ: A " + ShapeString(a.shape) + ", B " + ShapeString(b.shape) +
+  LOCO_NODE_REQUIRE(ctx, k == kb, "inner dimensions differ: A " + ShapeString(a.shape) + ", B " + ShapeString(b.shape) +
                            (node.trans_b ? " (transB)" : ""));
   SetShape(out, Tensor::Type::kFloat, {m, n});
   Eigen::Map<RowMajorMatrixF> Y(out->f.data(), m, n);
@@ -244,12 +247,12 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
   if (node.alpha != 1.0f) Y *= node.alpha;
   const Tensor* c = in.size() > 2 ? in[2] : nullptr;
   if (c != nullptr && node.beta != 0.0f) {
-    ctx.Require(c->type == Tensor::Type::kFloat, "C must be float32");
+    LOCO_NODE_REQUIRE(ctx, c->type == Tensor::Type::kFloat, "C must be float32");
     // C broadcasts unidirectionally to (M, N): scalar, (N), (1, N), (M, 1) or (M, N).
     const Shape& cs = c->shape;
     const std::int64_t c_rows = cs.size() == 2 ? cs[0] : 1;
     const std::int64_t c_cols = cs.empty() ? 1 : cs.back();
-    ctx.Require(cs.size() <= 2 && (c_rows == 1 || c_rows == m) && (c_cols == 1 || c_cols == n),
+    LOCO_NODE_REQUIRE(ctx, cs.size() <= 2 && (c_rows == 1 || c_rows == m) && (c_cols == 1 || c_cols == n),
                 "C " + ShapeString(cs) + " does not broadcast to " + ShapeString({m, n}));
     for (std::int64_t r = 0; r < m; ++r) {
       for (std::int64_t col = 0; col < n; ++col) {
@@ -268,13 +271,13 @@ void EvalMatMul(const NodeContext& ctx, const std::vector<const Tensor*>& in, Te
   const bool a_vec = as.size() == 1, b_vec = bs.size() == 1;
   if (a_vec) as.insert(as.begin(), 1);
   if (b_vec) bs.push_back(1);
-  ctx.Require(!as.empty() && !bs.empty(), "scalar operands are not matrices");
+  LOCO_NODE_REQUIRE(ctx, !as.empty() && !bs.empty(), "scalar operands are not matrices");
   const std::int64_t m = as[as.size() - 2], k = as.back();
   const std::int64_t kb = bs[bs.size() - 2], n = bs.back();
-  ctx.Require(k == kb, "inner dimensions differ: " + ShapeString(a.shape) + " × " + ShapeString(b.shape));
+  LOCO_NODE_REQUIRE(ctx, k == kb, "inner dimensions differ: " + ShapeString(a.shape) + " × " + ShapeString(b.shape));
   const Shape a_batch(as.begin(), as.end() - 2), b_batch(bs.begin(), bs.end() - 2);
   const std::int64_t a_count = Numel(a_batch), b_count = Numel(b_batch);
-  ctx.Require(b_count == 1 || a_batch == b_batch || a_count == 1,
+  LOCO_NODE_REQUIRE(ctx, b_count == 1 || a_batch == b_batch || a_count == 1,
               "batch dims of " + ShapeString(a.shape) + " and " + ShapeString(b.shape) + " are not supported");
   Shape shape = a_count >= b_count ? a_batch : b_batch;
   if (!a_vec) shape.push_back(m);
@@ -298,7 +301,7 @@ void EvalMatMul(const NodeContext& ctx, const std::vector<const Tensor*>& in, Te
 void EvalSplit(const NodeContext& ctx, int opset, const std::vector<const Tensor*>& in,
                const std::vector<Tensor*>& outs) {
   const OnnxModel::Node& node = ctx.node;
-  ctx.Require(in[0] != nullptr, "missing input");
+  LOCO_NODE_REQUIRE(ctx, in[0] != nullptr, "missing input");
   const Tensor& x = *in[0];
   const std::int64_t axis = NormaliseAxis(ctx, node.axis, x.shape.size());
   const std::int64_t dim = x.shape[static_cast<size_t>(axis)];
@@ -313,17 +316,17 @@ void EvalSplit(const NodeContext& ctx, int opset, const std::vector<const Tensor
     const std::int64_t chunk = (dim + parts - 1) / parts;
     for (std::int64_t p = 0; p < parts; ++p) sizes.push_back(std::min(chunk, dim - p * chunk));
   } else {
-    ctx.Require(dim % parts == 0, "axis length " + std::to_string(dim) + " does not split into " +
+    LOCO_NODE_REQUIRE(ctx, dim % parts == 0, "axis length " + std::to_string(dim) + " does not split into " +
                                       std::to_string(parts) + " equal parts");
     sizes.assign(static_cast<size_t>(parts), dim / parts);
   }
-  ctx.Require(static_cast<std::int64_t>(sizes.size()) == parts, "split sizes do not match the number of outputs");
+  LOCO_NODE_REQUIRE(ctx, static_cast<std::int64_t>(sizes.size()) == parts, "split sizes do not match the number of outputs");
   std::int64_t total = 0;
   for (std::int64_t s : sizes) {
-    ctx.Require(s >= 0, "negative split size");
+    LOCO_NODE_REQUIRE(ctx, s >= 0, "negative split size");
     total += s;
   }
-  ctx.Require(total == dim, "split sizes add up to " + std::to_string(total) + ", axis length is " +
+  LOCO_NODE_REQUIRE(ctx, total == dim, "split sizes add up to " + std::to_string(total) + ", axis length is " +
                                 std::to_string(dim));
   const std::int64_t outer = Numel(Shape(x.shape.begin(), x.shape.begin() + axis));
   const std::int64_t inner = Numel(Shape(x.shape.begin() + axis + 1, x.shape.end()));
@@ -338,16 +341,16 @@ void EvalSplit(const NodeContext& ctx, int opset, const std::vector<const Tensor
 }
 
 void EvalConcat(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tensor* out) {
-  ctx.Require(!in.empty() && in[0] != nullptr, "no inputs");
+  LOCO_NODE_REQUIRE(ctx, !in.empty() && in[0] != nullptr, "no inputs");
   const Tensor& first = *in[0];
   const std::int64_t axis = NormaliseAxis(ctx, ctx.node.axis, first.shape.size());
   Shape shape = first.shape;
   std::int64_t total = 0;
   for (const Tensor* t : in) {
-    ctx.Require(t != nullptr && t->type == first.type && t->shape.size() == first.shape.size(),
+    LOCO_NODE_REQUIRE(ctx, t != nullptr && t->type == first.type && t->shape.size() == first.shape.size(),
                 "inputs differ in type or rank");
     for (size_t k = 0; k < shape.size(); ++k) {
-      ctx.Require(static_cast<std::int64_t>(k) == axis || t->shape[k] == first.shape[k],
+      LOCO_NODE_REQUIRE(ctx, static_cast<std::int64_t>(k) == axis || t->shape[k] == first.shape[k],
                   "input shapes " + ShapeString(first.shape) + " and " + ShapeString(t->shape) +
                       " differ off the concatenation axis");
     }
@@ -367,7 +370,7 @@ void EvalConcat(const NodeContext& ctx, const std::vector<const Tensor*>& in, Te
 
 void EvalSlice(const NodeContext& ctx, int opset, const std::vector<const Tensor*>& in, Tensor* out) {
   const OnnxModel::Node& node = ctx.node;
-  ctx.Require(in[0] != nullptr, "missing input");
+  LOCO_NODE_REQUIRE(ctx, in[0] != nullptr, "missing input");
   const Tensor& x = *in[0];
   std::vector<std::int64_t> starts, ends, axes, steps;
   if (opset >= 10) {
@@ -380,19 +383,19 @@ void EvalSlice(const NodeContext& ctx, int opset, const std::vector<const Tensor
     ends = node.ints_b;
     axes = node.ints_c;
   }
-  ctx.Require(starts.size() == ends.size(), "starts and ends differ in length");
+  LOCO_NODE_REQUIRE(ctx, starts.size() == ends.size(), "starts and ends differ in length");
   if (axes.empty()) {
     for (size_t k = 0; k < starts.size(); ++k) axes.push_back(static_cast<std::int64_t>(k));
   }
   if (steps.empty()) steps.assign(starts.size(), 1);
-  ctx.Require(axes.size() == starts.size() && steps.size() == starts.size(), "axes or steps differ in length");
+  LOCO_NODE_REQUIRE(ctx, axes.size() == starts.size() && steps.size() == starts.size(), "axes or steps differ in length");
   const size_t rank = x.shape.size();
   Shape begin(rank, 0), step(rank, 1), shape = x.shape;
   for (size_t k = 0; k < starts.size(); ++k) {
     const auto axis = static_cast<size_t>(NormaliseAxis(ctx, axes[k], rank));
     const std::int64_t dim = x.shape[axis];
     const std::int64_t s = steps[k];
-    ctx.Require(s != 0, "step 0");
+    LOCO_NODE_REQUIRE(ctx, s != 0, "step 0");
     std::int64_t b = starts[k], e = ends[k];
     if (b < 0) b += dim;
     if (e < 0) e += dim;
@@ -428,29 +431,29 @@ void EvalSlice(const NodeContext& ctx, int opset, const std::vector<const Tensor
 }
 
 void EvalReshape(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tensor* out) {
-  ctx.Require(in[0] != nullptr, "missing input");
+  LOCO_NODE_REQUIRE(ctx, in[0] != nullptr, "missing input");
   const Tensor& x = *in[0];
   std::vector<std::int64_t> target = RequireInts(ctx, in.size() > 1 ? in[1] : nullptr, "shape");
   int infer = -1;
   std::int64_t known = 1;
   for (size_t k = 0; k < target.size(); ++k) {
     if (target[k] == 0 && !ctx.node.allow_zero) {
-      ctx.Require(k < x.shape.size(), "shape copies a dim the input lacks");
+      LOCO_NODE_REQUIRE(ctx, k < x.shape.size(), "shape copies a dim the input lacks");
       target[k] = x.shape[k];
     }
     if (target[k] == -1) {
-      ctx.Require(infer < 0, "more than one -1 in shape");
+      LOCO_NODE_REQUIRE(ctx, infer < 0, "more than one -1 in shape");
       infer = static_cast<int>(k);
     } else {
-      ctx.Require(target[k] >= 0, "negative dim in shape");
+      LOCO_NODE_REQUIRE(ctx, target[k] >= 0, "negative dim in shape");
       known *= target[k];
     }
   }
   if (infer >= 0) {
-    ctx.Require(known > 0 && x.numel() % known == 0, "cannot infer the -1 dim");
+    LOCO_NODE_REQUIRE(ctx, known > 0 && x.numel() % known == 0, "cannot infer the -1 dim");
     target[static_cast<size_t>(infer)] = x.numel() / known;
   }
-  ctx.Require(Numel(target) == x.numel(),
+  LOCO_NODE_REQUIRE(ctx, Numel(target) == x.numel(),
               "cannot reshape " + ShapeString(x.shape) + " to " + ShapeString(target));
   CopyReshaped(x, target, out);
 }
@@ -463,7 +466,7 @@ void EvalClip(const NodeContext& ctx, int opset, const std::vector<const Tensor*
     for (size_t k = 1; k <= 2; ++k) {
       if (in.size() > k && in[k] != nullptr) {
         const Tensor& bound = RequireFloat(ctx, in[k], k == 1 ? "min" : "max");
-        ctx.Require(bound.numel() == 1, "min and max must be scalars");
+        LOCO_NODE_REQUIRE(ctx, bound.numel() == 1, "min and max must be scalars");
         (k == 1 ? lo : hi) = bound.f[0];
       }
     }
@@ -487,7 +490,7 @@ void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node,
     case Op::kSub:
     case Op::kMul:
     case Op::kDiv: {
-      ctx.Require(in.size() == 2, "needs two inputs");
+      LOCO_NODE_REQUIRE(ctx, in.size() == 2, "needs two inputs");
       const Tensor& a = RequireFloat(ctx, in[0], "A");
       const Tensor& b = RequireFloat(ctx, in[1], "B");
       if (node.op == Op::kAdd) Broadcast(ctx, a, b, out, [](float x, float y) { return x + y; });
@@ -525,7 +528,7 @@ void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node,
       EvalSlice(ctx, opset, in, out);
       break;
     case Op::kIdentity:
-      ctx.Require(in[0] != nullptr, "missing input");
+      LOCO_NODE_REQUIRE(ctx, in[0] != nullptr, "missing input");
       CopyReshaped(*in[0], in[0]->shape, out);
       break;
     case Op::kClip:
@@ -535,11 +538,11 @@ void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node,
       EvalReshape(ctx, in, out);
       break;
     case Op::kFlatten: {
-      ctx.Require(in[0] != nullptr, "missing input");
+      LOCO_NODE_REQUIRE(ctx, in[0] != nullptr, "missing input");
       const Shape& s = in[0]->shape;
       std::int64_t axis = node.axis;
       if (axis < 0) axis += static_cast<std::int64_t>(s.size());
-      ctx.Require(axis >= 0 && axis <= static_cast<std::int64_t>(s.size()), "axis out of range");
+      LOCO_NODE_REQUIRE(ctx, axis >= 0 && axis <= static_cast<std::int64_t>(s.size()), "axis out of range");
       const std::int64_t rows = Numel(Shape(s.begin(), s.begin() + axis));
       CopyReshaped(*in[0], {rows, rows == 0 ? 0 : in[0]->numel() / rows}, out);
       break;
@@ -712,7 +715,13 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
   for (int k = 0; k < graph.node_size(); ++k) {
     const onnx::NodeProto& proto_node = graph.node(k);
     Node node;
-    node.name = proto_node.name().empty() ? "#" + std::to_string(k) : proto_node.name();
+    // Unnamed nodes are named by position ("#3"); built with append, as `"#" + to_string` trips GCC 12's -Wrestrict.
+    if (proto_node.name().empty()) {
+      node.name = "#";
+      node.name.append(std::to_string(k));
+    } else {
+      node.name = proto_node.name();
+    }
     node.op_type = proto_node.op_type();
     model->operator_counts_[node.op_type] += 1;
     const std::string field = "node '" + node.name + "' (" + node.op_type + ")";

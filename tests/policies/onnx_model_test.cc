@@ -104,12 +104,12 @@ TEST(OnnxModel, DescribesThePlaygroundGraph) {
   EXPECT_EQ(model->operator_counts().at("Split"), 1);
 }
 
-// OpenCV dnn and our evaluator agree with each other on the fixtures OpenCV 4.6 can import.
+// OpenCV dnn and our evaluator agree with each other on the fixtures OpenCV 4.6 can import (the seed actor is checked
+// in seed_actor_test.cc).
 TEST(OnnxModel, AgreesWithOpenCvDnn) {
   std::vector<std::pair<std::string, std::string>> models = {
       {Data("rsl_mlp_opset11.onnx"), Data("rsl_mlp_opset11.ref.json")},
       {Data("rsl_mlp_opset17.onnx"), Data("rsl_mlp_opset17.ref.json")}};
-  if (std::filesystem::exists(PlaygroundOnnx())) models.emplace_back(PlaygroundOnnx(), Data("playground_go1.ref.json"));
   for (const auto& [onnx_path, ref_path] : models) {
     const Reference ref = ReadReference(ref_path);
     OnnxSession ours(OnnxModel::Load(onnx_path));
@@ -125,10 +125,13 @@ TEST(OnnxModel, AgreesWithOpenCvDnn) {
   }
 }
 
-// Recorded in docs/policies.md: OpenCV 4.6 rejects a torch-exported Div whose operands broadcast on a middle axis. If
-// this starts passing, OpenCV improved and the docs should say so.
-TEST(OnnxModel, OpenCvDnnRejectsTheOperatorMix) {
+// Recorded in docs/policies.md: OpenCV 4.6 rejects the Playground policy (tf2onnx Gemm with a [K, N] weight and bias)
+// and a torch-exported Div whose operands broadcast on a middle axis, both of which our evaluator runs. If this starts
+// failing, OpenCV improved and the docs should say so.
+TEST(OnnxModel, OpenCvDnnRejectsWhatWeRun) {
   EXPECT_THROW(OpenCvOnnxModel(Data("ops_mix_opset13.onnx")), InputError);
+  const std::string shipped = std::string(LOCOBENCH_SOURCE_DIR) + "/policies/playground-go1/go1_policy.onnx";
+  EXPECT_THROW(OpenCvOnnxModel{shipped}, InputError);
 }
 
 TEST(OnnxModel, CorruptFileIsAnInputError) {
