@@ -1,0 +1,43 @@
+// The results directory (docs/results.md): file names, and the two calls a runner makes to fill it.
+//
+//   DIR/results.json                      ResultsToJsonString (results_json.h)
+//   DIR/summary.md                        SummaryMarkdown (summary_md.h)
+//   DIR/traces/<stem>.csv                 per marked episode: trace.h
+//   DIR/plots/<stem>_velocity.png         per marked episode: commanded vs measured velocities (Fig. 8)
+//   DIR/plots/<stem>_feet.png             per marked episode: foot heights over the terrain (Fig. 7)
+//   DIR/plots/<stem>_terrain.png          per marked episode with a height grid: top view and base path
+//   DIR/plots/success_<terrain>.png       per terrain type with two or more difficulties: the sweep curve
+// <stem> is the episode id made file-name safe (SafeFileStem).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "metrics/episode_record.h"
+#include "reports/height_grid.h"
+#include "reports/results_model.h"
+
+namespace locobench::reports {
+
+// Keeps [A-Za-z0-9.-]; every other character becomes '_' ("go1/builtin:trot/stairs/0.50/seed3" →
+// "go1_builtin_trot_stairs_0.50_seed3"). Ids that differ only in replaced characters collide: the runner's ids
+// should stay distinct after this mapping (bench/ chooses them).
+std::string SafeFileStem(std::string_view id);
+
+std::string TraceRelativePath(std::string_view episode_id);          // "traces/<stem>.csv"
+std::string VelocityPlotRelativePath(std::string_view episode_id);   // "plots/<stem>_velocity.png"
+std::string FootPlotRelativePath(std::string_view episode_id);       // "plots/<stem>_feet.png"
+std::string TerrainPlotRelativePath(std::string_view episode_id);    // "plots/<stem>_terrain.png"
+std::string SuccessPlotRelativePath(std::string_view terrain_type);  // "plots/success_<terrain>.png"
+
+// For one episode the suite marks: writes its trace CSV and its velocity and foot plots (and the terrain top view
+// when a grid is given) under dir, and sets row->trace to the trace's relative path. Call before WriteResultsDirectory.
+void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord& record, EpisodeRow* row,
+                           const std::optional<HeightGrid>& terrain = std::nullopt);
+
+// Fills results->aggregates and results->thresholds from the episodes, then writes results.json, summary.md and a
+// success-vs-difficulty plot per terrain type with two or more difficulties. Every file is written atomically.
+void WriteResultsDirectory(const std::string& dir, Results* results);
+
+}  // namespace locobench::reports
