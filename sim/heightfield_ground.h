@@ -34,8 +34,8 @@ struct SphereDropOptions {
   double radius_m = 0.02;     // a Go1 foot
   double mass_kg = 0.06;
   double dt_s = 0.005;        // the physics rate of an episode
-  int settle_steps = 200;     // steps before the rest height is read (1 s)
-  int timed_steps = 100;      // further steps at rest, timed for the step cost
+  int settle_steps = 100;     // steps before the rest height is read (0.5 s; a 5 mm drop settles in ~10)
+  int timed_steps = 50;       // further steps at rest, timed for the step cost
   GroundShape shape = GroundShape::kHeightfield;
 };
 
