@@ -114,7 +114,7 @@ PolicyCheck CheckPolicyAgainstRobot(const PolicyPackage& package, const robots::
                                                robot.config().default_q(b.q_index[static_cast<size_t>(k)])));
       }
       add(Level::kOk, "default_joint_positions",
-          Format("the policy's own default pose; differs from the robot's by up to %.3f rad%s", max_diff, 0, 0));
+          Format("the policy's own default pose; differs from the robot's by up to %.3f rad", max_diff, 0, 0));
     }
     add(Level::kOk, "action", Format("PD gains kp %.2f..%.2f N m/rad, kd %.3f N m s/rad (first joint)",
                                      b.kp.minCoeff(), b.kp.maxCoeff(), b.kd(b.q_index[0])));

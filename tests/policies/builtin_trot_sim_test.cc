@@ -51,6 +51,11 @@ RunStats Simulate(const robots::RobotModel& model, Policy& policy, const Velocit
     for (int sub = 0; sub < 4; ++sub) world.StepPd(a.q_target, a.kp, a.kd, a.tau_ff);
     const robots::RobotState& t = world.state();
     const double tilt = t.tilt_rad();
+    if (std::getenv("TROT_SIM_TRACE") != nullptr && k % 5 == 0) {
+      const Eigen::Vector3d rpy = t.R_WB.toRotationMatrix().eulerAngles(2, 1, 0);
+      std::cout << "  t " << t.time_s << " h " << t.p_WB.z() << " tilt " << tilt << " ypr " << rpy.transpose()
+                << " v_B " << t.v_WB_B.transpose() << " w_B " << t.w_WB_B.transpose() << "\n";
+    }
     stats.max_tilt_rad = std::max(stats.max_tilt_rad, tilt);
     if (!t.IsFinite() || tilt > 1.0 || t.p_WB.z() < model.config().termination.min_base_height_m ||
         !t.links_in_ground_contact.empty()) {
