@@ -42,11 +42,13 @@ Heightfield MakePyramidStairs(const StairsParams& p, Climb climb, const TileGeom
   const double cap_m = PlatformBorderDistance(b, p.platform_m);
   const int rings = static_cast<int>(std::floor(cap_m / p.tread_m + 1e-9));
   const double sign = climb == Climb::kUp ? -1.0 : 1.0;
+  // Round the riser, not the accumulated height, so that every riser is the same (legged_gym rounds it too).
+  const double step_m = Quantize(p.step_height_m, geometry.vertical_quantum_m);
   for (int iy = 0; iy < b.ny(); ++iy) {
     for (int ix = 0; ix < b.nx(); ++ix) {
       // Ring k covers border distances [k·tread, (k+1)·tread); the border ring is at z = 0.
       const int ring = std::min(rings, static_cast<int>(std::floor(b.BorderDistance(ix, iy) / p.tread_m + 1e-9)));
-      b.h(ix, iy) = sign * p.step_height_m * ring;
+      b.h(ix, iy) = sign * step_m * ring;
     }
   }
   return b.Build();
@@ -67,11 +69,12 @@ Heightfield MakeStraightStairs(const StraightStairsParams& p, const TileGeometry
                      "stairs_straight needs a tile of at least " + std::to_string(2.0 * (end_m + p.tread_m)) +
                          " m for these params, got " + std::to_string(2.0 * b.half_length_m()));
   }
+  const double step_m = Quantize(p.step_height_m, geometry.vertical_quantum_m);  // equal risers, as above
   for (int ix = 0; ix < b.nx(); ++ix) {
     const double x = b.x(ix);
     const int up = RisersPassed(x - up_begin_m, p.tread_m, n);
     const int down = RisersPassed(x - down_begin_m, p.tread_m, n);
-    const double height_m = p.step_height_m * (up - down);
+    const double height_m = step_m * (up - down);
     for (int iy = 0; iy < b.ny(); ++iy) b.h(ix, iy) = height_m;
   }
   return b.Build();

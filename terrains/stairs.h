@@ -16,7 +16,8 @@
 namespace locobench::terrains {
 
 struct StairsParams {
-  double step_height_m = 0.05;  // riser height [m]: 0.05 + 0.18·d (legged_gym; Isaac Lab 0.05–0.23)
+  double step_height_m = 0.05;  // riser height [m]: 0.05 + 0.18·d (legged_gym; Isaac Lab 0.05–0.23), rounded to
+                                // the vertical quantum so that all risers are equal
   double tread_m = 0.31;        // tread depth [m] (legged_gym step_width 0.31; Isaac Lab 0.3)
   double platform_m = 3.0;      // minimum side of the central platform [m]
 

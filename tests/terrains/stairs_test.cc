@@ -63,7 +63,11 @@ TEST(Stairs, MeanTreadIsExactOverAFlight) {
   }
   ASSERT_GT(last, first);
   EXPECT_NEAR((last - first) * hf.cell_size_m(), 7 * 0.31, hf.cell_size_m());
-  EXPECT_NEAR(m.Stat("step_height_m"), 0.18, kQuantum_m);
+  // 0.1796 m rounds to 0.180 for every riser (rounding the accumulated height instead would mix 0.175 and 0.180).
+  EXPECT_NEAR(m.Stat("step_height_min_m"), 0.18, 1e-9);
+  EXPECT_NEAR(m.Stat("step_height_max_m"), 0.18, 1e-9);
+  EXPECT_NEAR(m.Stat("down_step_height_min_m"), 0.18, 1e-9);
+  EXPECT_NEAR(m.heightfield.max_height_m(), 8 * 0.18, 1e-9);
 }
 
 TEST(Stairs, StraightStartsAheadOfTheSpawnAndIsDirectional) {
