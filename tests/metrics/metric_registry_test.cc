@@ -66,3 +66,25 @@ TEST(MetricValue, NonFiniteBecomesMissing) {
 
 }  // namespace
 }  // namespace locobench::metrics
+
+namespace locobench::metrics {
+namespace {
+
+TEST(MetricRegistry, EmptyErrorEpisodeGivesStatusesNotCrashes) {
+  EpisodeRecord rec;  // an episode that failed before its first step
+  rec.termination = Termination::kError;
+  rec.termination_detail = "policy file: obs: size 45, expected 48";
+  const MetricMap m = ComputeEpisodeMetrics(rec);
+  EXPECT_EQ(*m.at("success").value, 0.0);
+  EXPECT_EQ(m.at("time_to_fall_s").status, "error");
+  EXPECT_EQ(m.at("distance_m").status, "no samples");
+  EXPECT_EQ(m.at("torque_peak_nm").status, "no torques recorded");
+  for (const auto& [name, v] : m) {
+    if (!v.has_value()) {
+      EXPECT_FALSE(v.status.empty()) << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace locobench::metrics
