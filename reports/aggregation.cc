@@ -1,6 +1,7 @@
 #include "reports/aggregation.h"
 
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "common/error.h"
@@ -46,6 +47,10 @@ std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggre
   }
   std::vector<ThresholdRow> rows;
   for (const auto& [key, points] : curves) {
+    // One difficulty is a point, not a curve: there is nothing to interpolate.
+    std::set<double> levels;
+    for (const metrics::SuccessPoint& p : points) levels.insert(p.difficulty);
+    if (levels.size() < 2) continue;
     ThresholdRow t;
     std::tie(t.robot, t.policy, t.terrain_type, t.command) = key;
     t.threshold = metrics::SuccessThreshold(points, level);

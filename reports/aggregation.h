@@ -5,7 +5,7 @@
 // and status_counts but left out of the metric summaries and of the success rate: they say nothing about the policy.
 // Diverged episodes count as failures (their "success" metric is 0).
 // Thresholds: aggregates grouped by robot × policy × terrain type × command; the success-rate curve over difficulty
-// goes to metrics::SuccessThreshold (level 0.5 unless given).
+// goes to metrics::SuccessThreshold (level 0.5 unless given). Curves with fewer than two difficulties get no row.
 #pragma once
 
 #include <vector>

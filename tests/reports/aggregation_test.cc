@@ -42,5 +42,13 @@ TEST(Aggregation, ThresholdPerRobotPolicyTerrain) {
   EXPECT_LT(*t.threshold.lower, 0.5);
 }
 
+TEST(Aggregation, NoThresholdForASingleDifficulty) {
+  Results r = testing::MakeSweepResults();
+  std::erase_if(r.episodes, [](const EpisodeRow& e) { return e.difficulty != 0.5; });
+  FillAggregatesAndThresholds(&r);
+  EXPECT_EQ(r.aggregates.size(), 1u);
+  EXPECT_TRUE(r.thresholds.empty());
+}
+
 }  // namespace
 }  // namespace locobench::reports
