@@ -10,6 +10,7 @@ foreach(lib locobench_sim locobench_policies locobench_neural locobench_metrics 
 endforeach()
 target_link_libraries(locobench_bench PUBLIC ${bench_libs} CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(locobench_bench PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           LOCOBENCH_VERSION="${PROJECT_VERSION}")
+                           LOCOBENCH_VERSION="${PROJECT_VERSION}" LOCOBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                           LOCOBENCH_BULLET_VERSION="${BULLET_VERSION}")
 add_executable(locobench main.cc)
 target_link_libraries(locobench PRIVATE locobench_bench)

@@ -126,6 +126,7 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
   record.settle_window_s = setup.settle_window_s;
   record.nominal_base_height_m = config.nominal_base_height_m;
   record.effort_limit = config.effort_limit;
+  for (const auto& joint : model.joints()) record.joint_names.push_back(joint.name);
   record.joint_lower.resize(model.nq());
   record.joint_upper.resize(model.nq());
   for (const auto& joint : model.joints()) {
@@ -152,6 +153,9 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
   Eigen::VectorXd last_action;
 
   const int control_steps = static_cast<int>(std::lround(setup.length_s / control_dt_s));
+  const int push_every = setup.perturbations.push_interval_s > 0.0
+                             ? std::max(1, static_cast<int>(std::lround(setup.perturbations.push_interval_s / control_dt_s)))
+                             : 0;
   record.samples.reserve(static_cast<size_t>(control_steps));
   try {
     sim::World world(model, setup.terrain, setup.world);
@@ -174,8 +178,16 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
         record.termination_time_s = world.state().time_s;
         break;
       }
+      if (push_every > 0 && step > 0 && step % push_every == 0) {
+        const double v_max = setup.perturbations.push_max_velocity_mps;
+        const robots::RobotState& before = world.state();
+        world.SetBaseVelocity(Eigen::Vector3d(rng.Uniform(-v_max, v_max), rng.Uniform(-v_max, v_max),
+                                              before.v_WB_W.z()),
+                              before.w_WB_W);
+      }
+      const double strength = setup.perturbations.motor_strength;
       for (int substep = 0; substep < setup.decimation; ++substep) {
-        world.StepPd(action.q_target, action.kp, action.kd, action.tau_ff);
+        world.StepPd(action.q_target, strength * action.kp, strength * action.kd, strength * action.tau_ff);
       }
       last_action = action.raw;
       const robots::RobotState& s = world.state();

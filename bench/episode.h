@@ -27,6 +27,13 @@ struct InitialRandomisation {
   double base_xy_noise_m = 0.0;      // uniform ± on the spawn position
 };
 
+// Per-episode perturbations (values already drawn; the suite's ranges are in bench/suite.h).
+struct Perturbations {
+  double motor_strength = 1.0;         // factor on every commanded torque (PD and feed-forward)
+  double push_interval_s = 0.0;        // 0: no pushes
+  double push_max_velocity_mps = 0.0;  // each push sets the base xy velocity to U(±max) per axis
+};
+
 struct EpisodeSetup {
   const robots::RobotModel* robot = nullptr;
   const terrains::Heightfield* terrain = nullptr;  // nullptr: flat ground
@@ -39,6 +46,7 @@ struct EpisodeSetup {
   std::vector<CommandSegment> commands;            // sorted by start_s; the first starts at 0
   policies::GaitCommand gait;
   InitialRandomisation init;
+  Perturbations perturbations;
   std::uint64_t seed = 0;                          // seeds the episode generator and the policy
 };
 

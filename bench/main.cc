@@ -2,7 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench/policy_command.h"
 #include "bench/robot_command.h"
+#include "bench/run_command.h"
+#include "bench/terrain_command.h"
 #include "common/error.h"
 
 #ifndef LOCOBENCH_VERSION
@@ -13,7 +16,10 @@ int main(int argc, char** argv) {
   CLI::App app{"locobench: a benchmark for legged-robot locomotion policies in Bullet"};
   app.set_version_flag("--version", LOCOBENCH_VERSION);
   app.require_subcommand(1);
+  locobench::bench::AddRunCommand(app);
   locobench::bench::AddRobotCommand(app);
+  locobench::bench::AddTerrainCommand(app);
+  locobench::bench::AddPolicyCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& error) {

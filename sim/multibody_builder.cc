@@ -90,13 +90,16 @@ std::vector<int> FootOfEachChild(const robots::RobotModel& model, int link_index
 
 }  // namespace
 
-MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, btMultiBodyDynamicsWorld* world) {
+MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, double added_base_mass_kg,
+                              btMultiBodyDynamicsWorld* world) {
   MultiBodyParts parts;
   const auto& links = model.links();
   for (const auto& link : links) parts.frames.push_back(ComputeBodyFrames(link));
 
   const int num_links = static_cast<int>(links.size()) - 1;
-  parts.body = std::make_unique<btMultiBody>(num_links, links[0].mass_kg, ToBt(parts.frames[0].principal_inertia),
+  const double base_mass_kg = links[0].mass_kg + added_base_mass_kg;
+  LOCO_DEMAND(base_mass_kg > 0.0, "added base mass leaves the base without mass");
+  parts.body = std::make_unique<btMultiBody>(num_links, base_mass_kg, ToBt(parts.frames[0].principal_inertia),
                                              /*fixedBase=*/false, /*canSleep=*/false);
   btMultiBody* body = parts.body.get();
   for (int i = 1; i <= num_links; ++i) {

@@ -46,7 +46,9 @@ BodyFrames ComputeBodyFrames(const robots::Link& link);
 
 // Builds the multibody (zero damping, no velocity clamp, gyro term on), its colliders and joint-limit constraints,
 // and adds them all to `world`. friction is set on every robot collider.
-MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, btMultiBodyDynamicsWorld* world);
+// added_base_mass_kg goes on the base body (domain randomisation).
+MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, double added_base_mass_kg,
+                              btMultiBodyDynamicsWorld* world);
 
 inline btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 inline Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }

@@ -6,11 +6,8 @@
 #include "common/error.h"
 #include "robots/kinematics.h"
 #include "sim/multibody_builder.h"
-#if __has_include("sim/heightfield_ground_bullet.h")
 #include "sim/heightfield_ground.h"
 #include "sim/heightfield_ground_bullet.h"
-#define LOCOBENCH_HAVE_HEIGHTFIELD_GROUND 1
-#endif
 
 namespace locobench::sim {
 
@@ -26,9 +23,7 @@ struct World::Impl {
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btStaticPlaneShape> plane_shape;
   std::unique_ptr<btCollisionObject> plane_object;
-#ifdef LOCOBENCH_HAVE_HEIGHTFIELD_GROUND
   std::unique_ptr<HeightfieldGround> heightfield_ground;
-#endif
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   MultiBodyParts parts;
 
@@ -48,9 +43,7 @@ struct World::Impl {
     }
     if (parts.body) world->removeMultiBody(parts.body.get());
     if (plane_object) world->removeCollisionObject(plane_object.get());
-#ifdef LOCOBENCH_HAVE_HEIGHTFIELD_GROUND
     if (heightfield_ground) world->removeCollisionObject(GroundCollisionObject(*heightfield_ground));
-#endif
     world.reset();
   }
 
@@ -71,19 +64,15 @@ struct World::Impl {
       plane_object->setCollisionShape(plane_shape.get());
       ground = plane_object.get();
     } else {
-#ifdef LOCOBENCH_HAVE_HEIGHTFIELD_GROUND
       heightfield_ground = MakeHeightfieldGround(*terrain);
       ground = GroundCollisionObject(*heightfield_ground);
-#else
-      LOCO_DEMAND(false, "this build has no heightfield ground");
-#endif
     }
     // Bullet multiplies the friction of the two bodies in contact (pitfall 10): the robot's is 1, the ground's
     // is the configured coefficient.
     ground->setFriction(config.friction);
     ground->setRestitution(0.0);
     world->addCollisionObject(ground, kGroundGroup, -1);
-    parts = BuildMultiBody(model, 1.0, world.get());
+    parts = BuildMultiBody(model, 1.0, config.added_base_mass_kg, world.get());
   }
 
   void Place(const InitialState& initial) {

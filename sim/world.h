@@ -24,6 +24,7 @@ struct WorldConfig {
   double friction = 1.0;             // ground and feet friction coefficient (Bullet multiplies the two: set both)
   int solver_iterations = 10;        // PGS iterations
   double gravity_mps2 = 9.81;
+  double added_base_mass_kg = 0.0;   // domain randomisation: added to the base body, its inertia unchanged (legged_gym)
 };
 
 struct InitialState {

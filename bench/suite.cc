@@ -1,0 +1,366 @@
+#include "bench/suite.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "common/error.h"
+#include "terrains/random.h"
+
+namespace locobench::bench {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// Reads one JSON object of the suite, naming every error by its field path and rejecting unknown keys (a misspelt
+// key would otherwise silently take the default).
+class Fields {
+ public:
+  Fields(const json& object, std::string file, std::string path, std::set<std::string> known)
+      : object_(object), file_(std::move(file)), path_(std::move(path)) {
+    if (!object_.is_object()) Fail("", "must be an object");
+    for (const auto& [key, value] : object_.items()) {
+      if (!known.count(key)) Fail(key, "unknown field");
+    }
+  }
+
+  bool Has(const std::string& key) const { return object_.contains(key); }
+  const json& At(const std::string& key) const { return object_.at(key); }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& file() const { return file_; }
+
+  template <typename T>
+  T Get(const std::string& key, T fallback) const {
+    if (!Has(key)) return fallback;
+    try {
+      return object_.at(key).get<T>();
+    } catch (const json::exception&) {
+      Fail(key, std::string("has the wrong type (") + object_.at(key).type_name() + ")");
+    }
+  }
+
+  double Number(const std::string& key, double fallback, double lo, double hi) const {
+    const double value = Get<double>(key, fallback);
+    if (!(value >= lo && value <= hi)) {
+      Fail(key, "must be in [" + terrains::FormatNumber(lo) + ", " + terrains::FormatNumber(hi) + "], got " +
+                    terrains::FormatNumber(value));
+    }
+    return value;
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
+    throw InputError(file_, key.empty() ? path_ : Path(key), message);
+  }
+
+ private:
+  const json& object_;
+  std::string file_;
+  std::string path_;
+};
+
+std::string Indexed(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+const json& ArrayField(const Fields& f, const std::string& key, bool required) {
+  static const json kEmpty = json::array();
+  if (!f.Has(key)) {
+    if (required) f.Fail(key, "is required");
+    return kEmpty;
+  }
+  const json& array = f.At(key);
+  if (!array.is_array()) f.Fail(key, "must be an array");
+  if (required && array.empty()) f.Fail(key, "must not be empty");
+  return array;
+}
+
+PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string& path, const fs::path& suite_dir) {
+  PolicyRef ref;
+  if (j.is_string()) {
+    ref.name = j.get<std::string>();
+  } else {
+    Fields f(j, file, path, {"name", "path", "params"});
+    ref.name = f.Get<std::string>("name", "");
+    ref.package_path = f.Get<std::string>("path", "");
+    if (f.Has("params")) {
+      if (!f.At("params").is_object()) f.Fail("params", "must be an object");
+      ref.params = f.At("params");
+    }
+  }
+  if (ref.name.rfind("builtin:", 0) == 0) {
+    if (ref.name != "builtin:stand" && ref.name != "builtin:trot") {
+      throw InputError(file, path, "unknown built-in policy '" + ref.name + "' (known: builtin:stand, builtin:trot)");
+    }
+    return ref;
+  }
+  // A neural policy package: "policies/NAME" relative to the suite's data root, or an explicit path.
+  if (ref.package_path.empty()) {
+    if (ref.name.empty()) throw InputError(file, path, "needs a name (builtin:NAME or a policy folder) or a path");
+    ref.package_path = ref.name;
+  }
+  fs::path package(ref.package_path);
+  if (package.is_relative()) {
+    const fs::path near_suite = suite_dir / package;
+    package = fs::exists(near_suite) ? near_suite : fs::path(LOCOBENCH_SOURCE_DIR) / "policies" / package;
+  }
+  if (!fs::exists(package / "policy.json")) {
+    throw InputError(file, path, "no policy package at " + package.string() + " (policy.json missing)");
+  }
+  ref.package_path = package.lexically_normal().string();
+  if (ref.name.empty()) ref.name = package.filename().string();
+  return ref;
+}
+
+TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::string& path) {
+  // "difficulties" is the suite's own field; everything else is a terrain spec (terrains/terrain_registry.h).
+  json spec_json = j;
+  TerrainEntry entry;
+  if (j.is_object() && j.contains("difficulties")) {
+    const json& list = j.at("difficulties");
+    if (!list.is_array() || list.empty()) throw InputError(file, path + ".difficulties", "must be a non-empty array");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string field = Indexed(path + ".difficulties", i);
+      if (!list[i].is_number()) throw InputError(file, field, "must be a number");
+      const double d = list[i].get<double>();
+      if (!(d >= 0.0 && d <= 1.0)) throw InputError(file, field, "must be in [0, 1], got " + terrains::FormatNumber(d));
+      entry.difficulties.push_back(d);
+    }
+    spec_json.erase("difficulties");
+  }
+  entry.spec = terrains::ParseTerrainSpec(spec_json, file, path);
+  if (entry.difficulties.empty()) entry.difficulties.push_back(entry.spec.difficulty);
+  for (double d : entry.difficulties) {  // checks every parameter of every difficulty before anything runs
+    terrains::TerrainSpec spec = entry.spec;
+    spec.difficulty = d;
+    try {
+      terrains::ResolveTerrain(spec);
+    } catch (const InputError& error) {
+      throw InputError(file, path + (error.field().empty() ? "" : "." + error.field()), error.what());
+    }
+  }
+  return entry;
+}
+
+CommandSegment ParseSegment(const json& j, const std::string& file, const std::string& path) {
+  Fields f(j, file, path, {"start_s", "vx_mps", "vy_mps", "yaw_rate_radps"});
+  CommandSegment segment;
+  segment.start_s = f.Number("start_s", 0.0, 0.0, 1e6);
+  segment.command.vx_mps = f.Number("vx_mps", 0.0, -10.0, 10.0);
+  segment.command.vy_mps = f.Number("vy_mps", 0.0, -10.0, 10.0);
+  segment.command.yaw_rate_radps = f.Number("yaw_rate_radps", 0.0, -10.0, 10.0);
+  return segment;
+}
+
+CommandSchedule ParseCommand(const json& j, const std::string& file, const std::string& path) {
+  Fields f(j, file, path, {"name", "vx_mps", "vy_mps", "yaw_rate_radps", "segments"});
+  CommandSchedule schedule;
+  schedule.name = f.Get<std::string>("name", "");
+  if (schedule.name.empty()) f.Fail("name", "is required");
+  if (f.Has("segments")) {
+    if (f.Has("vx_mps") || f.Has("vy_mps") || f.Has("yaw_rate_radps")) {
+      f.Fail("segments", "give either segments or vx_mps/vy_mps/yaw_rate_radps, not both");
+    }
+    const json& list = ArrayField(f, "segments", true);
+    for (size_t i = 0; i < list.size(); ++i) {
+      schedule.segments.push_back(ParseSegment(list[i], file, Indexed(f.Path("segments"), i)));
+      if (i == 0 && schedule.segments[0].start_s != 0.0) f.Fail("segments[0].start_s", "the first segment starts at 0");
+      if (i > 0 && !(schedule.segments[i].start_s > schedule.segments[i - 1].start_s)) {
+        throw InputError(file, Indexed(f.Path("segments"), i) + ".start_s", "must be later than the segment before");
+      }
+    }
+  } else {
+    json constant = j;
+    constant.erase("name");
+    schedule.segments.push_back(ParseSegment(constant, file, path));
+  }
+  return schedule;
+}
+
+std::vector<std::uint64_t> ParseSeeds(const Fields& f) {
+  if (!f.Has("seeds")) f.Fail("seeds", "is required");
+  const json& seeds = f.At("seeds");
+  std::vector<std::uint64_t> out;
+  if (seeds.is_object()) {
+    Fields s(seeds, f.file(), f.Path("seeds"), {"first", "count"});
+    const auto first = static_cast<std::uint64_t>(s.Number("first", 0, 0, 1e15));
+    const auto count = static_cast<std::uint64_t>(s.Number("count", 1, 1, 1e6));
+    for (std::uint64_t i = 0; i < count; ++i) out.push_back(first + i);
+  } else if (seeds.is_array() && !seeds.empty()) {
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      if (!seeds[i].is_number_unsigned()) f.Fail(Indexed("seeds", i), "must be a non-negative integer");
+      out.push_back(seeds[i].get<std::uint64_t>());
+    }
+  } else {
+    f.Fail("seeds", "must be a non-empty array of integers or {\"first\": N, \"count\": M}");
+  }
+  return out;
+}
+
+void ParseRange(const Fields& f, const std::string& key, double lo, double hi, double* min, double* max) {
+  if (!f.Has(key)) return;
+  const json& range = f.At(key);
+  if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
+    f.Fail(key, "must be [min, max]");
+  }
+  *min = range[0].get<double>();
+  *max = range[1].get<double>();
+  if (!(*min >= lo && *max <= hi && *min <= *max)) {
+    f.Fail(key, "must satisfy " + terrains::FormatNumber(lo) + " <= min <= max <= " + terrains::FormatNumber(hi));
+  }
+}
+
+}  // namespace
+
+Suite ParseSuite(const json& doc, const std::string& file) {
+  Fields f(doc, file, "",
+           {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
+            "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces"});
+  if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
+  Suite suite;
+  suite.file = file;
+  suite.name = f.Get<std::string>("name", fs::path(file).stem().string());
+  suite.description = f.Get<std::string>("description", "");
+  const fs::path suite_dir = fs::path(file).parent_path();
+
+  const json& robots = ArrayField(f, "robots", true);
+  for (size_t i = 0; i < robots.size(); ++i) {
+    if (!robots[i].is_string()) f.Fail(Indexed("robots", i), "must be a robot name or path");
+    suite.robots.push_back(robots[i].get<std::string>());
+  }
+  const json& policies = ArrayField(f, "policies", true);
+  for (size_t i = 0; i < policies.size(); ++i) {
+    suite.policies.push_back(ParsePolicy(policies[i], file, Indexed("policies", i), suite_dir));
+  }
+  const json& terrains = ArrayField(f, "terrains", true);
+  for (size_t i = 0; i < terrains.size(); ++i) {
+    suite.terrains.push_back(ParseTerrain(terrains[i], file, Indexed("terrains", i)));
+  }
+  const json& commands = ArrayField(f, "commands", true);
+  std::set<std::string> command_names;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    suite.commands.push_back(ParseCommand(commands[i], file, Indexed("commands", i)));
+    if (!command_names.insert(suite.commands.back().name).second) {
+      f.Fail(Indexed("commands", i) + ".name", "is used twice");
+    }
+  }
+  suite.seeds = ParseSeeds(f);
+  suite.episode_length_s = f.Number("episode_length_s", 20.0, 0.02, 3600.0);
+  suite.settle_window_s = f.Number("settle_window_s", 1.0, 0.0, 60.0);
+
+  if (f.Has("physics")) {
+    Fields p(f.At("physics"), file, "physics", {"dt_s", "decimation", "solver_iterations", "gravity_mps2"});
+    suite.world.dt_s = p.Number("dt_s", suite.world.dt_s, 1e-4, 0.05);
+    suite.decimation = static_cast<int>(p.Number("decimation", suite.decimation, 1, 100));
+    suite.world.solver_iterations =
+        static_cast<int>(p.Number("solver_iterations", suite.world.solver_iterations, 1, 1000));
+    suite.world.gravity_mps2 = p.Number("gravity_mps2", suite.world.gravity_mps2, 0.0, 100.0);
+  }
+  if (f.Has("initial")) {
+    Fields p(f.At("initial"), file, "initial", {"random_yaw", "joint_noise_rad", "base_xy_noise_m"});
+    suite.init.random_yaw = p.Get<bool>("random_yaw", suite.init.random_yaw);
+    suite.init.joint_noise_rad = p.Number("joint_noise_rad", 0.0, 0.0, 1.0);
+    suite.init.base_xy_noise_m = p.Number("base_xy_noise_m", 0.0, 0.0, 10.0);
+  }
+  if (f.Has("randomisation")) {
+    Fields p(f.At("randomisation"), file, "randomisation",
+             {"friction", "added_base_mass_kg", "motor_strength", "push", "observation_noise"});
+    Randomisation& r = suite.randomisation;
+    ParseRange(p, "friction", 0.0, 10.0, &r.friction_min, &r.friction_max);
+    ParseRange(p, "added_base_mass_kg", -100.0, 100.0, &r.added_base_mass_min_kg, &r.added_base_mass_max_kg);
+    ParseRange(p, "motor_strength", 0.0, 10.0, &r.motor_strength_min, &r.motor_strength_max);
+    if (p.Has("push")) {
+      Fields push(p.At("push"), file, "randomisation.push", {"interval_s", "max_velocity_mps"});
+      r.push_interval_s = push.Number("interval_s", 15.0, 0.02, 3600.0);
+      r.push_max_velocity_mps = push.Number("max_velocity_mps", 1.0, 0.0, 10.0);
+    }
+    r.observation_noise = p.Get<bool>("observation_noise", false);
+  }
+  if (f.Has("gait")) {
+    Fields g(f.At("gait"), file, "gait",
+             {"frequency_hz", "phase_offsets", "stance_ratio", "body_height_m", "swing_height_m"});
+    suite.gait.frequency_hz = g.Number("frequency_hz", suite.gait.frequency_hz, 0.1, 10.0);
+    suite.gait.stance_ratio = g.Number("stance_ratio", suite.gait.stance_ratio, 0.05, 0.95);
+    suite.gait.body_height_m = g.Number("body_height_m", suite.gait.body_height_m, 0.0, 2.0);
+    suite.gait.swing_height_m = g.Number("swing_height_m", suite.gait.swing_height_m, 0.0, 1.0);
+    if (g.Has("phase_offsets")) {
+      const json& o = g.At("phase_offsets");
+      if (!o.is_array() || o.size() != 3) g.Fail("phase_offsets", "must be [p, o, b]");
+      for (size_t i = 0; i < 3; ++i) suite.gait.phase_offsets[i] = o[i].get<double>();
+    }
+  }
+  const std::string traces = f.Get<std::string>("traces", "first_seed");
+  if (traces == "none") {
+    suite.traces = TraceSelection::kNone;
+  } else if (traces == "first_seed") {
+    suite.traces = TraceSelection::kFirstSeed;
+  } else if (traces == "all") {
+    suite.traces = TraceSelection::kAll;
+  } else {
+    f.Fail("traces", "must be none, first_seed or all, got '" + traces + "'");
+  }
+
+  // The resolved suite, as results.json records it.
+  json& r = suite.resolved;
+  r = doc;
+  r["name"] = suite.name;
+  r["seeds"] = suite.seeds;
+  r["episode_length_s"] = suite.episode_length_s;
+  r["settle_window_s"] = suite.settle_window_s;
+  r["physics"] = {{"dt_s", suite.world.dt_s},
+                  {"decimation", suite.decimation},
+                  {"solver_iterations", suite.world.solver_iterations},
+                  {"gravity_mps2", suite.world.gravity_mps2}};
+  r["initial"] = {{"random_yaw", suite.init.random_yaw},
+                  {"joint_noise_rad", suite.init.joint_noise_rad},
+                  {"base_xy_noise_m", suite.init.base_xy_noise_m}};
+  r["traces"] = traces;
+  return suite;
+}
+
+Suite LoadSuite(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "", "cannot open the suite file");
+  json doc;
+  try {
+    doc = json::parse(file);
+  } catch (const json::parse_error& error) {
+    throw InputError(path, "", std::string("not valid JSON: ") + error.what());
+  }
+  return ParseSuite(doc, path);
+}
+
+std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
+  std::vector<EpisodeSpec> episodes;
+  for (size_t r = 0; r < suite.robots.size(); ++r) {
+    for (size_t p = 0; p < suite.policies.size(); ++p) {
+      for (size_t t = 0; t < suite.terrains.size(); ++t) {
+        for (double difficulty : suite.terrains[t].difficulties) {
+          for (size_t c = 0; c < suite.commands.size(); ++c) {
+            for (size_t s = 0; s < suite.seeds.size(); ++s) {
+              EpisodeSpec e;
+              e.robot = r;
+              e.policy = p;
+              e.terrain = t;
+              e.command = c;
+              e.difficulty = difficulty;
+              e.seed = suite.seeds[s];
+              e.id = suite.robots[r] + "/" + suite.policies[p].name + "/" + suite.terrains[t].spec.type + "@" +
+                     terrains::FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
+                     std::to_string(e.seed);
+              // Robot and policy are left out: every policy meets the same initial state and perturbations
+              // for a given terrain, difficulty, command and seed (paired comparisons).
+              e.episode_seed = terrains::MixSeed(
+                  e.seed, terrains::HashName(suite.terrains[t].spec.type + "@" + terrains::FormatNumber(difficulty) +
+                                             "/" + suite.commands[c].name));
+              e.keep_trace = suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
+              episodes.push_back(std::move(e));
+            }
+          }
+        }
+      }
+    }
+  }
+  return episodes;
+}
+
+}  // namespace locobench::bench

@@ -1,0 +1,83 @@
+// Suite files (suites/*.json, docs/suites.md): robots × policies × terrains (× difficulties) × commands × seeds, and the
+// settings shared by every episode. ParseSuite checks everything up front and names the field of each error
+// (`terrains[2].difficulties[1]: must be in [0, 1], got 1.5`); ExpandSuite lists the episodes in a fixed order.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/episode.h"
+#include "terrains/terrain_registry.h"
+
+namespace locobench::bench {
+
+struct PolicyRef {
+  std::string name;          // "builtin:trot", or the policy package's folder name
+  std::string package_path;  // for neural policies: folder holding policy.json (empty for builtin)
+  nlohmann::json params = nlohmann::json::object();  // builtin parameters (override the robot's tuning file)
+};
+
+struct TerrainEntry {
+  terrains::TerrainSpec spec;      // difficulty unset here; one episode per entry of difficulties
+  std::vector<double> difficulties;
+};
+
+struct CommandSchedule {
+  std::string name;
+  std::vector<CommandSegment> segments;  // first starts at 0
+};
+
+struct Randomisation {
+  double friction_min = 1.0;  // ground friction drawn uniformly per episode
+  double friction_max = 1.0;
+  double added_base_mass_min_kg = 0.0;
+  double added_base_mass_max_kg = 0.0;
+  double motor_strength_min = 1.0;  // factor on every commanded torque
+  double motor_strength_max = 1.0;
+  double push_interval_s = 0.0;     // 0: no pushes
+  double push_max_velocity_mps = 0.0;  // base xy velocity set to U(±max) at each push (legged_gym)
+  bool observation_noise = false;   // neural policies apply their spec's noise when true
+};
+
+enum class TraceSelection { kNone, kFirstSeed, kAll };
+
+struct Suite {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::vector<std::string> robots;
+  std::vector<PolicyRef> policies;
+  std::vector<TerrainEntry> terrains;
+  std::vector<CommandSchedule> commands;
+  std::vector<std::uint64_t> seeds;
+  double episode_length_s = 20.0;
+  double settle_window_s = 1.0;
+  sim::WorldConfig world;
+  int decimation = 4;
+  InitialRandomisation init;
+  Randomisation randomisation;
+  policies::GaitCommand gait;
+  TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
+  nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
+};
+
+// One episode of a suite, before anything is loaded.
+struct EpisodeSpec {
+  std::string id;  // "go1/builtin:trot/stairs_straight@0.5/forward_0.4/seed3": unique, stable
+  size_t robot = 0, policy = 0, terrain = 0, command = 0;  // indices into the suite's lists
+  double difficulty = 0.0;
+  std::uint64_t seed = 0;        // the suite's seed value
+  std::uint64_t episode_seed = 0;  // seeds the episode's generators: the same for every robot and policy
+  bool keep_trace = false;
+};
+
+// Reads and checks a suite file. Throws InputError(file, field path, message).
+Suite LoadSuite(const std::string& path);
+Suite ParseSuite(const nlohmann::json& doc, const std::string& file);
+
+// robots × policies × terrains × difficulties × commands × seeds, in that nesting order.
+std::vector<EpisodeSpec> ExpandSuite(const Suite& suite);
+
+}  // namespace locobench::bench
