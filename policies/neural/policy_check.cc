@@ -34,6 +34,19 @@ std::string Format(const char* fmt, double a, double b, double c) {
   return buffer;
 }
 
+std::string Num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", v);
+  return buffer;
+}
+
+std::string VectorString(const Eigen::VectorXd& v) {
+  if (v.size() == 1) return Num(v(0));
+  std::string s = "(";
+  for (int k = 0; k < v.size(); ++k) s += (k ? ", " : "") + Num(v(k));
+  return s + ")";
+}
+
 }  // namespace
 
 bool PolicyCheck::ok() const { return first_error() == nullptr; }
@@ -189,13 +202,19 @@ std::string FormatPolicyReport(const PolicyPackage& package, const PolicyCheck* 
   }
   out << "\njoints (policy order → output '" << spec.model.output << "')\n ";
   for (const std::string& name : spec.joints) out << " " << name;
-  out << "\naction: q_target = " << (spec.action.offset ? "offset" : "default pose") << " + "
-      << (spec.action.scale.size() == 1 ? std::to_string(spec.action.scale(0)) : std::string("scale")) << " · clip(a, "
-      << (std::isfinite(spec.action.clip) ? std::to_string(spec.action.clip) : std::string("∞")) << ")"
-      << ", kp " << (spec.action.kp.size() ? std::to_string(spec.action.kp(0)) : std::string("robot's")) << ", kd "
-      << (spec.action.kd.size() ? std::to_string(spec.action.kd(0)) : std::string("robot's")) << ", control dt "
-      << spec.control_dt_s << " s\n";
-  if (!spec.provenance.empty()) out << "provenance " << spec.provenance.dump() << "\n";
+  out << "\naction: q_target = " << (spec.action.offset ? VectorString(*spec.action.offset) : "default pose") << " + "
+      << VectorString(spec.action.scale) << " · clip(a, ±"
+      << (std::isfinite(spec.action.clip) ? Num(spec.action.clip) : std::string("∞")) << ")\n  kp "
+      << (spec.action.kp.size() ? VectorString(spec.action.kp) : std::string("robot's")) << " N m/rad, kd "
+      << (spec.action.kd.size() ? VectorString(spec.action.kd) : std::string("robot's")) << " N m s/rad, control dt "
+      << Num(spec.control_dt_s) << " s\n";
+  if (spec.default_joint_positions) out << "  default pose " << VectorString(*spec.default_joint_positions) << "\n";
+  if (!spec.provenance.empty()) {
+    out << "\nprovenance\n";
+    for (const auto& [key, value] : spec.provenance.items()) {
+      out << "  " << key << ": " << (value.is_string() ? value.get<std::string>() : value.dump()) << "\n";
+    }
+  }
   if (check != nullptr) {
     out << "\ncheck against the robot: " << (check->ok() ? "ok" : "FAILED") << "\n";
     for (const PolicyCheckItem& item : check->items) {
