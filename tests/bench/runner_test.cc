@@ -1,0 +1,184 @@
+// locobench run end to end: suite checks, determinism across worker counts and runs, failures kept per episode,
+// and the results directory checked against the shipped schema.
+#include "bench/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "../reports/json_schema_subset.h"
+#include "bench/results_directory.h"
+#include "bench/suite.h"
+#include "common/error.h"
+#include "policies/neural/onnx_writer.h"
+#include "reports/results_json.h"
+
+namespace locobench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "locobench_runner_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+json SmallSuite() {
+  return json::parse(R"({
+    "schema_version": 1,
+    "name": "small",
+    "robots": ["go1"],
+    "policies": ["builtin:stand", "builtin:trot"],
+    "terrains": [{"type": "flat"}, {"type": "random_uniform", "difficulties": [0.1, 0.5]}],
+    "commands": [{"name": "forward", "vx_mps": 0.4}],
+    "seeds": [3, 4],
+    "episode_length_s": 2,
+    "initial": {"joint_noise_rad": 0.02},
+    "randomisation": {"friction": [0.6, 1.0], "push": {"interval_s": 1.0, "max_velocity_mps": 0.3}}
+  })");
+}
+
+std::string SuiteError(const json& doc) {
+  try {
+    ParseSuite(doc, "suite.json");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(SuiteTest, ErrorsNameTheFieldPath) {
+  json bad = SmallSuite();
+  bad["terrains"][1]["difficulties"][1] = 1.5;
+  EXPECT_EQ(SuiteError(bad), "suite.json: terrains[1].difficulties[1]: must be in [0, 1], got 1.5");
+
+  bad = SmallSuite();
+  bad["episode_lenght_s"] = 3;
+  EXPECT_EQ(SuiteError(bad), "suite.json: episode_lenght_s: unknown field");
+
+  bad = SmallSuite();
+  bad.erase("robots");
+  EXPECT_EQ(SuiteError(bad), "suite.json: robots: is required");
+
+  bad = SmallSuite();
+  bad["policies"][0] = "builtin:gallop";
+  EXPECT_NE(SuiteError(bad).find("policies[0]: unknown built-in policy 'builtin:gallop'"), std::string::npos);
+
+  bad = SmallSuite();
+  bad["terrains"][0] = {{"type", "stairz"}};
+  EXPECT_NE(SuiteError(bad).find("terrains[0].type: unknown terrain type 'stairz'"), std::string::npos);
+
+  bad = SmallSuite();
+  bad["commands"][0] = {{"name", "s"}, {"segments", {{{"start_s", 0}}, {{"start_s", 0}, {"vx_mps", 1}}}}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: commands[0].segments[1].start_s: must be later than the segment before");
+
+  bad = SmallSuite();
+  bad["randomisation"]["friction"] = {1.2, 0.5};
+  EXPECT_NE(SuiteError(bad).find("randomisation.friction: must satisfy"), std::string::npos);
+}
+
+TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  const auto episodes = ExpandSuite(suite);
+  ASSERT_EQ(episodes.size(), 1u * 2u * 3u * 1u * 2u);
+  EXPECT_EQ(episodes[0].id, "go1/builtin:stand/flat@0/forward/seed3");
+  // The same terrain, difficulty, command and seed give both policies the same episode seed.
+  EXPECT_EQ(episodes[0].episode_seed, episodes[6].episode_seed);
+  EXPECT_NE(episodes[0].episode_seed, episodes[1].episode_seed);
+  EXPECT_TRUE(episodes[0].keep_trace);
+  EXPECT_FALSE(episodes[1].keep_trace);
+}
+
+std::string EpisodesJson(const RunOutput& run) {
+  reports::Results results;
+  results.episodes = run.episodes;
+  return json::parse(reports::ResultsToJsonString(results))["episodes"].dump();
+}
+
+TEST(RunnerTest, IdenticalEpisodesForOneAndTwoWorkersAndForASecondRun) {
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  const SuiteResources resources = LoadSuiteResources(suite);
+  const auto episodes = ExpandSuite(suite);
+  RunOptions one;
+  one.jobs = 1;
+  RunOptions two;
+  two.jobs = 2;
+  const std::string a = EpisodesJson(RunEpisodes(suite, resources, episodes, one));
+  const std::string b = EpisodesJson(RunEpisodes(suite, resources, episodes, two));
+  const std::string c = EpisodesJson(RunEpisodes(suite, resources, episodes, two));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(b, c);
+  EXPECT_NE(a.find("lin_vel_error_mps"), std::string::npos);
+}
+
+// A policy package whose network multiplies its input by NaN: every action it gives is NaN.
+fs::path WriteNanPolicy(const fs::path& dir) {
+  fs::create_directories(dir);
+  policies::neural::OnnxGraphBuilder graph("nan_policy", 17);
+  graph.AddInput("obs", {1, 12});
+  graph.AddOutput("actions", {1, 12});
+  const std::string w = graph.AddInitializer("w", {12, 12}, std::vector<float>(144, std::nanf("")));
+  graph.AddNode("MatMul", "matmul", {"obs", w}, 1, {}, {"actions"});
+  graph.Save((dir / "nan.onnx").string());
+  json spec = {{"schema_version", 1},
+               {"name", "nan-policy"},
+               {"robot", "go1"},
+               {"joints", {"FL_hip_joint", "FL_thigh_joint", "FL_calf_joint", "FR_hip_joint", "FR_thigh_joint",
+                           "FR_calf_joint", "RL_hip_joint", "RL_thigh_joint", "RL_calf_joint", "RR_hip_joint",
+                           "RR_thigh_joint", "RR_calf_joint"}},
+               {"observation", {{{"term", "joint_positions"}}}},
+               {"action", {{"offset", "default"}, {"scale", 0.25}, {"kp", 20.0}, {"kd", 0.5}}},
+               {"control_dt_s", 0.02},
+               {"model", {{"onnx", "nan.onnx"}, {"input", "obs"}, {"output", "actions"}}}};
+  std::ofstream(dir / "policy.json") << spec.dump(2);
+  return dir;
+}
+
+TEST(RunnerTest, APolicyThatOutputsNanDivergesWhileTheOthersComplete) {
+  const fs::path dir = TempDir("nan");
+  json doc = SmallSuite();
+  doc["policies"] = {"builtin:stand", {{"path", WriteNanPolicy(dir / "nan-policy").string()}}};
+  doc["terrains"] = {{{"type", "flat"}}};
+  const Suite suite = ParseSuite(doc, (dir / "suite.json").string());
+  const RunOutput run = RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), RunOptions{});
+  ASSERT_EQ(run.episodes.size(), 4u);
+  for (const auto& row : run.episodes) {
+    if (row.policy == "builtin:stand") {
+      EXPECT_EQ(row.status, reports::EpisodeStatus::kCompleted) << row.id << ": " << row.message;
+    } else {
+      EXPECT_EQ(row.status, reports::EpisodeStatus::kDiverged) << row.id << ": " << row.message;
+      EXPECT_NE(row.message.find("not finite"), std::string::npos) << row.message;
+    }
+  }
+}
+
+TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
+  const fs::path dir = TempDir("results");
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  RunOutput run = RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), RunOptions{2, {}});
+  WriteResultsDirectory(suite, std::move(run), MakeContext(suite, 2), dir.string());
+
+  std::ifstream schema_file(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json");
+  reports::testing::SchemaSubsetValidator validator(json::parse(schema_file));
+  std::ifstream results_file(dir / "results.json");
+  const json results = json::parse(results_file);
+  const auto errors = validator.Validate(results);
+  EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : errors.front());
+  EXPECT_EQ(results["episodes"].size(), 12u);
+  EXPECT_FALSE(results["aggregates"].empty());
+  EXPECT_TRUE(fs::exists(dir / "summary.md"));
+  // First seed of each combination keeps a trace and its plots.
+  EXPECT_TRUE(fs::exists(dir / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_flat_0_forward_seed3_velocity.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_random_uniform_0.5_forward_seed3_terrain.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "success_random_uniform.png"));
+}
+
+}  // namespace
+}  // namespace locobench::bench
