@@ -1,0 +1,86 @@
+// The locobench command line as a user meets it: exit codes, error text on stderr, help.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result Locobench(const std::string& args) {
+  const std::string command = std::string(LOCOBENCH_BINARY_DIR) + "/bench/locobench " + args + " 2>&1";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+TEST(CliTest, HelpListsTheCommands) {
+  const Result r = Locobench("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* command : {"run", "robot", "terrain", "policy"}) {
+    EXPECT_NE(r.output.find(command), std::string::npos) << command;
+  }
+}
+
+TEST(CliTest, UnknownRobotExitsTwoWithItsName) {
+  const Result r = Locobench("robot inspect no_such_robot");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("no_such_robot: no such robot"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, RobotInspectJsonHasTheModel) {
+  const Result r = Locobench("robot inspect go1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"total_mass_kg\""), std::string::npos);
+  EXPECT_NE(r.output.find("FR_calf_joint"), std::string::npos);
+}
+
+TEST(CliTest, RobotStandReportsAndSucceeds) {
+  const Result r = Locobench("robot stand ask1 --seconds 3");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("verdict: stood"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, TerrainCommandPrintsStairStatistics) {
+  const Result r = Locobench("terrain --type pyramid_stairs_up --difficulty 0.5 --seed 1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("step_height_m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.14"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, BadTerrainArgumentsExitTwoNamingTheParameter) {
+  Result r = Locobench("terrain --type stairz --difficulty 0.5 --seed 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("stairz"), std::string::npos) << r.output;
+  r = Locobench("terrain --type flat --difficulty 1.5 --seed 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("difficulty"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, BadSuiteExitsTwoNamingTheField) {
+  const auto path = std::filesystem::temp_directory_path() / "locobench_cli_bad_suite.json";
+  std::ofstream(path) << R"({"robots": ["go1"], "policies": ["builtin:trot"], "terrains": [{"type": "flat",
+    "difficulties": [0.5, 2]}], "commands": [{"name": "f", "vx_mps": 0.5}], "seeds": [0]})";
+  const Result r = Locobench("run " + path.string() + " --out /tmp/locobench_cli_never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("terrains[0].difficulties[1]: must be in [0, 1], got 2"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, PolicyInspectShowsTheTensors) {
+  const Result r = Locobench(std::string("policy inspect ") + LOCOBENCH_SOURCE_DIR + "/policies/playground-go1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("continuous_actions"), std::string::npos) << r.output;
+}
+
+}  // namespace
