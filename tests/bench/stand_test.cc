@@ -8,6 +8,7 @@
 
 #include "../robots/test_paths.h"
 #include "robots/robot_loader.h"
+#include "terrains/terrain_registry.h"
 
 namespace locobench::bench {
 namespace {
@@ -75,6 +76,26 @@ TEST(StandTest, BareCorpusUrdfsStayFinite) {
     });
     EXPECT_FALSE(report.non_finite);
     EXPECT_LT(max_speed_mps, 5.0);  // falling over from 0.5 m is ~3 m/s at most; more is an explosion
+  }
+}
+
+// Issue 3: Go1 holding its stance on rough ground (random_uniform, d = 0.2: ±3.6 cm noise) stays up.
+TEST(StandTest, Go1StandsOnRoughTerrain) {
+  const robots::RobotModel model = Load("go1");
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    terrains::TerrainSpec spec;
+    spec.type = "random_uniform";
+    spec.difficulty = 0.2;
+    const terrains::Heightfield terrain = terrains::MakeTerrain(spec, seed);
+    StandOptions options;
+    options.seconds = 10.0;
+    options.terrain = &terrain;
+    const StandReport report = RunStand(model, options);
+    EXPECT_FALSE(report.non_finite);
+    EXPECT_LT(report.max_tilt_rad, 10.0 * kDeg);
+    EXPECT_GT(report.base_height_min_m, 0.75 * report.nominal_base_height_m);
+    EXPECT_TRUE(report.other_links_in_contact.empty());
   }
 }
 
