@@ -44,7 +44,7 @@ reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   row.id = spec.id;
   row.robot = suite.robots[spec.robot];
   row.policy = suite.policies[spec.policy].name;
-  row.terrain_type = suite.terrains[spec.terrain].spec.type;
+  row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
   row.command = ToReportCommand(suite.commands[spec.command]);
   row.seed = spec.seed;
@@ -112,6 +112,8 @@ RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const
       setup.commands = suite.commands[spec.command].segments;
       setup.gait = suite.gait;
       setup.init = suite.init;
+      // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x.
+      if (terrains::FindTerrainType(suite.terrains[spec.terrain].spec.type).directional) setup.init.random_yaw = false;
       setup.seed = spec.episode_seed;
       // Randomisation: drawn from the episode's own stream.
       const Randomisation& r = suite.randomisation;

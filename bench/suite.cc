@@ -112,9 +112,16 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
 }
 
 TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::string& path) {
-  // "difficulties" is the suite's own field; everything else is a terrain spec (terrains/terrain_registry.h).
+  // "name" and "difficulties" are the suite's own fields; the rest is a terrain spec (terrains/terrain_registry.h).
   json spec_json = j;
   TerrainEntry entry;
+  if (j.is_object() && j.contains("name")) {
+    if (!j.at("name").is_string() || j.at("name").get<std::string>().empty()) {
+      throw InputError(file, path + ".name", "must be a non-empty string");
+    }
+    entry.label = j.at("name").get<std::string>();
+    spec_json.erase("name");
+  }
   if (j.is_object() && j.contains("difficulties")) {
     const json& list = j.at("difficulties");
     if (!list.is_array() || list.empty()) throw InputError(file, path + ".difficulties", "must be a non-empty array");
@@ -128,6 +135,7 @@ TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::str
     spec_json.erase("difficulties");
   }
   entry.spec = terrains::ParseTerrainSpec(spec_json, file, path);
+  if (entry.label.empty()) entry.label = entry.spec.type;
   if (entry.difficulties.empty()) entry.difficulties.push_back(entry.spec.difficulty);
   for (double d : entry.difficulties) {  // checks every parameter of every difficulty before anything runs
     terrains::TerrainSpec spec = entry.spec;
@@ -232,8 +240,15 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.policies.push_back(ParsePolicy(policies[i], file, Indexed("policies", i), suite_dir));
   }
   const json& terrains = ArrayField(f, "terrains", true);
+  std::set<std::pair<std::string, double>> terrain_keys;
   for (size_t i = 0; i < terrains.size(); ++i) {
     suite.terrains.push_back(ParseTerrain(terrains[i], file, Indexed("terrains", i)));
+    for (double d : suite.terrains.back().difficulties) {
+      if (!terrain_keys.insert({suite.terrains.back().label, d}).second) {
+        f.Fail(Indexed("terrains", i), "repeats terrain '" + suite.terrains.back().label + "' at difficulty " +
+                                           terrains::FormatNumber(d) + " (give each entry its own \"name\")");
+      }
+    }
   }
   const json& commands = ArrayField(f, "commands", true);
   std::set<std::string> command_names;
@@ -344,13 +359,13 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
               e.command = c;
               e.difficulty = difficulty;
               e.seed = suite.seeds[s];
-              e.id = suite.robots[r] + "/" + suite.policies[p].name + "/" + suite.terrains[t].spec.type + "@" +
+              e.id = suite.robots[r] + "/" + suite.policies[p].name + "/" + suite.terrains[t].label + "@" +
                      terrains::FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
                      std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations
               // for a given terrain, difficulty, command and seed (paired comparisons).
               e.episode_seed = terrains::MixSeed(
-                  e.seed, terrains::HashName(suite.terrains[t].spec.type + "@" + terrains::FormatNumber(difficulty) +
+                  e.seed, terrains::HashName(suite.terrains[t].label + "@" + terrains::FormatNumber(difficulty) +
                                              "/" + suite.commands[c].name));
               e.keep_trace = suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
               episodes.push_back(std::move(e));

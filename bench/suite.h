@@ -20,6 +20,7 @@ struct PolicyRef {
 };
 
 struct TerrainEntry {
+  std::string label;               // "name" in the suite, else the type: results group episodes by it
   terrains::TerrainSpec spec;      // difficulty unset here; one episode per entry of difficulties
   std::vector<double> difficulties;
 };
