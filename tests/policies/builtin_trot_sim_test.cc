@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,8 @@ struct RunStats {
   double max_tilt_rad = 0.0;
   Eigen::Vector2d mean_v_xy = Eigen::Vector2d::Zero();
 };
+
+bool Verbose() { return std::getenv("TROT_SIM_VERBOSE") != nullptr; }
 
 RunStats Simulate(const robots::RobotModel& model, Policy& policy, const VelocityCommand& command, double seconds,
                   double settle_s, double yaw0_rad) {
@@ -51,14 +54,24 @@ RunStats Simulate(const robots::RobotModel& model, Policy& policy, const Velocit
     for (int sub = 0; sub < 4; ++sub) world.StepPd(a.q_target, a.kp, a.kd, a.tau_ff);
     const robots::RobotState& t = world.state();
     const double tilt = t.tilt_rad();
-    if (std::getenv("TROT_SIM_TRACE") != nullptr && k % 5 == 0) {
+    if (std::getenv("TROT_SIM_TRACE") != nullptr && k % std::atoi(std::getenv("TROT_SIM_TRACE")) == 0) {
       const Eigen::Vector3d rpy = t.R_WB.toRotationMatrix().eulerAngles(2, 1, 0);
       std::cout << "  t " << t.time_s << " h " << t.p_WB.z() << " tilt " << tilt << " ypr " << rpy.transpose()
                 << " v_B " << t.v_WB_B.transpose() << " w_B " << t.w_WB_B.transpose() << "\n";
     }
     stats.max_tilt_rad = std::max(stats.max_tilt_rad, tilt);
-    if (!t.IsFinite() || tilt > 1.0 || t.p_WB.z() < model.config().termination.min_base_height_m ||
-        !t.links_in_ground_contact.empty()) {
+    // The episode loop's termination rules (robot.json): tilt, base height, contact of the listed links.
+    bool forbidden_contact = false;
+    for (int link : t.links_in_ground_contact) {
+      const std::string& name = model.links()[static_cast<size_t>(link)].name;
+      const auto& banned = model.config().termination.contact_links;
+      if (std::find(banned.begin(), banned.end(), name) != banned.end()) {
+        forbidden_contact = true;
+        if (Verbose()) std::cout << "  " << name << " touched the ground at " << t.time_s << " s\n";
+      }
+    }
+    if (!t.IsFinite() || tilt > model.config().termination.max_tilt_rad ||
+        t.p_WB.z() < model.config().termination.min_base_height_m || forbidden_contact) {
       stats.fell = true;
       stats.fell_at_s = t.time_s;
       break;
@@ -84,8 +97,6 @@ RunStats Simulate(const robots::RobotModel& model, Policy& policy, const Velocit
   }
   return stats;
 }
-
-bool Verbose() { return std::getenv("TROT_SIM_VERBOSE") != nullptr; }
 
 void Print(const std::string& label, const RunStats& s) {
   if (!Verbose()) return;

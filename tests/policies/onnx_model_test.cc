@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -19,6 +20,12 @@ namespace locobench::policies::neural {
 namespace {
 
 constexpr double kTolerance = 1e-5;
+
+std::string Scientific(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
 
 struct Reference {
   std::vector<std::vector<float>> inputs, outputs;
@@ -57,7 +64,7 @@ TEST(OnnxModel, TorchExportOpset11MatchesTorch) {
   const Reference ref = ReadReference(Data("rsl_mlp_opset11.ref.json"));
   ASSERT_EQ(ref.inputs.size(), 100u);
   const double err = MaxError(Data("rsl_mlp_opset11.onnx"), ref);
-  RecordProperty("max_abs_error", std::to_string(err));
+  RecordProperty("max_abs_error", Scientific(err));
   EXPECT_LT(err, kTolerance);
 }
 
@@ -65,7 +72,7 @@ TEST(OnnxModel, TorchExportOpset17MatchesTorch) {
   const Reference ref = ReadReference(Data("rsl_mlp_opset17.ref.json"));
   ASSERT_EQ(ref.inputs.size(), 100u);
   const double err = MaxError(Data("rsl_mlp_opset17.onnx"), ref);
-  RecordProperty("max_abs_error", std::to_string(err));
+  RecordProperty("max_abs_error", Scientific(err));
   EXPECT_LT(err, kTolerance);
 }
 
@@ -80,7 +87,7 @@ TEST(OnnxModel, PlaygroundGo1MatchesNumpy) {
   const Reference ref = ReadReference(Data("playground_go1.ref.json"));
   ASSERT_EQ(ref.inputs.size(), 100u);
   const double err = MaxError(PlaygroundOnnx(), ref);
-  RecordProperty("max_abs_error", std::to_string(err));
+  RecordProperty("max_abs_error", Scientific(err));
   EXPECT_LT(err, kTolerance);
 }
 
@@ -121,6 +128,7 @@ TEST(OnnxModel, AgreesWithOpenCvDnn) {
       ASSERT_EQ(a.size(), b.size()) << onnx_path;
       for (size_t k = 0; k < a.size(); ++k) max_error = std::max(max_error, std::abs(double(a[k]) - b[k]));
     }
+    RecordProperty("opencv_max_abs_difference_" + std::filesystem::path(onnx_path).stem().string(), Scientific(max_error));
     EXPECT_LT(max_error, kTolerance) << onnx_path;
   }
 }
