@@ -21,6 +21,7 @@ struct RunArgs {
   std::string out;
   int jobs = 0;
   bool quiet = false;
+  bool json_output = false;
 };
 
 std::string FormatDuration(double seconds) {
@@ -59,10 +60,8 @@ void RunSuiteCommand(const RunArgs& args) {
 
   RunOptions options;
   options.jobs = jobs;
-  size_t failures = 0;
   options.on_episode = [&](const reports::EpisodeRow& row, size_t done, size_t total) {
     if (row.status == reports::EpisodeStatus::kError) {
-      ++failures;
       if (!args.quiet) std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row.id << ": " << row.message << "\n";
     }
     if (!live_progress) return;
@@ -83,10 +82,18 @@ void RunSuiteCommand(const RunArgs& args) {
   std::string counts;
   for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
   const double simulated_s = static_cast<double>(episodes.size()) * suite.episode_length_s;
-  std::printf("%s: %zu episodes (%s) in %s, %.1f episodes/min, %.0fx real time; results in %s\n", suite.name.c_str(),
-              episodes.size(), counts.c_str(), FormatDuration(wall_s).c_str(), episodes.size() / wall_s * 60.0,
-              simulated_s / wall_s, (std::filesystem::path(out) / "results.json").c_str());
-  (void)failures;
+  const std::string results_path = (std::filesystem::path(out) / "results.json").string();
+  if (args.json_output) {
+    const nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
+                                    {"statuses", statuses},        {"jobs", jobs},
+                                    {"wall_s", wall_s},            {"episodes_per_min", episodes.size() / wall_s * 60.0},
+                                    {"real_time_factor", simulated_s / wall_s}, {"results", results_path}};
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::printf("%s: %zu episodes (%s) in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
+                suite.name.c_str(), episodes.size(), counts.c_str(), FormatDuration(wall_s).c_str(),
+                episodes.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
+  }
 }
 
 }  // namespace
@@ -101,6 +108,7 @@ void AddRunCommand(CLI::App& root) {
   run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");
+  run->add_flag("--json", args->json_output, "print the final summary as JSON (results.json has everything)");
   run->callback([args] { RunSuiteCommand(*args); });
 }
 

@@ -106,7 +106,10 @@ RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const
       setup.terrain = terrain.get();
       setup.policy = policy.get();
       setup.world = suite.world;
-      setup.decimation = std::max(1, static_cast<int>(std::lround(policy->control_dt_s() / suite.world.dt_s)));
+      // A neural policy was trained at its own control period; built-in ones follow the suite's decimation.
+      const bool neural = !suite.policies[spec.policy].package_path.empty();
+      setup.decimation = neural ? std::max(1, static_cast<int>(std::lround(policy->control_dt_s() / suite.world.dt_s)))
+                                : suite.decimation;
       setup.length_s = suite.episode_length_s;
       setup.settle_window_s = suite.settle_window_s;
       setup.commands = suite.commands[spec.command].segments;
