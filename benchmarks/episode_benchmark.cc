@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "bench/episode.h"
 #include "metrics/metric_registry.h"
