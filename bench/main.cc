@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bench/policy_command.h"
+#include "bench/report_command.h"
 #include "bench/robot_command.h"
 #include "bench/run_command.h"
 #include "bench/terrain_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   locobench::bench::AddRobotCommand(app);
   locobench::bench::AddTerrainCommand(app);
   locobench::bench::AddPolicyCommand(app);
+  locobench::bench::AddReportCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& error) {
