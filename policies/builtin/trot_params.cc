@@ -106,6 +106,12 @@ void Visit(V& v, TrotParams* p) {
   v("body_height_m", &p->body_height_m);
   v("velocity_feedback_s", &p->velocity_feedback_s);
   v("max_feedback_step_m", &p->max_feedback_step_m);
+  v("stance_velocity_gain", &p->stance_velocity_gain);
+  v("velocity_integral_gain", &p->velocity_integral_gain);
+  v("max_velocity_correction_mps", &p->max_velocity_correction_mps);
+  v("yaw_rate_gain", &p->yaw_rate_gain);
+  v("yaw_rate_integral_gain", &p->yaw_rate_integral_gain);
+  v("max_yaw_rate_correction_radps", &p->max_yaw_rate_correction_radps);
   v("max_linear_accel_mps2", &p->max_linear_accel_mps2);
   v("max_yaw_accel_radps2", &p->max_yaw_accel_radps2);
   v("stance_kp", &p->stance_kp);
@@ -113,7 +119,9 @@ void Visit(V& v, TrotParams* p) {
   v("swing_kp", &p->swing_kp);
   v("swing_kd", &p->swing_kd);
   v("force_feed_forward", &p->force_feed_forward);
+  v("damping_feed_forward", &p->damping_feed_forward);
   v("extension_ratio", &p->extension_ratio);
+  v("attitude_target_blend", &p->attitude_target_blend);
   v.Nested("body", &p->body);
   v.Nested("force", &p->force);
   v.Nested("estimator", &p->estimator);

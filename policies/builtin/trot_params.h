@@ -32,6 +32,15 @@ struct TrotParams {
   double velocity_feedback_s = 0.05;  // k_v [s]
   double max_feedback_step_m = 0.10;  // bound on the feedback term [m]
 
+  // Stance feet move at −(v_cmd + v_corr + ω ẑ × p) in H, with v_corr = k_p (v_cmd − v) + k_i ∫(v_cmd − v) dt
+  // (bounded): the proportional and integral velocity feedback that the joint PD turns into traction.
+  double stance_velocity_gain = 0.0;       // k_p [-]
+  double velocity_integral_gain = 0.0;     // k_i [1/s]
+  double max_velocity_correction_mps = 0.3;
+  double yaw_rate_gain = 0.0;              // the same k_p for yaw: ω_stance = ω_cmd + k (ω_cmd − ω)
+  double yaw_rate_integral_gain = 0.0;     // [1/s]
+  double max_yaw_rate_correction_radps = 0.5;
+
   // Command ramp: the controller's internal command follows the commanded one at bounded acceleration.
   double max_linear_accel_mps2 = 2.0;
   double max_yaw_accel_radps2 = 4.0;
@@ -42,7 +51,14 @@ struct TrotParams {
   double swing_kp = 30.0;
   double swing_kd = 0.8;
   bool force_feed_forward = true;  // add −Jᵀ f of the stance forces
+  // Add kd·q̇_des (q̇_des = J⁻¹ v_foot,des): the PD's damping acts on the velocity error instead of braking the motion
+  // it is asked to make (a stance leg sweeping back at 1 m/s turns at ~5 rad/s: 3 N m of braking at kd 0.6).
+  bool damping_feed_forward = true;
   double extension_ratio = 0.97;   // IK keeps the leg below this fraction of full extension
+  // Foot targets (in H) are mapped into B with the attitude slerp(R_HB, level, attitude_target_blend): 0 uses the
+  // measured roll and pitch (the feet go where H says, whatever the body does), 1 assumes the body is level, so that a
+  // tilt of the body moves the joints away from their targets and the joint PD, at the physics rate, pushes it back.
+  double attitude_target_blend = 0.0;
 
   BodyPdGains body;
   StanceForceParams force;

@@ -57,6 +57,8 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   first_step_ = true;
   command_ = VelocityCommand{};
   v_H_.setZero();
+  v_integral_.setZero();
+  yaw_integral_ = 0.0;
   was_stance_.fill(true);
   for (int i = 0; i < kNumFeet; ++i) {
     const Eigen::Vector2d xy = NominalFootPosition(stance_, i);
@@ -124,7 +126,19 @@ Action TrotPolicy::Act(const Observation& obs) {
   if (params_.privileged) {
     v_H_ = att.R_HB * obs.v_B;
   } else {
-    v_H_ = att.R_HB * estimator_.Update(p_BF_B, v_BF_B, obs.w_B, stance_weight, dt);
+    // Rolling feet: ω_calf × r·up, with ω_calf = ω_B + abduction rate about x_B + (hip + knee) rate about y_A.
+    std::array<Eigen::Vector3d, kNumFeet> v_roll_B;
+    const Eigen::Vector3d up_B = -obs.projected_gravity_B.normalized();
+    for (size_t i = 0; i < kNumFeet; ++i) {
+      const LegGeometry& leg = robot_.leg(static_cast<int>(i));
+      const Eigen::Vector3d qd_leg = robot_.LegAngles(obs.qd, static_cast<int>(i));
+      const double theta1 = leg.axis_sign[0] * q_leg[i][0];
+      const Eigen::Vector3d y_A(0.0, std::cos(theta1), std::sin(theta1));
+      const Eigen::Vector3d w_calf_B = obs.w_B + leg.axis_sign[0] * qd_leg[0] * Eigen::Vector3d::UnitX() +
+                                       (leg.axis_sign[1] * qd_leg[1] + leg.axis_sign[2] * qd_leg[2]) * y_A;
+      v_roll_B[i] = w_calf_B.cross(robot_.foot_radius_m() * up_B);
+    }
+    v_H_ = att.R_HB * estimator_.Update(p_BF_B, v_BF_B, obs.w_B, stance_weight, dt, &v_roll_B);
   }
 
   // Command ramp: bounded acceleration keeps step changes of the schedule from kicking the body.
@@ -135,6 +149,25 @@ Action TrotPolicy::Act(const Observation& obs) {
       RampTowards(command_.yaw_rate_radps, walking ? c.yaw_rate_radps : 0.0, params_.max_yaw_accel_radps2 * dt);
   const Eigen::Vector2d v_cmd(command_.vx_mps, command_.vy_mps);
   const Eigen::Vector2d v_err = v_H_.head<2>() - v_cmd;
+  const double yaw_err = w_H.z() - command_.yaw_rate_radps;
+  if (walking) {
+    // Integrators bounded so that their share of the correction alone cannot exceed the bound (anti-windup).
+    const double ki = params_.velocity_integral_gain, kiw = params_.yaw_rate_integral_gain;
+    v_integral_ -= v_err * dt;
+    if (ki > 0.0) v_integral_ = v_integral_.cwiseMax(-params_.max_velocity_correction_mps / ki)
+                                    .cwiseMin(params_.max_velocity_correction_mps / ki);
+    yaw_integral_ -= yaw_err * dt;
+    if (kiw > 0.0) yaw_integral_ = std::clamp(yaw_integral_, -params_.max_yaw_rate_correction_radps / kiw,
+                                              params_.max_yaw_rate_correction_radps / kiw);
+  }
+  const Eigen::Vector2d v_corr = (-params_.stance_velocity_gain * v_err + params_.velocity_integral_gain * v_integral_)
+                                     .cwiseMax(-params_.max_velocity_correction_mps)
+                                     .cwiseMin(params_.max_velocity_correction_mps);
+  const double yaw_corr = std::clamp(-params_.yaw_rate_gain * yaw_err + params_.yaw_rate_integral_gain * yaw_integral_,
+                                     -params_.max_yaw_rate_correction_radps, params_.max_yaw_rate_correction_radps);
+  const Eigen::Vector2d v_stance = v_cmd + v_corr;
+  const double yaw_stance = command_.yaw_rate_radps + yaw_corr;
+  std::array<Eigen::Vector3d, kNumFeet> v_target_H;
 
   // Foot targets in H.
   for (size_t i = 0; i < kNumFeet; ++i) {
@@ -144,9 +177,10 @@ Action TrotPolicy::Act(const Observation& obs) {
       // A standing foot stays put in the world while the body moves at the command: in H it moves at
       // −(v_cmd + ω_cmd ẑ × p). The joint PD on this moving target drives the body.
       const Eigen::Vector2d xy = p.head<2>();
-      const Eigen::Vector2d v_foot = v_cmd + command_.yaw_rate_radps * Eigen::Vector2d(-xy.y(), xy.x());
+      const Eigen::Vector2d v_foot = v_stance + yaw_stance * Eigen::Vector2d(-xy.y(), xy.x());
       p.head<2>() -= v_foot * dt;
       p.z() = foot_z_H;
+      v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), 0.0);
     } else {
       if (was_stance_[i]) p_liftoff_H_[i] = p;
       // Touchdown: eq. (2)–(4) at φ = +0.5 with gain d (the neutral point), plus Raibert's velocity feedback, and the
@@ -161,6 +195,7 @@ Action TrotPolicy::Act(const Observation& obs) {
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
       const double tau = std::min(1.0, schedule_[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
       p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
+      v_target_H[i] = SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
     }
     was_stance_[i] = schedule_[i].stance;
   }
@@ -195,12 +230,21 @@ Action TrotPolicy::Act(const Observation& obs) {
   a.kp = Eigen::VectorXd::Constant(nq, params_.stance_kp);
   a.kd = Eigen::VectorXd::Constant(nq, params_.stance_kd);
   a.tau_ff = Eigen::VectorXd::Zero(nq);
+  const Eigen::Matrix3d R_HB_target =
+      Eigen::Quaterniond(att.R_HB).slerp(params_.attitude_target_blend, Eigen::Quaterniond::Identity()).toRotationMatrix();
   for (size_t i = 0; i < kNumFeet; ++i) {
     const LegGeometry& leg = robot_.leg(static_cast<int>(i));
-    const Eigen::Vector3d p_B = att.R_HB.transpose() * p_target_H_[i];
+    const Eigen::Vector3d p_B = R_HB_target.transpose() * p_target_H_[i];
     const LegIkResult ik = SolveLegIkClamped(leg, p_B, params_.extension_ratio);
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
     if (params_.force_feed_forward) tau = -J[i].transpose() * (att.R_HB.transpose() * f_H[i]);
+    Eigen::Vector3d qd_des = Eigen::Vector3d::Zero();
+    if (params_.damping_feed_forward) {
+      // Damped least squares: bounded joint rates near a stretched (singular) leg.
+      const Eigen::Matrix3d& Ji = J[i];
+      const Eigen::Vector3d v_B = att.R_HB.transpose() * v_target_H[i];
+      qd_des = Ji.transpose() * (Ji * Ji.transpose() + 1e-4 * Eigen::Matrix3d::Identity()).ldlt().solve(v_B);
+    }
     for (size_t k = 0; k < 3; ++k) {
       const int qi = leg.q_index[k];
       a.q_target[qi] = ik.q[static_cast<int>(k)];
@@ -209,6 +253,7 @@ Action TrotPolicy::Act(const Observation& obs) {
         a.kp[qi] = params_.swing_kp;
         a.kd[qi] = params_.swing_kd;
       }
+      a.tau_ff[qi] += a.kd[qi] * qd_des[static_cast<int>(k)];
     }
   }
   a.raw = a.q_target - model.config().default_q;

@@ -48,6 +48,8 @@ class TrotPolicy final : public Policy {
   bool first_step_ = true;
   VelocityCommand command_;  // the ramped command
   Eigen::Vector3d v_H_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d v_integral_ = Eigen::Vector2d::Zero();  // ∫(v_cmd − v) dt [m]
+  double yaw_integral_ = 0.0;                              // ∫(ω_cmd − ω) dt [rad]
   std::array<FootSchedule, kNumFeet> schedule_{};
   std::array<bool, kNumFeet> was_stance_{true, true, true, true};
   std::array<Eigen::Vector3d, kNumFeet> p_target_H_;

@@ -1,0 +1,139 @@
+// The issue's flat-ground checks of builtin:trot, run through bench::RunEpisode and scored with metrics/:
+// both robots, random initial yaw and small pose noise, vx ∈ {0.3, 0.6, 1.0} m/s, vy 0.3 m/s, yaw rate 0.5 rad/s and a
+// schedule changing every 5 s; no falls, mean ‖v_xy − c_xy‖ ≤ 0.10 m/s, mean |ω_z − c_ωz| ≤ 0.15 rad/s, the first
+// second after the start and after each change excluded (EpisodeRecord::settle_window_s).
+//
+// CI runs a reduced matrix (2 seeds of 20 s; about 3 s of wall time at ~150× real time). The full matrix of the issue (10 seeds, 20 s) runs with
+//   TROT_WALK_FULL=1 build/tests/bench_trot_walk_test
+// and prints the table recorded in docs/trot.md. TROT_WALK_SEEDS / TROT_WALK_SECONDS override either.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bench/episode.h"
+#include "metrics/falls.h"
+#include "metrics/tracking.h"
+#include "policies/builtin/builtin_policy.h"
+#include "robots/robot_loader.h"
+
+namespace locobench::bench {
+namespace {
+
+struct Case {
+  std::string label;
+  std::vector<CommandSegment> commands;
+};
+
+std::vector<Case> Cases(double seconds) {
+  auto constant = [](const std::string& label, double vx, double vy, double wz) {
+    return Case{label, {CommandSegment{0.0, {vx, vy, wz}}}};
+  };
+  std::vector<Case> cases{constant("vx 0.3", 0.3, 0.0, 0.0), constant("vx 0.6", 0.6, 0.0, 0.0),
+                          constant("vx 1.0", 1.0, 0.0, 0.0), constant("vy 0.3", 0.0, 0.3, 0.0),
+                          constant("yaw 0.5", 0.0, 0.0, 0.5)};
+  // Every 5 s a new command: forward, sideways, turning while walking, fast forward.
+  const std::vector<policies::VelocityCommand> schedule{{0.6, 0.0, 0.0}, {0.0, 0.3, 0.0}, {0.3, 0.0, -0.5},
+                                                        {1.0, 0.0, 0.0}};
+  Case changing{"schedule 5 s", {}};
+  for (size_t k = 0; k < schedule.size() && 5.0 * static_cast<double>(k) < seconds; ++k) {
+    changing.commands.push_back(CommandSegment{5.0 * static_cast<double>(k), schedule[k]});
+  }
+  cases.push_back(changing);
+  return cases;
+}
+
+int EnvInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atoi(v) : fallback;
+}
+double EnvDouble(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atof(v) : fallback;
+}
+
+struct CaseResult {
+  int episodes = 0, falls = 0;
+  double lin_sum = 0.0, lin_max = 0.0, yaw_sum = 0.0, yaw_max = 0.0;
+  int scored = 0;
+  std::string first_fall;
+};
+
+class TrotWalkTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TrotWalkTest, FlatGroundTracking) {
+  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
+  robots::LoadOptions options;
+  options.load_visual_meshes = false;
+  options.warn = [](const std::string&) {};
+  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  const nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, GetParam());
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
+
+  const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
+  const int seeds = EnvInt("TROT_WALK_SEEDS", full ? 10 : 2);
+  const double seconds = EnvDouble("TROT_WALK_SECONDS", 20.0);
+
+  std::cout << "builtin:trot on " << GetParam() << ", flat ground, " << seeds << " seeds × " << seconds
+            << " s, random yaw, joint noise ±0.05 rad, spawn xy ±0.1 m\n";
+  std::cout << "| case | falls | mean ‖v_xy − c_xy‖ [m/s] (worst seed) | mean |ω_z − c_ωz| [rad/s] (worst seed) |\n"
+            << "|---|---|---|---|\n";
+  double wall_s = 0.0, simulated_s = 0.0;
+  for (const Case& c : Cases(seconds)) {
+    CaseResult r;
+    for (int seed = 0; seed < seeds; ++seed) {
+      EpisodeSetup setup;
+      setup.robot = &model;
+      setup.policy = policy.get();
+      setup.length_s = seconds;
+      setup.settle_window_s = 1.0;
+      setup.commands = c.commands;
+      setup.init.random_yaw = true;
+      setup.init.joint_noise_rad = 0.05;
+      setup.init.base_xy_noise_m = 0.1;
+      setup.seed = 1000 + static_cast<std::uint64_t>(seed);
+      const auto t0 = std::chrono::steady_clock::now();
+      const metrics::EpisodeRecord record = RunEpisode(setup);
+      wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      simulated_s += record.samples.empty() ? 0.0 : record.samples.back().state.time_s;
+      ++r.episodes;
+      if (record.termination != metrics::Termination::kNone) {
+        ++r.falls;
+        if (r.first_fall.empty()) {
+          std::ostringstream why;
+          why << "seed " << setup.seed << " at " << record.termination_time_s << " s: " << record.termination_detail;
+          r.first_fall = why.str();
+        }
+      }
+      const metrics::TrackingErrors e = metrics::ComputeTracking(record);
+      if (e.lin_vel_error_mps.has_value() && e.yaw_rate_error_radps.has_value()) {
+        r.lin_sum += *e.lin_vel_error_mps.value;
+        r.yaw_sum += *e.yaw_rate_error_radps.value;
+        r.lin_max = std::max(r.lin_max, *e.lin_vel_error_mps.value);
+        r.yaw_max = std::max(r.yaw_max, *e.yaw_rate_error_radps.value);
+        ++r.scored;
+      }
+    }
+    const double lin = r.scored > 0 ? r.lin_sum / r.scored : NAN;
+    const double yaw = r.scored > 0 ? r.yaw_sum / r.scored : NAN;
+    std::cout << std::fixed << std::setprecision(3) << "| " << c.label << " | " << r.falls << "/" << r.episodes
+              << " | " << lin << " (" << r.lin_max << ") | " << yaw << " (" << r.yaw_max << ") |"
+              << (r.first_fall.empty() ? "" : "  first fall: " + r.first_fall) << "\n";
+    EXPECT_EQ(r.falls, 0) << GetParam() << " " << c.label << ": " << r.first_fall;
+    EXPECT_LE(lin, 0.10) << GetParam() << " " << c.label;
+    EXPECT_LE(yaw, 0.15) << GetParam() << " " << c.label;
+  }
+  std::cout << std::setprecision(1) << "simulated " << simulated_s << " s in " << wall_s << " s of wall time ("
+            << simulated_s / std::max(wall_s, 1e-9) << "× real time)\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, TrotWalkTest, ::testing::Values("go1", "ask1"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace locobench::bench
