@@ -75,6 +75,7 @@ TEST(SeedActor, OnnxGraphMatchesDirectEvaluation) {
     for (int k = 0; k < 12; ++k) max_error = std::max(max_error, double(std::abs(a[k] - ref.actions(k))));
     for (int k = 0; k < 3; ++k) max_error = std::max(max_error, double(std::abs(v[k] - ref.estimated_base_velocity(k))));
   }
+  RecordProperty("max_abs_error", std::to_string(max_error * 1e6) + "e-6");
   EXPECT_LT(max_error, 1e-5);
 }
 
@@ -98,6 +99,7 @@ TEST(SeedActor, OpenCvDnnAgrees) {
     ASSERT_EQ(a.size(), b.size());
     for (size_t k = 0; k < a.size(); ++k) max_error = std::max(max_error, double(std::abs(a[k] - b[k])));
   }
+  RecordProperty("opencv_max_abs_difference", std::to_string(max_error * 1e6) + "e-6");
   EXPECT_LT(max_error, 1e-5);
 }
 
