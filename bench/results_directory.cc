@@ -1,12 +1,20 @@
 #include "bench/results_directory.h"
 
+#include <filesystem>
+#include <set>
+
 #include "bench/build_info.h"
+#include "bench/runner.h"
+#include "common/error.h"
 #include "reports/height_grid.h"
 #include "reports/results_dir.h"
+#include "reports/results_json.h"
 #include "terrains/heightfield.h"
 
 namespace locobench::bench {
 namespace {
+
+namespace fs = std::filesystem;
 
 reports::HeightGrid ToHeightGrid(const terrains::Heightfield& hf) {
   // Heightfield samples sit on grid vertices; the plot's cells are centred on them.
@@ -36,21 +44,47 @@ reports::Context MakeContext(const Suite& suite, int jobs) {
   return context;
 }
 
-reports::Results WriteResultsDirectory(const Suite& suite, RunOutput run, reports::Context context,
-                                       const std::string& dir) {
+ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool resume)
+    : dir_(std::move(dir)), suite_(suite) {
+  fs::create_directories(dir_);
+  const fs::path journal_path = fs::path(dir_) / "journal.jsonl";
+  if (resume && fs::exists(journal_path)) {
+    std::set<std::string> ids;
+    for (const EpisodeSpec& spec : ExpandSuite(suite)) ids.insert(spec.id);
+    std::ifstream in(journal_path);
+    std::string line;
+    int line_number = 0;
+    while (std::getline(in, line)) {
+      ++line_number;
+      try {
+        reports::EpisodeRow row =
+            reports::EpisodeFromJsonLine(line, journal_path.string() + ":" + std::to_string(line_number));
+        if (ids.count(row.id)) journal_rows_[row.id] = std::move(row);
+      } catch (const InputError&) {
+        // A line cut short by a killed run: that episode runs again.
+      }
+    }
+  }
+  journal_.open(journal_path, resume ? std::ios::app : std::ios::trunc);
+  if (!journal_) throw InputError(journal_path.string(), "", "cannot write the run journal");
+}
+
+void ResultsDirectory::RecordEpisode(const EpisodeSpec& spec, reports::EpisodeRow* row,
+                                     const metrics::EpisodeRecord* record) {
+  if (record != nullptr && spec.keep_trace) {
+    std::optional<reports::HeightGrid> grid;
+    if (const auto terrain = MakeEpisodeTerrain(suite_, spec)) grid = ToHeightGrid(*terrain);
+    reports::WriteEpisodeArtifacts(dir_, *record, row, grid);
+  }
+  journal_ << reports::EpisodeToJsonLine(*row) << '\n';
+  journal_.flush();
+}
+
+reports::Results ResultsDirectory::Finish(std::vector<reports::EpisodeRow> rows, reports::Context context) {
   reports::Results results;
   results.context = std::move(context);
-  results.episodes = std::move(run.episodes);
-  for (const KeptEpisode& kept : run.kept) {
-    reports::EpisodeRow* row = nullptr;
-    for (auto& candidate : results.episodes) {
-      if (candidate.id == kept.spec.id) row = &candidate;
-    }
-    std::optional<reports::HeightGrid> grid;
-    if (const auto terrain = MakeEpisodeTerrain(suite, kept.spec)) grid = ToHeightGrid(*terrain);
-    reports::WriteEpisodeArtifacts(dir, kept.record, row, grid);
-  }
-  reports::WriteResultsDirectory(dir, &results);
+  results.episodes = std::move(rows);
+  reports::WriteResultsDirectory(dir_, &results);
   return results;
 }
 

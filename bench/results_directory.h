@@ -1,10 +1,17 @@
-// Writing a results directory (docs/results.md): results.json, summary.md, traces/*.csv and plots/*.png.
+// Writing a results directory (docs/results.md) while a suite runs, so that nothing is lost if the run stops:
+//   journal.jsonl   one line per finished episode (its results.json row), appended and flushed as it finishes;
+//   traces/, plots/ the marked episodes' trace CSV and plots, written as each finishes;
+//   results.json, summary.md, sweep plots: at the end, from all the rows (reports/results_dir.h), atomically.
+// `locobench run --resume` reads the journal and runs only the episodes it lacks.
 #pragma once
 
+#include <fstream>
+#include <map>
 #include <string>
+#include <vector>
 
-#include "bench/runner.h"
 #include "bench/suite.h"
+#include "metrics/episode_record.h"
 #include "reports/results_model.h"
 
 namespace locobench::bench {
@@ -12,9 +19,29 @@ namespace locobench::bench {
 // results.json's context for a run of `suite` on this build and machine.
 reports::Context MakeContext(const Suite& suite, int jobs);
 
-// Writes the traces and plots of the kept episodes, then (reports/results_dir.h) the aggregates, thresholds, sweep
-// plots, summary.md and results.json, each atomically. Returns the results as written.
-reports::Results WriteResultsDirectory(const Suite& suite, RunOutput run, reports::Context context,
-                                       const std::string& dir);
+class ResultsDirectory {
+ public:
+  // Creates dir. resume: keep the journal of an earlier run (its rows are returned by journal_rows()); otherwise
+  // start a new one.
+  ResultsDirectory(std::string dir, const Suite& suite, bool resume);
+
+  // Rows of the journal that belong to this suite's episodes, by id (the last line per id wins; a torn last line,
+  // from a run that was killed while writing, is skipped).
+  const std::map<std::string, reports::EpisodeRow>& journal_rows() const { return journal_rows_; }
+
+  // After one episode: writes its trace and plots when the suite marks it (setting row->trace), then its journal line.
+  void RecordEpisode(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record);
+
+  // Aggregates, thresholds, sweep plots, summary.md and results.json from the rows (in ExpandSuite order).
+  reports::Results Finish(std::vector<reports::EpisodeRow> rows, reports::Context context);
+
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  const Suite& suite_;
+  std::map<std::string, reports::EpisodeRow> journal_rows_;
+  std::ofstream journal_;
+};
 
 }  // namespace locobench::bench

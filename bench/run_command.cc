@@ -22,6 +22,7 @@ struct RunArgs {
   int jobs = 0;
   bool quiet = false;
   bool json_output = false;
+  bool resume = false;
 };
 
 std::string FormatDuration(double seconds) {
@@ -50,49 +51,66 @@ void RunSuiteCommand(const RunArgs& args) {
       }
     }
   }
+  ResultsDirectory directory(out, suite, args.resume);
+  std::vector<EpisodeSpec> todo;
+  for (const EpisodeSpec& spec : episodes) {
+    if (!directory.journal_rows().count(spec.id)) todo.push_back(spec);
+  }
   const bool live_progress = !args.quiet && isatty(STDERR_FILENO);
   if (!args.quiet) {
     std::cerr << "locobench run " << suite.name << ": " << episodes.size() << " episodes of "
               << suite.episode_length_s << " s on " << jobs << " worker(s) → " << out << "\n";
+    if (todo.size() < episodes.size()) {
+      std::cerr << "  resuming: " << episodes.size() - todo.size() << " episodes are in the journal, " << todo.size()
+                << " to run\n";
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   RunOptions options;
   options.jobs = jobs;
-  options.on_episode = [&](const reports::EpisodeRow& row, size_t done, size_t total) {
-    if (row.status == reports::EpisodeStatus::kError) {
-      if (!args.quiet) std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row.id << ": " << row.message << "\n";
+  options.on_episode = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
+                           size_t done, size_t total) {
+    directory.RecordEpisode(spec, row, record);
+    if (row->status == reports::EpisodeStatus::kError && !args.quiet) {
+      std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row->id << ": " << row->message << "\n";
     }
     if (!live_progress) return;
     const double t = elapsed_s();
-    const double per_min = done / t * 60.0;
     const double eta = (total - done) * t / done;
-    std::fprintf(stderr, "\r\033[K  %zu/%zu episodes  %.1f/min  elapsed %s  ETA %s", done, total, per_min,
+    std::fprintf(stderr, "\r\033[K  %zu/%zu episodes  %.1f/min  elapsed %s  ETA %s", done, total, done / t * 60.0,
                  FormatDuration(t).c_str(), FormatDuration(eta).c_str());
     std::fflush(stderr);
   };
-  RunOutput run = RunEpisodes(suite, resources, episodes, options);
+  const std::vector<reports::EpisodeRow> ran = RunEpisodes(suite, resources, todo, options);
   const double wall_s = elapsed_s();
   if (live_progress) std::fprintf(stderr, "\r\033[K");
 
-  const reports::Results results = WriteResultsDirectory(suite, std::move(run), MakeContext(suite, jobs), out);
+  // Rows in suite order: from this run, or from the journal.
+  std::map<std::string, reports::EpisodeRow> by_id = directory.journal_rows();
+  for (const auto& row : ran) by_id[row.id] = row;
+  std::vector<reports::EpisodeRow> rows;
+  for (const EpisodeSpec& spec : episodes) rows.push_back(by_id.at(spec.id));
+  const reports::Results results = directory.Finish(std::move(rows), MakeContext(suite, jobs));
+
   std::map<std::string, int> statuses;
   for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];
   std::string counts;
   for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
-  const double simulated_s = static_cast<double>(episodes.size()) * suite.episode_length_s;
+  const double simulated_s = static_cast<double>(todo.size()) * suite.episode_length_s;
   const std::string results_path = (std::filesystem::path(out) / "results.json").string();
   if (args.json_output) {
     const nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
                                     {"statuses", statuses},        {"jobs", jobs},
-                                    {"wall_s", wall_s},            {"episodes_per_min", episodes.size() / wall_s * 60.0},
+                                    {"ran", todo.size()},          {"wall_s", wall_s},
+                                    {"episodes_per_min", todo.size() / wall_s * 60.0},
                                     {"real_time_factor", simulated_s / wall_s}, {"results", results_path}};
     std::cout << summary.dump(2) << "\n";
   } else {
-    std::printf("%s: %zu episodes (%s) in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
-                suite.name.c_str(), episodes.size(), counts.c_str(), FormatDuration(wall_s).c_str(),
-                episodes.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
+    std::printf("%s: %zu episodes (%s); ran %zu in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
+                suite.name.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
+                todo.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
   }
 }
 
@@ -108,6 +126,8 @@ void AddRunCommand(CLI::App& root) {
   run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");
+  run->add_flag("--resume", args->resume,
+                "keep the episodes already in DIR/journal.jsonl (from a run that stopped) and run only the rest");
   run->add_flag("--json", args->json_output, "print the final summary as JSON (results.json has everything)");
   run->callback([args] { RunSuiteCommand(*args); });
 }

@@ -51,6 +51,36 @@ reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   return row;
 }
 
+// Everything an episode needs, its randomisation drawn from the episode's own stream.
+EpisodeSetup MakeSetup(const Suite& suite, const EpisodeSpec& spec, const robots::RobotModel& robot,
+                       const terrains::Heightfield* terrain, policies::Policy& policy) {
+  EpisodeSetup setup;
+  setup.robot = &robot;
+  setup.terrain = terrain;
+  setup.policy = &policy;
+  setup.world = suite.world;
+  // A neural policy was trained at its own control period; built-in ones follow the suite's decimation.
+  const bool neural = !suite.policies[spec.policy].package_path.empty();
+  setup.decimation = neural ? std::max(1, static_cast<int>(std::lround(policy.control_dt_s() / suite.world.dt_s)))
+                            : suite.decimation;
+  setup.length_s = suite.episode_length_s;
+  setup.settle_window_s = suite.settle_window_s;
+  setup.commands = suite.commands[spec.command].segments;
+  setup.gait = suite.gait;
+  setup.init = suite.init;
+  // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x.
+  if (terrains::FindTerrainType(suite.terrains[spec.terrain].spec.type).directional) setup.init.random_yaw = false;
+  setup.seed = spec.episode_seed;
+  const Randomisation& r = suite.randomisation;
+  terrains::Rng rng(terrains::MixSeed(spec.episode_seed, terrains::HashName("episode.randomisation")));
+  setup.world.friction = rng.Uniform(r.friction_min, r.friction_max);
+  setup.world.added_base_mass_kg = rng.Uniform(r.added_base_mass_min_kg, r.added_base_mass_max_kg);
+  setup.perturbations.motor_strength = rng.Uniform(r.motor_strength_min, r.motor_strength_max);
+  setup.perturbations.push_interval_s = r.push_interval_s;
+  setup.perturbations.push_max_velocity_mps = r.push_max_velocity_mps;
+  return setup;
+}
+
 }  // namespace
 
 SuiteResources LoadSuiteResources(const Suite& suite) {
@@ -82,11 +112,9 @@ std::unique_ptr<terrains::Heightfield> MakeEpisodeTerrain(const Suite& suite, co
   return std::make_unique<terrains::Heightfield>(terrains::MakeTerrain(terrain, seed));
 }
 
-RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const std::vector<EpisodeSpec>& episodes,
-                      const RunOptions& options) {
-  RunOutput output;
-  output.episodes.resize(episodes.size());
-  std::vector<std::unique_ptr<metrics::EpisodeRecord>> kept(episodes.size());
+std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteResources& resources,
+                                             const std::vector<EpisodeSpec>& episodes, const RunOptions& options) {
+  std::vector<reports::EpisodeRow> rows(episodes.size());
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
   size_t done = 0;
@@ -95,51 +123,25 @@ RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const
     const EpisodeSpec& spec = episodes[i];
     reports::EpisodeRow row = BaseRow(suite, spec);
     const robots::RobotModel& robot = resources.robots[spec.robot];
+    std::unique_ptr<metrics::EpisodeRecord> record;
     try {
       const std::string& policy_error = resources.policy_errors[spec.policy][spec.robot];
       if (!policy_error.empty()) throw std::runtime_error("the policy cannot drive this robot: " + policy_error);
       std::unique_ptr<policies::Policy> policy = MakePolicy(suite, suite.policies[spec.policy], robot);
       const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(suite, spec);
-
-      EpisodeSetup setup;
-      setup.robot = &robot;
-      setup.terrain = terrain.get();
-      setup.policy = policy.get();
-      setup.world = suite.world;
-      // A neural policy was trained at its own control period; built-in ones follow the suite's decimation.
-      const bool neural = !suite.policies[spec.policy].package_path.empty();
-      setup.decimation = neural ? std::max(1, static_cast<int>(std::lround(policy->control_dt_s() / suite.world.dt_s)))
-                                : suite.decimation;
-      setup.length_s = suite.episode_length_s;
-      setup.settle_window_s = suite.settle_window_s;
-      setup.commands = suite.commands[spec.command].segments;
-      setup.gait = suite.gait;
-      setup.init = suite.init;
-      // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x.
-      if (terrains::FindTerrainType(suite.terrains[spec.terrain].spec.type).directional) setup.init.random_yaw = false;
-      setup.seed = spec.episode_seed;
-      // Randomisation: drawn from the episode's own stream.
-      const Randomisation& r = suite.randomisation;
-      terrains::Rng rng(terrains::MixSeed(spec.episode_seed, terrains::HashName("episode.randomisation")));
-      setup.world.friction = rng.Uniform(r.friction_min, r.friction_max);
-      setup.world.added_base_mass_kg = rng.Uniform(r.added_base_mass_min_kg, r.added_base_mass_max_kg);
-      setup.perturbations.motor_strength = rng.Uniform(r.motor_strength_min, r.motor_strength_max);
-      setup.perturbations.push_interval_s = r.push_interval_s;
-      setup.perturbations.push_max_velocity_mps = r.push_max_velocity_mps;
-
-      metrics::EpisodeRecord record = RunEpisode(setup);
-      row.status = reports::StatusFromTermination(record.termination);
-      row.message = record.termination_detail;
-      row.metrics = metrics::ComputeEpisodeMetrics(record);
-      if (spec.keep_trace) kept[i] = std::make_unique<metrics::EpisodeRecord>(std::move(record));
+      record = std::make_unique<metrics::EpisodeRecord>(
+          RunEpisode(MakeSetup(suite, spec, robot, terrain.get(), *policy)));
+      row.status = reports::StatusFromTermination(record->termination);
+      row.message = record->termination_detail;
+      row.metrics = metrics::ComputeEpisodeMetrics(*record);
     } catch (const std::exception& error) {
       row.status = reports::EpisodeStatus::kError;
       row.message = error.what();
     }
     std::lock_guard<std::mutex> lock(report_mutex);
-    output.episodes[i] = row;
+    rows[i] = std::move(row);
     ++done;
-    if (options.on_episode) options.on_episode(output.episodes[i], done, episodes.size());
+    if (options.on_episode) options.on_episode(spec, &rows[i], record.get(), done, episodes.size());
   };
 
   auto worker = [&] {
@@ -150,11 +152,7 @@ RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& thread : threads) thread.join();
-
-  for (size_t i = 0; i < episodes.size(); ++i) {
-    if (kept[i]) output.kept.push_back(KeptEpisode{episodes[i], std::move(*kept[i])});
-  }
-  return output;
+  return rows;
 }
 
 }  // namespace locobench::bench

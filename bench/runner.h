@@ -17,19 +17,11 @@ namespace locobench::bench {
 
 struct RunOptions {
   int jobs = 1;
-  // Called after each finished episode (from the worker that ran it, serialised), for progress and journals.
-  std::function<void(const reports::EpisodeRow&, size_t done, size_t total)> on_episode;
-};
-
-// An episode whose record is kept for its trace and plots.
-struct KeptEpisode {
-  EpisodeSpec spec;
-  metrics::EpisodeRecord record;
-};
-
-struct RunOutput {
-  std::vector<reports::EpisodeRow> episodes;  // in ExpandSuite order
-  std::vector<KeptEpisode> kept;              // the episodes the suite marks for traces, in ExpandSuite order
+  // Called after each finished episode, serialised (one at a time, from the worker that ran it): for progress, the
+  // journal and the episode's files. `record` is null when the episode failed before it could run.
+  std::function<void(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
+                     size_t done, size_t total)>
+      on_episode;
 };
 
 // What a run needs loaded once and shared read-only by every worker.
@@ -42,8 +34,8 @@ struct SuiteResources {
 // Loads the suite's robots (InputError on a bad robot: nothing runs) and checks each policy against each robot.
 SuiteResources LoadSuiteResources(const Suite& suite);
 
-// Runs the given episodes (a subset of ExpandSuite(suite), e.g. those a journal lacks).
-RunOutput RunEpisodes(const Suite& suite, const SuiteResources& resources, const std::vector<EpisodeSpec>& episodes,
+// Runs the given episodes (a subset of ExpandSuite(suite), e.g. those a journal lacks); rows in the given order.
+std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteResources& resources, const std::vector<EpisodeSpec>& episodes,
                       const RunOptions& options);
 
 // The terrain an episode walks on: the same for every robot and policy of a (terrain, difficulty, seed), so that

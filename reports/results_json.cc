@@ -336,6 +336,18 @@ void WriteResultsJson(const Results& results, const std::string& path) {
   WriteFileAtomically(path, ResultsToJsonString(results));
 }
 
+std::string EpisodeToJsonLine(const EpisodeRow& episode) { return EpisodeToJson(episode).dump(); }
+
+EpisodeRow EpisodeFromJsonLine(const std::string& line, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::parse_error& e) {
+    throw InputError(source, "", std::string("not valid JSON: ") + e.what());
+  }
+  return ReadEpisode(Reader(source), j, "");
+}
+
 Results ResultsFromJsonString(const std::string& text, const std::string& source) {
   json j;
   try {

@@ -22,4 +22,9 @@ void WriteResultsJson(const Results& results, const std::string& path);
 Results ResultsFromJsonString(const std::string& text, const std::string& source);
 Results ReadResultsJson(const std::string& path);
 
+// One episode row as a single line of JSON (the run journal, journal.jsonl) and back; the same form as an element of
+// results.json's "episodes".
+std::string EpisodeToJsonLine(const EpisodeRow& episode);
+EpisodeRow EpisodeFromJsonLine(const std::string& line, const std::string& source);
+
 }  // namespace locobench::reports

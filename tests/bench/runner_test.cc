@@ -95,9 +95,9 @@ TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
   EXPECT_FALSE(episodes[1].keep_trace);
 }
 
-std::string EpisodesJson(const RunOutput& run) {
+std::string EpisodesJson(const std::vector<reports::EpisodeRow>& rows) {
   reports::Results results;
-  results.episodes = run.episodes;
+  results.episodes = rows;
   return json::parse(reports::ResultsToJsonString(results))["episodes"].dump();
 }
 
@@ -146,9 +146,9 @@ TEST(RunnerTest, APolicyThatOutputsNanDivergesWhileTheOthersComplete) {
   doc["policies"] = {"builtin:stand", {{"path", WriteNanPolicy(dir / "nan-policy").string()}}};
   doc["terrains"] = {{{"type", "flat"}}};
   const Suite suite = ParseSuite(doc, (dir / "suite.json").string());
-  const RunOutput run = RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), RunOptions{});
-  ASSERT_EQ(run.episodes.size(), 4u);
-  for (const auto& row : run.episodes) {
+  const auto rows = RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), RunOptions{});
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows) {
     if (row.policy == "builtin:stand") {
       EXPECT_EQ(row.status, reports::EpisodeStatus::kCompleted) << row.id << ": " << row.message;
     } else {
@@ -158,11 +158,29 @@ TEST(RunnerTest, APolicyThatOutputsNanDivergesWhileTheOthersComplete) {
   }
 }
 
+// The run as `locobench run` does it: every episode recorded as it finishes, then the directory finished.
+reports::Results RunIntoDirectory(const Suite& suite, const std::vector<EpisodeSpec>& episodes, const fs::path& dir,
+                                  bool resume) {
+  ResultsDirectory directory(dir.string(), suite, resume);
+  std::vector<EpisodeSpec> todo;
+  for (const auto& spec : episodes) {
+    if (!directory.journal_rows().count(spec.id)) todo.push_back(spec);
+  }
+  RunOptions options;
+  options.jobs = 2;
+  options.on_episode = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
+                           size_t, size_t) { directory.RecordEpisode(spec, row, record); };
+  std::map<std::string, reports::EpisodeRow> by_id = directory.journal_rows();
+  for (auto& row : RunEpisodes(suite, LoadSuiteResources(suite), todo, options)) by_id[row.id] = row;
+  std::vector<reports::EpisodeRow> rows;
+  for (const auto& spec : episodes) rows.push_back(by_id.at(spec.id));
+  return directory.Finish(std::move(rows), MakeContext(suite, 2));
+}
+
 TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
   const fs::path dir = TempDir("results");
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
-  RunOutput run = RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), RunOptions{2, {}});
-  WriteResultsDirectory(suite, std::move(run), MakeContext(suite, 2), dir.string());
+  RunIntoDirectory(suite, ExpandSuite(suite), dir, false);
 
   std::ifstream schema_file(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json");
   reports::testing::SchemaSubsetValidator validator(json::parse(schema_file));
@@ -178,6 +196,21 @@ TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_flat_0_forward_seed3_velocity.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_random_uniform_0.5_forward_seed3_terrain.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "success_random_uniform.png"));
+}
+
+// A run that stopped after some episodes (its journal holds them, the last line torn) resumes to the same episodes
+// as an uninterrupted run.
+TEST(RunnerTest, ResumeFromAJournalGivesTheSameEpisodes) {
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  const auto episodes = ExpandSuite(suite);
+  const reports::Results full = RunIntoDirectory(suite, episodes, TempDir("full"), false);
+
+  const fs::path dir = TempDir("resumed");
+  const std::vector<EpisodeSpec> first_half(episodes.begin(), episodes.begin() + 5);
+  RunIntoDirectory(suite, first_half, dir, false);
+  std::ofstream(dir / "journal.jsonl", std::ios::app) << "{\"id\": \"go1/builtin:trot/fl";  // killed mid-write
+  const reports::Results resumed = RunIntoDirectory(suite, episodes, dir, true);
+  EXPECT_EQ(EpisodesJson(full.episodes), EpisodesJson(resumed.episodes));
 }
 
 }  // namespace
