@@ -64,9 +64,11 @@ policies::Observation Observe(const robots::RobotState& s, const std::vector<Obs
     const Eigen::Vector2d p_xy = s.p_WB.head<2>();
     if (terrain) {
       const auto heights = terrains::ScanHeights(*terrain, p_xy, Yaw(s.R_WB));
-      for (int i = 0; i < terrains::kHeightScanPoints; ++i) obs.height_scan[i] = heights[static_cast<size_t>(i)];
+      for (int i = 0; i < terrains::kHeightScanPoints; ++i) {
+        obs.height_scan[i] = s.p_WB.z() - heights[static_cast<size_t>(i)];
+      }
     } else {
-      obs.height_scan.setZero();
+      obs.height_scan.setConstant(s.p_WB.z());
     }
   }
   return obs;

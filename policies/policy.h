@@ -57,6 +57,8 @@ struct Observation {
   VelocityCommand command;
   GaitCommand gait;
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();
+  // Height of the base origin above the terrain at each of the 187 scan points (terrains/height_scan.h order) [m]:
+  // base_z − h. legged_gym's observation is clip(this − 0.5, −1, 1) · 5.
   Eigen::VectorXd height_scan;
   std::array<bool, 4> foot_contacts{false, false, false, false};
 };
