@@ -70,9 +70,11 @@ void RunSuiteCommand(const RunArgs& args) {
 
   RunOptions options;
   options.jobs = jobs;
+  double simulated_s = 0.0;  // episodes that fall end early: the real-time factor counts what was simulated
   options.on_episode = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
                            size_t done, size_t total) {
     directory.RecordEpisode(spec, row, record);
+    if (record != nullptr) simulated_s += static_cast<double>(record->samples.size()) * record->control_dt_s;
     if (row->status == reports::EpisodeStatus::kError && !args.quiet) {
       std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row->id << ": " << row->message << "\n";
     }
@@ -98,7 +100,6 @@ void RunSuiteCommand(const RunArgs& args) {
   for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];
   std::string counts;
   for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
-  const double simulated_s = static_cast<double>(todo.size()) * suite.episode_length_s;
   const std::string results_path = (std::filesystem::path(out) / "results.json").string();
   if (args.json_output) {
     const nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
