@@ -104,6 +104,9 @@ void Visit(V& v, TrotParams* p) {
   v("stance_length_m", &p->stance_length_m);
   v("stance_x_offset_m", &p->stance_x_offset_m);
   v("body_height_m", &p->body_height_m);
+  v("estimate_ground_slope", &p->estimate_ground_slope);
+  v("ground_slope_time_constant_s", &p->ground_slope_time_constant_s);
+  v("max_ground_slope", &p->max_ground_slope);
   v("velocity_feedback_s", &p->velocity_feedback_s);
   v("max_feedback_step_m", &p->max_feedback_step_m);
   v("stance_velocity_gain", &p->stance_velocity_gain);

@@ -27,6 +27,11 @@ struct TrotParams {
   double stance_length_m = 0.0;   // L [m]
   double stance_x_offset_m = 0.0; // added to the default-pose stance centre [m]
   double body_height_m = 0.0;     // base origin above the ground [m]
+  // Ground slope from the stance feet (a plane z = a + b x + c y in H fitted to where each foot last stood, low-passed):
+  // foot targets follow the plane, so a blind robot on a slope does not reach for ground that is not there.
+  bool estimate_ground_slope = true;
+  double ground_slope_time_constant_s = 0.3;
+  double max_ground_slope = 0.5;  // |b|, |c| bound [-]
 
   // Foot placement: touchdown = p_norm + Raibert offset (φ = +0.5, gain d) + k_v·(v − v_cmd).
   double velocity_feedback_s = 0.05;  // k_v [s]

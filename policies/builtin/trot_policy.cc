@@ -59,6 +59,8 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   v_H_.setZero();
   v_integral_.setZero();
   yaw_integral_ = 0.0;
+  has_stood_.fill(false);
+  ground_slope_.setZero();
   was_stance_.fill(true);
   for (int i = 0; i < kNumFeet; ++i) {
     const Eigen::Vector2d xy = NominalFootPosition(stance_, i);
@@ -169,6 +171,30 @@ Action TrotPolicy::Act(const Observation& obs) {
   const double yaw_stance = command_.yaw_rate_radps + yaw_corr;
   std::array<Eigen::Vector3d, kNumFeet> v_target_H;
 
+  // Ground slope: where the feet stand (pressed down by the stance forces, so on the ground), once all four have stood.
+  if (params_.estimate_ground_slope && walking) {
+    for (size_t i = 0; i < kNumFeet; ++i) {
+      if (schedule_[i].stance && schedule_[i].progress > 0.2) {
+        p_last_stance_H_[i] = att.R_HB * p_BF_B[i];
+        has_stood_[i] = true;
+      }
+    }
+    if (std::all_of(has_stood_.begin(), has_stood_.end(), [](bool b) { return b; })) {
+      Eigen::Matrix<double, kNumFeet, 3> A;
+      Eigen::Matrix<double, kNumFeet, 1> z;
+      for (size_t i = 0; i < kNumFeet; ++i) {
+        A.row(static_cast<int>(i)) << 1.0, p_last_stance_H_[i].x(), p_last_stance_H_[i].y();
+        z[static_cast<int>(i)] = p_last_stance_H_[i].z();
+      }
+      const Eigen::Vector3d plane = A.colPivHouseholderQr().solve(z);
+      const Eigen::Vector2d slope =
+          plane.tail<2>().cwiseMax(-params_.max_ground_slope).cwiseMin(params_.max_ground_slope);
+      ground_slope_ += (1.0 - std::exp(-dt / params_.ground_slope_time_constant_s)) * (slope - ground_slope_);
+    }
+  }
+  // Stance height above the ground plane under foot position xy.
+  auto ground_z = [&](const Eigen::Vector2d& xy) { return foot_z_H + ground_slope_.dot(xy); };
+
   // Foot targets in H.
   for (size_t i = 0; i < kNumFeet; ++i) {
     const int foot = static_cast<int>(i);
@@ -179,7 +205,7 @@ Action TrotPolicy::Act(const Observation& obs) {
       const Eigen::Vector2d xy = p.head<2>();
       const Eigen::Vector2d v_foot = v_stance + yaw_stance * Eigen::Vector2d(-xy.y(), xy.x());
       p.head<2>() -= v_foot * dt;
-      p.z() = foot_z_H;
+      p.z() = ground_z(p.head<2>());
       v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), 0.0);
     } else {
       if (was_stance_[i]) p_liftoff_H_[i] = p;
@@ -191,7 +217,7 @@ Action TrotPolicy::Act(const Observation& obs) {
       xy_td += (params_.velocity_feedback_s * v_err)
                    .cwiseMax(-params_.max_feedback_step_m)
                    .cwiseMin(params_.max_feedback_step_m);
-      const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), foot_z_H);
+      const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
       const double tau = std::min(1.0, schedule_[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
       p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);

@@ -50,6 +50,9 @@ class TrotPolicy final : public Policy {
   Eigen::Vector3d v_H_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d v_integral_ = Eigen::Vector2d::Zero();  // ∫(v_cmd − v) dt [m]
   double yaw_integral_ = 0.0;                              // ∫(ω_cmd − ω) dt [rad]
+  std::array<Eigen::Vector3d, kNumFeet> p_last_stance_H_;  // where each foot last stood (measured, in H)
+  std::array<bool, kNumFeet> has_stood_{false, false, false, false};
+  Eigen::Vector2d ground_slope_ = Eigen::Vector2d::Zero();  // (∂z/∂x, ∂z/∂y) of the ground plane in H
   std::array<FootSchedule, kNumFeet> schedule_{};
   std::array<bool, kNumFeet> was_stance_{true, true, true, true};
   std::array<Eigen::Vector3d, kNumFeet> p_target_H_;

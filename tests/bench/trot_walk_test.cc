@@ -21,6 +21,7 @@
 #include "metrics/tracking.h"
 #include "policies/builtin/builtin_policy.h"
 #include "robots/robot_loader.h"
+#include "terrains/terrain_registry.h"
 
 namespace locobench::bench {
 namespace {
@@ -130,6 +131,67 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
   }
   std::cout << std::setprecision(1) << "simulated " << simulated_s << " s in " << wall_s << " s of wall time ("
             << simulated_s / std::max(wall_s, 1e-9) << "× real time)\n";
+}
+
+// Rough terrain (random_uniform, d = 0.3) and pyramid slopes (d = 0.5, up and down) at vx = 0.5 m/s: no falls.
+// A blind controller on these: slow enough for a default run, so it runs only with TROT_WALK_TERRAIN=1.
+TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
+  if (std::getenv("TROT_WALK_TERRAIN") == nullptr) GTEST_SKIP() << "set TROT_WALK_TERRAIN=1 to run the terrain checks";
+  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
+  robots::LoadOptions options;
+  options.load_visual_meshes = false;
+  options.warn = [](const std::string&) {};
+  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  const nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, GetParam());
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
+  const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
+  const int seeds = EnvInt("TROT_WALK_SEEDS", full ? 10 : 2);
+  const double seconds = EnvDouble("TROT_WALK_SECONDS", 20.0);
+  std::cout << "builtin:trot on " << GetParam() << ", vx 0.5 m/s, " << seeds << " seeds × " << seconds << " s\n"
+            << "| terrain | falls | mean ‖v_xy − c_xy‖ [m/s] |\n|---|---|---|\n";
+  const std::vector<std::pair<std::string, double>> terrains{
+      {"random_uniform", 0.3}, {"pyramid_slope_up", 0.5}, {"pyramid_slope_down", 0.5}};
+  for (const auto& [type, difficulty] : terrains) {
+    int falls = 0, scored = 0;
+    double lin = 0.0;
+    std::string first_fall;
+    for (int seed = 0; seed < seeds; ++seed) {
+      terrains::TerrainSpec spec;
+      spec.type = type;
+      spec.difficulty = difficulty;
+      // 20 s at 0.5 m/s is 10 m: a 24 m tile keeps the robot on the terrain (the default 8 m tile ends at 4 m).
+      spec.length_m = 24.0;
+      spec.width_m = 24.0;
+      const terrains::Heightfield field = terrains::MakeTerrain(spec, 2000 + static_cast<std::uint64_t>(seed));
+      EpisodeSetup setup;
+      setup.robot = &model;
+      setup.terrain = &field;
+      setup.policy = policy.get();
+      setup.length_s = seconds;
+      setup.commands = {CommandSegment{0.0, {0.5, 0.0, 0.0}}};
+      setup.init.random_yaw = true;
+      setup.init.joint_noise_rad = 0.05;
+      setup.seed = 3000 + static_cast<std::uint64_t>(seed);
+      const metrics::EpisodeRecord record = RunEpisode(setup);
+      if (record.termination != metrics::Termination::kNone) {
+        ++falls;
+        if (first_fall.empty()) {
+          std::ostringstream why;
+          why << "seed " << setup.seed << " at " << record.termination_time_s << " s: " << record.termination_detail;
+          first_fall = why.str();
+        }
+      }
+      const metrics::TrackingErrors e = metrics::ComputeTracking(record);
+      if (e.lin_vel_error_mps.has_value()) {
+        lin += *e.lin_vel_error_mps.value;
+        ++scored;
+      }
+    }
+    std::cout << std::fixed << std::setprecision(3) << "| " << type << " d " << difficulty << " | " << falls << "/"
+              << seeds << " | " << (scored > 0 ? lin / scored : NAN) << " |"
+              << (first_fall.empty() ? "" : "  first fall: " + first_fall) << "\n";
+    EXPECT_EQ(falls, 0) << GetParam() << " " << type << ": " << first_fall;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, TrotWalkTest, ::testing::Values("go1", "ask1"),
