@@ -58,6 +58,16 @@ double EnvDouble(const char* name, double fallback) {
   return v != nullptr ? std::atof(v) : fallback;
 }
 
+// The robot's tuning file, with TROT_WALK_PARAMS (a JSON object of trot fields) on top for tuning sessions.
+nlohmann::json TunedParams(const std::string& robot) {
+  nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, robot);
+  if (const char* env = std::getenv("TROT_WALK_PARAMS")) {
+    const nlohmann::json over = nlohmann::json::parse(env);
+    for (auto it = over.begin(); it != over.end(); ++it) params["trot"][it.key()] = it.value();
+  }
+  return params;
+}
+
 struct CaseResult {
   int episodes = 0, falls = 0;
   double lin_sum = 0.0, lin_max = 0.0, yaw_sum = 0.0, yaw_max = 0.0;
@@ -73,8 +83,7 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
   options.load_visual_meshes = false;
   options.warn = [](const std::string&) {};
   const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
-  const nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, GetParam());
-  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
 
   const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
   const int seeds = EnvInt("TROT_WALK_SEEDS", full ? 10 : 2);
@@ -142,8 +151,7 @@ TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
   options.load_visual_meshes = false;
   options.warn = [](const std::string&) {};
   const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
-  const nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, GetParam());
-  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
   const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
   const int seeds = EnvInt("TROT_WALK_SEEDS", full ? 10 : 2);
   const double seconds = EnvDouble("TROT_WALK_SECONDS", 20.0);
