@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 
 #include "../robots/test_paths.h"
@@ -46,6 +47,7 @@ Eigen::VectorXd RandomConfiguration(const RobotModel& model, std::mt19937_64* rn
 
 void ExpectSameKinematics(const RobotModel& model, std::mt19937_64* rng) {
   World world(model, nullptr);
+  double max_foot_error_m = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
     InitialState initial;
     initial.q = RandomConfiguration(model, rng);
@@ -63,10 +65,14 @@ void ExpectSameKinematics(const RobotModel& model, std::mt19937_64* rng) {
     }
     for (int foot = 0; foot < 4; ++foot) {
       const Eigen::Vector3d p_WF = robots::FramePose(model, X_WL, model.foot_frame(foot)).translation();
-      EXPECT_LT((p_WF - world.state().p_WF[static_cast<size_t>(foot)]).norm(), 1e-9) << model.name() << " foot " << foot;
+      const double error_m = (p_WF - world.state().p_WF[static_cast<size_t>(foot)]).norm();
+      max_foot_error_m = std::max(max_foot_error_m, error_m);
+      EXPECT_LT(error_m, 1e-9) << model.name() << " foot " << foot;
     }
     EXPECT_LT((world.state().q - initial.q).norm(), 1e-12);
   }
+  std::cout << model.name() << ": largest foot position difference, Bullet vs RobotModel: " << max_foot_error_m
+            << " m\n";
 }
 
 TEST(WorldKinematicsTest, BulletAndModelForwardKinematicsAgree) {
