@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "metrics/base_frames.h"
 #include "policies/builtin/gait_scheduler.h"
 #include "terrains/heightfield.h"
 #include "terrains/height_scan.h"
@@ -17,11 +18,6 @@ using policies::ObservationTerm;
 
 double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m) {
   return terrain ? terrain->HeightAt(x_m, y_m) : 0.0;
-}
-
-double Yaw(const Eigen::Quaterniond& R_WB) {
-  const Eigen::Vector3d x_W = R_WB * Eigen::Vector3d::UnitX();
-  return std::atan2(x_W.y(), x_W.x());
 }
 
 bool Needs(const std::vector<ObservationTerm>& terms, ObservationTerm term) {
@@ -63,7 +59,7 @@ policies::Observation Observe(const robots::RobotState& s, const std::vector<Obs
     obs.height_scan.resize(terrains::kHeightScanPoints);
     const Eigen::Vector2d p_xy = s.p_WB.head<2>();
     if (terrain) {
-      const auto heights = terrains::ScanHeights(*terrain, p_xy, Yaw(s.R_WB));
+      const auto heights = terrains::ScanHeights(*terrain, p_xy, metrics::YawOf(s.R_WB));
       for (int i = 0; i < terrains::kHeightScanPoints; ++i) {
         obs.height_scan[i] = s.p_WB.z() - heights[static_cast<size_t>(i)];
       }
