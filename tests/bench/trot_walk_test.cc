@@ -202,6 +202,58 @@ TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
   }
 }
 
+// Stairs (stairs_straight: 8 risers, 0.31 m treads, starting 1 m ahead) at vx = 0.4 m/s facing +x: from 5 cm up in
+// 5 mm steps, the highest step height climbed in 5 of 5 seeds. Climbed: no termination before the base passes the top
+// riser by 0.5 m. Runs with TROT_WALK_STAIRS=1; prints the sweep; the figure is a baseline, not a pass/fail bound.
+TEST_P(TrotWalkTest, StairsSweep) {
+  if (std::getenv("TROT_WALK_STAIRS") == nullptr) GTEST_SKIP() << "set TROT_WALK_STAIRS=1 to run the stairs sweep";
+  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
+  robots::LoadOptions options;
+  options.load_visual_meshes = false;
+  options.warn = [](const std::string&) {};
+  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
+  const int seeds = EnvInt("TROT_WALK_SEEDS", 5);
+  const double start_m = 1.0, tread_m = 0.31, steps = 8.0;
+  const double goal_x_m = start_m + steps * tread_m + 0.5;
+  double best_m = 0.0;
+  std::cout << "builtin:trot on " << GetParam() << ", stairs_straight at vx 0.4 m/s, " << seeds << " seeds\n";
+  for (int mm = 50; mm <= 200; mm += 5) {
+    terrains::TerrainSpec spec;
+    spec.type = "stairs_straight";
+    spec.params = {{"step_height_m", mm / 1000.0}};
+    const terrains::Heightfield field = terrains::MakeTerrain(spec, 0);
+    int climbed = 0;
+    std::string why;
+    for (int seed = 0; seed < seeds; ++seed) {
+      EpisodeSetup setup;
+      setup.robot = &model;
+      setup.terrain = &field;
+      setup.policy = policy.get();
+      setup.length_s = (goal_x_m + 0.5) / 0.4 + 2.0;
+      setup.commands = {CommandSegment{0.0, {0.4, 0.0, 0.0}}};
+      setup.init.random_yaw = false;
+      setup.init.joint_noise_rad = 0.05;
+      setup.seed = 4000 + static_cast<std::uint64_t>(seed);
+      const metrics::EpisodeRecord record = RunEpisode(setup);
+      double max_x = 0.0;
+      for (const auto& sample : record.samples) max_x = std::max(max_x, sample.state.p_WB.x());
+      if (max_x >= goal_x_m) {
+        ++climbed;  // reached the landing; what happens after (the flight down) does not count here
+      } else if (why.empty()) {
+        std::ostringstream w;
+        w << "seed " << setup.seed << ": reached x " << max_x << " m";
+        if (record.termination != metrics::Termination::kNone) w << ", " << record.termination_detail;
+        why = w.str();
+      }
+    }
+    std::cout << "  step " << mm << " mm: " << climbed << "/" << seeds << (why.empty() ? "" : "  (" + why + ")") << "\n";
+    if (climbed < seeds) break;
+    best_m = mm / 1000.0;
+  }
+  std::cout << "highest step climbed in " << seeds << " of " << seeds << " seeds: " << best_m * 1000.0 << " mm\n";
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, TrotWalkTest, ::testing::Values("go1", "ask1"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 

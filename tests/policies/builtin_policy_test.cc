@@ -109,7 +109,9 @@ TEST_P(BuiltinPolicyTest, TrotDeclaresProprioceptionOnlyUnlessPrivileged) {
 TEST_P(BuiltinPolicyTest, TrotStepsThroughAGaitCycleWithFiniteBoundedActions) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
-  auto policy = MakeBuiltinPolicy("trot", *model, nlohmann::json::parse(R"({"stand_time_s": 0.0})"));
+  // Flat ground assumed: no slope estimate (the joints "track perfectly" here, with no ground to press on).
+  auto policy = MakeBuiltinPolicy(
+      "trot", *model, nlohmann::json::parse(R"({"stand_time_s": 0.0, "estimate_ground_slope": false})"));
   auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
   ASSERT_NE(trot, nullptr);
   policy->Reset(3);
