@@ -3,6 +3,7 @@
 // Figures go in docs/performance.md; nothing here is asserted.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -54,25 +55,54 @@ void BM_PhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsStep)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 
+// Wraps a policy and adds up the time its Act takes, so the episode's cost can be split into policy and the rest.
+class TimedPolicy : public policies::Policy {
+ public:
+  explicit TimedPolicy(std::unique_ptr<policies::Policy> inner) : inner_(std::move(inner)) {}
+  std::string name() const override { return inner_->name(); }
+  std::vector<policies::ObservationTerm> required_terms() const override { return inner_->required_terms(); }
+  double control_dt_s() const override { return inner_->control_dt_s(); }
+  void Reset(std::uint64_t seed) override { inner_->Reset(seed); }
+  policies::Action Act(const policies::Observation& observation) override {
+    const auto start = std::chrono::steady_clock::now();
+    policies::Action action = inner_->Act(observation);
+    act_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return action;
+  }
+  double act_s = 0.0;
+
+ private:
+  std::unique_ptr<policies::Policy> inner_;
+};
+
 // One 10 s smoke episode through the harness: observation, builtin:trot, PD, terminations, recording, metrics.
+// Counters split the wall time into the policy's Act, the metrics, and the rest (physics and the loop).
 void BM_SmokeEpisode(benchmark::State& state) {
   const robots::RobotModel& robot = Robot(static_cast<int>(state.range(0)));
   const auto terrain = Scene(static_cast<int>(state.range(1)));
   const nlohmann::json params = policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, robot.name());
-  double simulated_s = 0.0;
+  double simulated_s = 0.0, act_s = 0.0, metrics_s = 0.0, total_s = 0.0;
   for (auto _ : state) {
-    auto policy = policies::builtin::MakeBuiltinPolicy("trot", robot, params);
+    const auto start = std::chrono::steady_clock::now();
+    TimedPolicy policy(policies::builtin::MakeBuiltinPolicy("trot", robot, params));
     bench::EpisodeSetup setup;
     setup.robot = &robot;
     setup.terrain = terrain.get();
-    setup.policy = policy.get();
+    setup.policy = &policy;
     setup.length_s = 10.0;
     setup.commands = {{0.0, {0.5, 0.0, 0.0}}};
     setup.init.random_yaw = state.range(1) != 2;
     const metrics::EpisodeRecord record = bench::RunEpisode(setup);
+    const auto metrics_start = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(metrics::ComputeEpisodeMetrics(record));
+    const auto end = std::chrono::steady_clock::now();
+    metrics_s += std::chrono::duration<double>(end - metrics_start).count();
+    total_s += std::chrono::duration<double>(end - start).count();
+    act_s += policy.act_s;
     simulated_s += record.samples.size() * record.control_dt_s;
   }
+  state.counters["policy_share"] = act_s / total_s;
+  state.counters["metrics_share"] = metrics_s / total_s;
   state.counters["real_time_factor"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
   state.counters["physics_steps_per_s"] = benchmark::Counter(simulated_s / 0.005, benchmark::Counter::kIsRate);
   state.SetLabel(robot.name() + "/" + kScenes[state.range(1)]);
