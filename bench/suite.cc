@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 
+#include "bench/command.h"
 #include "common/error.h"
 #include "terrains/random.h"
 
@@ -101,7 +102,7 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   fs::path package(ref.package_path);
   if (package.is_relative()) {
     const fs::path near_suite = suite_dir / package;
-    package = fs::exists(near_suite) ? near_suite : fs::path(LOCOBENCH_SOURCE_DIR) / "policies" / package;
+    package = fs::exists(near_suite) ? near_suite : fs::path(DataRoot()) / "policies" / package;
   }
   if (!fs::exists(package / "policy.json")) {
     throw InputError(file, path, "no policy package at " + package.string() + " (policy.json missing)");
