@@ -142,6 +142,9 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
   const double y_m = setup.spawn_xy_m.y() + rng.Uniform(-1.0, 1.0) * setup.init.base_xy_noise_m;
   initial.p_WB = Eigen::Vector3d(x_m, y_m, GroundHeight(setup.terrain, x_m, y_m) + config.spawn_base_height_m);
   initial.q = config.default_q;
+  record.start_xy_m = Eigen::Vector2d(x_m, y_m);
+  record.goal_yaw_rad = setup.goal_yaw_rad;
+  record.goal_distance_m = setup.goal_distance_m;
   for (int i = 0; i < model.nq(); ++i) initial.q[i] += rng.Uniform(-1.0, 1.0) * setup.init.joint_noise_rad;
 
   const std::vector<ObservationTerm> terms = policy.required_terms();
@@ -179,9 +182,10 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
       if (push_every > 0 && step > 0 && step % push_every == 0) {
         const double v_max = setup.perturbations.push_max_velocity_mps;
         const robots::RobotState& before = world.state();
-        world.SetBaseVelocity(Eigen::Vector3d(rng.Uniform(-v_max, v_max), rng.Uniform(-v_max, v_max),
-                                              before.v_WB_W.z()),
-                              before.w_WB_W);
+        // Two statements: the order of the draws must not depend on the compiler's argument evaluation order.
+        const double vx_mps = rng.Uniform(-v_max, v_max);
+        const double vy_mps = rng.Uniform(-v_max, v_max);
+        world.SetBaseVelocity(Eigen::Vector3d(vx_mps, vy_mps, before.v_WB_W.z()), before.w_WB_W);
       }
       const double strength = setup.perturbations.motor_strength;
       for (int substep = 0; substep < setup.decimation; ++substep) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "metrics/episode_record.h"
@@ -47,6 +48,8 @@ struct EpisodeSetup {
   policies::GaitCommand gait;
   InitialRandomisation init;
   Perturbations perturbations;
+  std::optional<double> goal_yaw_rad;  // directional tiles (terrains::ResolvedTerrain), recorded for success
+  double goal_distance_m = 0.0;
   std::uint64_t seed = 0;                          // seeds the episode generator and the policy
 };
 

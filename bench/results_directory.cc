@@ -1,6 +1,7 @@
 #include "bench/results_directory.h"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "bench/build_info.h"
@@ -48,12 +49,22 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool res
     : dir_(std::move(dir)), suite_(suite) {
   fs::create_directories(dir_);
   const fs::path journal_path = fs::path(dir_) / "journal.jsonl";
-  if (resume && fs::exists(journal_path)) {
+  // The first line names the suite (as resolved) the episodes belong to: a journal of another suite, or of this one
+  // edited since, is not resumed.
+  const std::string header = nlohmann::json{{"journal_of", suite.resolved}}.dump();
+  bool ends_with_newline = true;
+  if (resume && fs::exists(journal_path) && fs::file_size(journal_path) > 0) {
     std::set<std::string> ids;
     for (const EpisodeSpec& spec : ExpandSuite(suite)) ids.insert(spec.id);
-    std::ifstream in(journal_path);
+    std::ifstream in(journal_path, std::ios::binary);
     std::string line;
-    int line_number = 0;
+    std::getline(in, line);
+    if (line != header) {
+      throw InputError(journal_path.string(), "journal_of",
+                       "was written by another suite (or this one before an edit): run without --resume, or with "
+                       "another --out");
+    }
+    int line_number = 1;
     while (std::getline(in, line)) {
       ++line_number;
       try {
@@ -64,8 +75,16 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool res
         // A line cut short by a killed run: that episode runs again.
       }
     }
+    in.clear();
+    in.seekg(-1, std::ios::end);
+    ends_with_newline = in.get() == '\n';
+    journal_.open(journal_path, std::ios::app);
+    if (!ends_with_newline) journal_ << '\n';  // close the torn line so the next row starts on its own
+  } else {
+    journal_.open(journal_path, std::ios::trunc);
+    journal_ << header << '\n';
   }
-  journal_.open(journal_path, resume ? std::ios::app : std::ios::trunc);
+  journal_.flush();
   if (!journal_) throw InputError(journal_path.string(), "", "cannot write the run journal");
 }
 
@@ -78,6 +97,7 @@ void ResultsDirectory::RecordEpisode(const EpisodeSpec& spec, reports::EpisodeRo
   }
   journal_ << reports::EpisodeToJsonLine(*row) << '\n';
   journal_.flush();
+  if (!journal_) throw InputError((fs::path(dir_) / "journal.jsonl").string(), "", "cannot write the run journal");
 }
 
 reports::Results ResultsDirectory::Finish(std::vector<reports::EpisodeRow> rows, reports::Context context) {

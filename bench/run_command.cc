@@ -46,7 +46,7 @@ void RunSuiteCommand(const RunArgs& args) {
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     for (size_t r = 0; r < suite.robots.size(); ++r) {
       if (!resources.policy_errors[p][r].empty()) {
-        std::cerr << "warning: " << suite.policies[p].name << " on " << suite.robots[r]
+        std::cerr << "warning: " << suite.policies[p].label << " on " << suite.robots[r]
                   << ": its episodes will have status error: " << resources.policy_errors[p][r] << "\n";
       }
     }

@@ -43,7 +43,7 @@ reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
   row.id = spec.id;
   row.robot = suite.robots[spec.robot];
-  row.policy = suite.policies[spec.policy].name;
+  row.policy = suite.policies[spec.policy].label;
   row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
   row.command = ToReportCommand(suite.commands[spec.command]);
@@ -68,8 +68,16 @@ EpisodeSetup MakeSetup(const Suite& suite, const EpisodeSpec& spec, const robots
   setup.commands = suite.commands[spec.command].segments;
   setup.gait = suite.gait;
   setup.init = suite.init;
-  // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x.
-  if (terrains::FindTerrainType(suite.terrains[spec.terrain].spec.type).directional) setup.init.random_yaw = false;
+  // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x, and success means
+  // reaching the goal.
+  terrains::TerrainSpec terrain_spec = suite.terrains[spec.terrain].spec;
+  terrain_spec.difficulty = spec.difficulty;
+  const terrains::ResolvedTerrain resolved = terrains::ResolveTerrain(terrain_spec);
+  if (resolved.goal_yaw_rad) {
+    setup.init.random_yaw = false;
+    setup.goal_yaw_rad = resolved.goal_yaw_rad;
+    setup.goal_distance_m = resolved.goal_distance_m.value_or(0.0);
+  }
   setup.seed = spec.episode_seed;
   const Randomisation& r = suite.randomisation;
   terrains::Rng rng(terrains::MixSeed(spec.episode_seed, terrains::HashName("episode.randomisation")));
@@ -144,14 +152,26 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
     if (options.on_episode) options.on_episode(spec, &rows[i], record.get(), done, episodes.size());
   };
 
+  // A failure outside an episode (the callback cannot write the results directory) stops every worker and is
+  // rethrown once all have joined.
+  std::exception_ptr failure;
   auto worker = [&] {
-    for (size_t i = next++; i < episodes.size(); i = next++) run_one(i);
+    for (size_t i = next++; i < episodes.size(); i = next++) {
+      try {
+        run_one(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!failure) failure = std::current_exception();
+        next = episodes.size();
+      }
+    }
   };
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(episodes.size())));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& thread : threads) thread.join();
+  if (failure) std::rethrow_exception(failure);
   return rows;
 }
 

@@ -80,7 +80,8 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   if (j.is_string()) {
     ref.name = j.get<std::string>();
   } else {
-    Fields f(j, file, path, {"name", "path", "params"});
+    Fields f(j, file, path, {"label", "name", "path", "params"});
+    ref.label = f.Get<std::string>("label", "");
     ref.name = f.Get<std::string>("name", "");
     ref.package_path = f.Get<std::string>("path", "");
     if (f.Has("params")) {
@@ -92,6 +93,7 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
     if (ref.name != "builtin:stand" && ref.name != "builtin:trot") {
       throw InputError(file, path, "unknown built-in policy '" + ref.name + "' (known: builtin:stand, builtin:trot)");
     }
+    if (ref.label.empty()) ref.label = ref.name;
     return ref;
   }
   // A neural policy package: "policies/NAME" relative to the suite's data root, or an explicit path.
@@ -109,6 +111,7 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   }
   ref.package_path = package.lexically_normal().string();
   if (ref.name.empty()) ref.name = package.filename().string();
+  if (ref.label.empty()) ref.label = ref.name;
   return ref;
 }
 
@@ -196,8 +199,13 @@ std::vector<std::uint64_t> ParseSeeds(const Fields& f) {
     for (std::uint64_t i = 0; i < count; ++i) out.push_back(first + i);
   } else if (seeds.is_array() && !seeds.empty()) {
     for (size_t i = 0; i < seeds.size(); ++i) {
-      if (!seeds[i].is_number_unsigned()) f.Fail(Indexed("seeds", i), "must be a non-negative integer");
+      if (!seeds[i].is_number_integer() || seeds[i].get<std::int64_t>() < 0) {
+        f.Fail(Indexed("seeds", i), "must be a non-negative integer");
+      }
       out.push_back(seeds[i].get<std::uint64_t>());
+      for (size_t k = 0; k + 1 < out.size(); ++k) {
+        if (out[k] == out.back()) f.Fail(Indexed("seeds", i), "repeats seed " + std::to_string(out.back()));
+      }
     }
   } else {
     f.Fail("seeds", "must be a non-empty array of integers or {\"first\": N, \"count\": M}");
@@ -236,9 +244,18 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     if (!robots[i].is_string()) f.Fail(Indexed("robots", i), "must be a robot name or path");
     suite.robots.push_back(robots[i].get<std::string>());
   }
+  // Episode ids are built from these names: each must be unique, or two variants' results would merge.
+  std::set<std::string> robot_names, policy_labels;
+  for (size_t i = 0; i < suite.robots.size(); ++i) {
+    if (!robot_names.insert(suite.robots[i]).second) f.Fail(Indexed("robots", i), "is listed twice");
+  }
   const json& policies = ArrayField(f, "policies", true);
   for (size_t i = 0; i < policies.size(); ++i) {
     suite.policies.push_back(ParsePolicy(policies[i], file, Indexed("policies", i), suite_dir));
+    if (!policy_labels.insert(suite.policies.back().label).second) {
+      f.Fail(Indexed("policies", i), "'" + suite.policies.back().label +
+                                         "' is listed twice (give variants their own \"label\")");
+    }
   }
   const json& terrains = ArrayField(f, "terrains", true);
   std::set<std::pair<std::string, double>> terrain_keys;
@@ -360,7 +377,7 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
               e.command = c;
               e.difficulty = difficulty;
               e.seed = suite.seeds[s];
-              e.id = suite.robots[r] + "/" + suite.policies[p].name + "/" + suite.terrains[t].label + "@" +
+              e.id = suite.robots[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
                      terrains::FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
                      std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations

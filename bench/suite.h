@@ -14,6 +14,7 @@
 namespace locobench::bench {
 
 struct PolicyRef {
+  std::string label;         // results name it so: "label" in the suite, else the name; unique in a suite
   std::string name;          // "builtin:trot", or the policy package's folder name
   std::string package_path;  // for neural policies: folder holding policy.json (empty for builtin)
   nlohmann::json params = nlohmann::json::object();  // builtin parameters (override the robot's tuning file)

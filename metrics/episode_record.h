@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,10 @@ struct EpisodeRecord {
   Eigen::VectorXd joint_upper;            // [rad] (nq)
   std::vector<std::string> joint_names;   // (nq) in q order; optional, names the joint columns of trace CSVs
   std::vector<double> command_change_times_s;  // start times of command segments after the first
+  Eigen::Vector2d start_xy_m = Eigen::Vector2d::Zero();  // base position at the start [m]
+  // Directional tiles (a straight staircase): success means getting goal_distance_m along heading goal_yaw_rad.
+  std::optional<double> goal_yaw_rad;
+  double goal_distance_m = 0.0;
   std::vector<EpisodeSample> samples;     // one per control step
   Termination termination = Termination::kNone;
   double termination_time_s = std::numeric_limits<double>::quiet_NaN();

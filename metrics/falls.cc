@@ -31,6 +31,12 @@ MetricValue Fell(const EpisodeRecord& record) {
 
 MetricValue Success(const EpisodeRecord& record) {
   if (record.termination != Termination::kNone) return MetricValue::Of(0.0);
+  if (record.goal_yaw_rad) {
+    if (record.samples.empty()) return MetricValue::Of(0.0);
+    const Eigen::Vector2d heading(std::cos(*record.goal_yaw_rad), std::sin(*record.goal_yaw_rad));
+    const Eigen::Vector2d travelled = record.samples.back().state.p_WB.head<2>() - record.start_xy_m;
+    return MetricValue::Of(travelled.dot(heading) >= record.goal_distance_m ? 1.0 : 0.0);
+  }
   const MetricValue progress = ProgressRatio(record);
   if (!progress.has_value()) return MetricValue::Of(1.0);  // no commanded translation: surviving is success
   return MetricValue::Of(*progress.value >= kSuccessMinProgressRatio ? 1.0 : 0.0);

@@ -5,7 +5,9 @@
 //     (the episode did not end by a fall, so it has no fall time).
 //   fell = 1 when the episode ended by a fall, else 0 [-] (missing for diverged or error episodes).
 //   success = 1 when the episode ran its full length without termination and progress_ratio ≥ 0.5 (progress.h;
-//     a command without translation needs only no termination), else 0 [-] (issue 5). Diverged and error
+//     a command without translation needs only no termination), else 0 [-] (issue 5). On a directional tile
+//     (EpisodeRecord::goal_yaw_rad set) the goal replaces progress: the base must end at least goal_distance_m from
+//     its start along the goal heading (a straight staircase: onto the landing). Diverged and error
 //     episodes are failures (0): a benchmark that crashes the simulation has not walked.
 #pragma once
 

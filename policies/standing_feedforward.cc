@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/error.h"
 #include "robots/kinematics.h"
 
 namespace locobench::policies {
@@ -50,6 +51,7 @@ Eigen::VectorXd StandingFeedforwardTorques(const robots::RobotModel& model, cons
 
   std::array<Eigen::Vector3d, 4> p_WF;
   for (int foot = 0; foot < 4; ++foot) {
+    LOCO_DEMAND(model.foot_frame(foot) >= 0, "the standing feed-forward needs four feet (robot.json foot_links)");
     p_WF[static_cast<size_t>(foot)] = robots::FramePose(model, X_WL, model.foot_frame(foot)).translation();
   }
   const std::array<double, 4> f_N = DistributeWeightOverFeet(mass_kg * gravity_mps2, p_WF, p_WCom);

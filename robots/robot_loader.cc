@@ -151,6 +151,11 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
     for (const Frame& frame : tree.frames) found = found || frame.name == foot;
     if (!found) throw InputError(file, "foot_links[" + std::to_string(i) + "]", "no URDF link named " + foot);
   }
+  if (config.gravity_compensation) {
+    for (const std::string& foot : config.foot_frames) {
+      if (foot.empty()) throw InputError(file, "gravity_compensation", "needs the four foot_links");
+    }
+  }
   const int nq = static_cast<int>(tree.joints.size());
   auto joint_index = [&](const std::string& name, const std::string& field) {
     for (const Joint& joint : tree.joints) {

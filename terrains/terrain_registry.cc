@@ -106,6 +106,16 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       out->params.clear();
       for (const ParamField& field : fields) out->params.emplace_back(field.name, *field.value);
       out->goal_yaw_rad = directional ? std::optional<double>(0.0) : std::nullopt;
+      if (name == "stairs_straight") {
+        auto param = [&](const std::string& key) {
+          for (const auto& [field, value] : out->params) {
+            if (field == key) return value;
+          }
+          LOCO_DEMAND(false, "stairs_straight has no parameter " + key);
+          return 0.0;
+        };
+        out->goal_distance_m = param("start_m") + param("num_steps") * param("tread_m") + 0.5;
+      }
     }
     if (!generate) return std::optional<Heightfield>();
     return std::optional<Heightfield>(make(params, geometry, seed));
@@ -285,6 +295,7 @@ nlohmann::json ResolvedTerrainToJson(const ResolvedTerrain& r) {
                       {"vertical_quantum_m", r.geometry.vertical_quantum_m},
                       {"params", params}};
   if (r.goal_yaw_rad) j["goal_yaw_rad"] = *r.goal_yaw_rad;
+  if (r.goal_distance_m) j["goal_distance_m"] = *r.goal_distance_m;
   return j;
 }
 

@@ -53,6 +53,9 @@ struct ResolvedTerrain {
   TileGeometry geometry;
   std::vector<std::pair<std::string, double>> params;  // the type's parameters, in declaration order
   std::optional<double> goal_yaw_rad;                  // set for directional types
+  // Directional types: how far along the goal heading the base must get for the episode to count as having crossed
+  // the obstacle (stairs_straight: 0.5 m past the top riser, onto the landing) [m].
+  std::optional<double> goal_distance_m;
 };
 
 // Checks and resolves a spec without generating anything. Throws InputError naming the field.

@@ -211,6 +211,39 @@ TEST(RunnerTest, ResumeFromAJournalGivesTheSameEpisodes) {
   std::ofstream(dir / "journal.jsonl", std::ios::app) << "{\"id\": \"go1/builtin:trot/fl";  // killed mid-write
   const reports::Results resumed = RunIntoDirectory(suite, episodes, dir, true);
   EXPECT_EQ(EpisodesJson(full.episodes), EpisodesJson(resumed.episodes));
+  // The torn line was closed: a second resume finds every episode and runs none.
+  ResultsDirectory again(dir.string(), suite, true);
+  EXPECT_EQ(again.journal_rows().size(), episodes.size());
+}
+
+TEST(RunnerTest, ResumeRefusesTheJournalOfAnotherSuite) {
+  const fs::path dir = TempDir("other_suite");
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  { ResultsDirectory first(dir.string(), suite, false); }
+  json edited = SmallSuite();
+  edited["episode_length_s"] = 3;
+  const Suite other = ParseSuite(edited, "suite.json");
+  try {
+    ResultsDirectory resumed(dir.string(), other, true);
+    FAIL() << "resumed another suite's journal";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("journal_of: was written by another suite"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(SuiteTest, RepeatedNamesAndSeedsAreErrors) {
+  json bad = SmallSuite();
+  bad["seeds"] = {1, 2, 1};
+  EXPECT_EQ(SuiteError(bad), "suite.json: seeds[2]: repeats seed 1");
+  bad = SmallSuite();
+  bad["policies"] = {"builtin:trot", {{"name", "builtin:trot"}, {"params", {{"swing_height_m", 0.12}}}}};
+  EXPECT_NE(SuiteError(bad).find("policies[1]: 'builtin:trot' is listed twice"), std::string::npos);
+  bad["policies"][1]["label"] = "trot_high_swing";
+  EXPECT_EQ(SuiteError(bad), "(no error)");
+  bad = SmallSuite();
+  bad["robots"] = {"go1", "go1"};
+  EXPECT_EQ(SuiteError(bad), "suite.json: robots[1]: is listed twice");
 }
 
 }  // namespace
