@@ -88,14 +88,16 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool res
   if (!journal_) throw InputError(journal_path.string(), "", "cannot write the run journal");
 }
 
-void ResultsDirectory::RecordEpisode(const EpisodeSpec& spec, reports::EpisodeRow* row,
-                                     const metrics::EpisodeRecord* record) {
-  if (record != nullptr && spec.keep_trace) {
-    std::optional<reports::HeightGrid> grid;
-    if (const auto terrain = MakeEpisodeTerrain(suite_, spec)) grid = ToHeightGrid(*terrain);
-    reports::WriteEpisodeArtifacts(dir_, *record, row, grid);
-  }
-  journal_ << reports::EpisodeToJsonLine(*row) << '\n';
+void ResultsDirectory::WriteEpisodeFiles(const EpisodeSpec& spec, reports::EpisodeRow* row,
+                                         const metrics::EpisodeRecord& record) const {
+  if (!spec.keep_trace) return;
+  std::optional<reports::HeightGrid> grid;
+  if (const auto terrain = MakeEpisodeTerrain(suite_, spec)) grid = ToHeightGrid(*terrain);
+  reports::WriteEpisodeArtifacts(dir_, record, row, grid);
+}
+
+void ResultsDirectory::AppendToJournal(const reports::EpisodeRow& row) {
+  journal_ << reports::EpisodeToJsonLine(row) << '\n';
   journal_.flush();
   if (!journal_) throw InputError((fs::path(dir_) / "journal.jsonl").string(), "", "cannot write the run journal");
 }

@@ -29,8 +29,11 @@ class ResultsDirectory {
   // from a run that was killed while writing, is skipped).
   const std::map<std::string, reports::EpisodeRow>& journal_rows() const { return journal_rows_; }
 
-  // After one episode: writes its trace and plots when the suite marks it (setting row->trace), then its journal line.
-  void RecordEpisode(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record);
+  // After one episode: its trace and plots when the suite marks it (setting row->trace). Safe to call from several
+  // threads at once (each episode writes its own files).
+  void WriteEpisodeFiles(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) const;
+  // Then its journal line (one caller at a time).
+  void AppendToJournal(const reports::EpisodeRow& row);
 
   // Aggregates, thresholds, sweep plots, summary.md and results.json from the rows (in ExpandSuite order).
   reports::Results Finish(std::vector<reports::EpisodeRow> rows, reports::Context context);

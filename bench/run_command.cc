@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -70,13 +72,15 @@ void RunSuiteCommand(const RunArgs& args) {
 
   RunOptions options;
   options.jobs = jobs;
-  double simulated_s = 0.0;  // episodes that fall end early: the real-time factor counts what was simulated
-  options.on_episode = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
-                           size_t done, size_t total) {
-    directory.RecordEpisode(spec, row, record);
-    if (record != nullptr) simulated_s += static_cast<double>(record->samples.size()) * record->control_dt_s;
-    if (row->status == reports::EpisodeStatus::kError && !args.quiet) {
-      std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row->id << ": " << row->message << "\n";
+  std::atomic<long> simulated_us{0};  // episodes that fall end early: the real-time factor counts what ran
+  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) {
+    directory.WriteEpisodeFiles(spec, row, record);
+    simulated_us += std::lround(static_cast<double>(record.samples.size()) * record.control_dt_s * 1e6);
+  };
+  options.on_episode = [&](const EpisodeSpec&, const reports::EpisodeRow& row, size_t done, size_t total) {
+    directory.AppendToJournal(row);
+    if (row.status == reports::EpisodeStatus::kError && !args.quiet) {
+      std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row.id << ": " << row.message << "\n";
     }
     if (!live_progress) return;
     const double t = elapsed_s();
@@ -87,6 +91,7 @@ void RunSuiteCommand(const RunArgs& args) {
   };
   const std::vector<reports::EpisodeRow> ran = RunEpisodes(suite, resources, todo, options);
   const double wall_s = elapsed_s();
+  const double simulated_s = static_cast<double>(simulated_us) * 1e-6;
   if (live_progress) std::fprintf(stderr, "\r\033[K");
 
   // Rows in suite order: from this run, or from the journal.

@@ -146,10 +146,11 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
       row.status = reports::EpisodeStatus::kError;
       row.message = error.what();
     }
+    if (record && options.on_record) options.on_record(spec, &row, *record);
     std::lock_guard<std::mutex> lock(report_mutex);
     rows[i] = std::move(row);
     ++done;
-    if (options.on_episode) options.on_episode(spec, &rows[i], record.get(), done, episodes.size());
+    if (options.on_episode) options.on_episode(spec, rows[i], done, episodes.size());
   };
 
   // A failure outside an episode (the callback cannot write the results directory) stops every worker and is

@@ -17,11 +17,12 @@ namespace locobench::bench {
 
 struct RunOptions {
   int jobs = 1;
-  // Called after each finished episode, serialised (one at a time, from the worker that ran it): for progress, the
-  // journal and the episode's files. `record` is null when the episode failed before it could run.
-  std::function<void(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
-                     size_t done, size_t total)>
-      on_episode;
+  // Called after each episode that ran, from its worker, concurrently with other workers: for the episode's own
+  // files (trace, plots), which may set row->trace.
+  std::function<void(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record)>
+      on_record;
+  // Called after each finished episode, serialised (one at a time): for progress and the journal.
+  std::function<void(const EpisodeSpec& spec, const reports::EpisodeRow& row, size_t done, size_t total)> on_episode;
 };
 
 // What a run needs loaded once and shared read-only by every worker.

@@ -168,8 +168,12 @@ reports::Results RunIntoDirectory(const Suite& suite, const std::vector<EpisodeS
   }
   RunOptions options;
   options.jobs = 2;
-  options.on_episode = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord* record,
-                           size_t, size_t) { directory.RecordEpisode(spec, row, record); };
+  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) {
+    directory.WriteEpisodeFiles(spec, row, record);
+  };
+  options.on_episode = [&](const EpisodeSpec&, const reports::EpisodeRow& row, size_t, size_t) {
+    directory.AppendToJournal(row);
+  };
   std::map<std::string, reports::EpisodeRow> by_id = directory.journal_rows();
   for (auto& row : RunEpisodes(suite, LoadSuiteResources(suite), todo, options)) by_id[row.id] = row;
   std::vector<reports::EpisodeRow> rows;
