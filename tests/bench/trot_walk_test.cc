@@ -68,6 +68,14 @@ nlohmann::json TunedParams(const std::string& robot) {
   return params;
 }
 
+// One of the shipped robots (robots/NAME), without visual meshes or warnings.
+robots::RobotModel LoadShippedRobot(const std::string& name) {
+  robots::LoadOptions options;
+  options.load_visual_meshes = false;
+  options.warn = [](const std::string&) {};
+  return robots::LoadRobot(std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + name, options);
+}
+
 struct CaseResult {
   int episodes = 0, falls = 0;
   double lin_sum = 0.0, lin_max = 0.0, yaw_sum = 0.0, yaw_max = 0.0;
@@ -78,11 +86,7 @@ struct CaseResult {
 class TrotWalkTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TrotWalkTest, FlatGroundTracking) {
-  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
-  robots::LoadOptions options;
-  options.load_visual_meshes = false;
-  options.warn = [](const std::string&) {};
-  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  const robots::RobotModel model = LoadShippedRobot(GetParam());
   auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
 
   const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
@@ -146,11 +150,7 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
 // A blind controller on these: slow enough for a default run, so it runs only with TROT_WALK_TERRAIN=1.
 TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
   if (std::getenv("TROT_WALK_TERRAIN") == nullptr) GTEST_SKIP() << "set TROT_WALK_TERRAIN=1 to run the terrain checks";
-  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
-  robots::LoadOptions options;
-  options.load_visual_meshes = false;
-  options.warn = [](const std::string&) {};
-  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  const robots::RobotModel model = LoadShippedRobot(GetParam());
   auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
   const bool full = std::getenv("TROT_WALK_FULL") != nullptr;
   const int seeds = EnvInt("TROT_WALK_SEEDS", full ? 10 : 2);
@@ -207,11 +207,7 @@ TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
 // riser by 0.5 m. Runs with TROT_WALK_STAIRS=1; prints the sweep; the figure is a baseline, not a pass/fail bound.
 TEST_P(TrotWalkTest, StairsSweep) {
   if (std::getenv("TROT_WALK_STAIRS") == nullptr) GTEST_SKIP() << "set TROT_WALK_STAIRS=1 to run the stairs sweep";
-  const std::string robot_dir = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/" + GetParam();
-  robots::LoadOptions options;
-  options.load_visual_meshes = false;
-  options.warn = [](const std::string&) {};
-  const robots::RobotModel model = robots::LoadRobot(robot_dir, options);
+  const robots::RobotModel model = LoadShippedRobot(GetParam());
   auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, TunedParams(GetParam()));
   const int seeds = EnvInt("TROT_WALK_SEEDS", 5);
   const double start_m = 1.0, tread_m = 0.31, steps = 8.0;
