@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "metrics/base_frames.h"
+#include "robots/kinematics.h"
 #include "policies/builtin/gait_scheduler.h"
 #include "terrains/heightfield.h"
 #include "terrains/height_scan.h"
@@ -18,6 +19,39 @@ using policies::ObservationTerm;
 
 double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m) {
   return terrain ? terrain->HeightAt(x_m, y_m) : 0.0;
+}
+
+// Highest terrain point within `radius_m` of (x, y) (a 5 × 5 grid over the square), 0 on flat ground.
+double HighestGroundNear(const terrains::Heightfield* terrain, double x_m, double y_m, double radius_m) {
+  if (!terrain) return 0.0;
+  double highest = terrain->HeightAt(x_m, y_m);
+  for (int i = -2; i <= 2; ++i) {
+    for (int j = -2; j <= 2; ++j) {
+      highest = std::max(highest, terrain->HeightAt(x_m + 0.5 * i * radius_m, y_m + 0.5 * j * radius_m));
+    }
+  }
+  return highest;
+}
+
+// Raises a spawn pose so that no foot starts lower above the terrain under it than it would on flat ground: on rough
+// ground a foot spawned inside a bump is caught under the heightfield's surface (Bullet's sphere-triangle test flips
+// the normal once the centre is below the triangle) and stays trapped for the whole episode. On flat ground, and
+// wherever the terrain under every foot is no higher than under the base, the pose is unchanged.
+void LiftSpawnAboveTerrain(const robots::RobotModel& model, const terrains::Heightfield* terrain,
+                           sim::InitialState* initial) {
+  if (!terrain) return;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = initial->R_WB.toRotationMatrix();
+  X_WB.translation() = initial->p_WB;
+  const std::vector<Eigen::Isometry3d> X_WL = robots::ComputeLinkPoses(model, X_WB, initial->q);
+  const double ground_under_base_m = terrain->HeightAt(initial->p_WB.x(), initial->p_WB.y());
+  double lift_m = 0.0;
+  for (int foot = 0; foot < 4; ++foot) {
+    const Eigen::Vector3d p_WF = robots::FramePose(model, X_WL, model.foot_frame(foot)).translation();
+    const double highest_m = HighestGroundNear(terrain, p_WF.x(), p_WF.y(), 0.05);
+    lift_m = std::max(lift_m, highest_m - ground_under_base_m);
+  }
+  initial->p_WB.z() += lift_m;
 }
 
 bool Needs(const std::vector<ObservationTerm>& terms, ObservationTerm term) {
@@ -110,6 +144,12 @@ bool ActionIsUsable(const policies::Action& a, int nq, std::string* detail) {
 
 }  // namespace
 
+int ControlDecimation(const policies::Policy& policy, double physics_dt_s, int default_decimation) {
+  const double control_dt_s = policy.control_dt_s();
+  if (!(control_dt_s > 0.0)) return default_decimation;
+  return std::max(1, static_cast<int>(std::lround(control_dt_s / physics_dt_s)));
+}
+
 metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
   const robots::RobotModel& model = *setup.robot;
   const robots::RobotConfig& config = model.config();
@@ -146,6 +186,7 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
   record.goal_yaw_rad = setup.goal_yaw_rad;
   record.goal_distance_m = setup.goal_distance_m;
   for (int i = 0; i < model.nq(); ++i) initial.q[i] += rng.Uniform(-1.0, 1.0) * setup.init.joint_noise_rad;
+  LiftSpawnAboveTerrain(model, setup.terrain, &initial);
 
   const std::vector<ObservationTerm> terms = policy.required_terms();
   const std::vector<int> terminal_links = TerminalContactLinks(model);

@@ -53,6 +53,10 @@ struct EpisodeSetup {
   std::uint64_t seed = 0;                          // seeds the episode generator and the policy
 };
 
+// Physics steps per control step for `policy`: its own control period (Policy::control_dt_s, rounded to a whole number
+// of physics steps, at least 1) when it declares one, else `default_decimation` (the suite's physics.decimation).
+int ControlDecimation(const policies::Policy& policy, double physics_dt_s, int default_decimation);
+
 // Runs to the end or to the first termination (robot.json rules, non-finite state, policy exception).
 // Never throws for simulation or policy failures: they become the record's termination.
 metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup);

@@ -59,10 +59,9 @@ EpisodeSetup MakeSetup(const Suite& suite, const EpisodeSpec& spec, const robots
   setup.terrain = terrain;
   setup.policy = &policy;
   setup.world = suite.world;
-  // A neural policy was trained at its own control period; built-in ones follow the suite's decimation.
-  const bool neural = !suite.policies[spec.policy].package_path.empty();
-  setup.decimation = neural ? std::max(1, static_cast<int>(std::lround(policy.control_dt_s() / suite.world.dt_s)))
-                            : suite.decimation;
+  // A policy runs at its own control period (a neural one at its package's, a built-in one at its control_rate_hz);
+  // the suite's decimation is for policies that declare none.
+  setup.decimation = ControlDecimation(policy, suite.world.dt_s, suite.decimation);
   setup.length_s = suite.episode_length_s;
   setup.settle_window_s = suite.settle_window_s;
   setup.commands = suite.commands[spec.command].segments;

@@ -78,7 +78,9 @@ class Policy {
   virtual ~Policy() = default;
   virtual std::string name() const = 0;
   virtual std::vector<ObservationTerm> required_terms() const = 0;
-  virtual double control_dt_s() const { return 0.02; }
+  // The control period the policy was made for [s]. 0 declares none: the harness runs it at its own decimation
+  // (a suite's physics.decimation). Built-in and neural policies declare theirs, and bench/ runs them at it.
+  virtual double control_dt_s() const { return 0.0; }
   // Start of an episode. Policies with internal state (gait clock, estimators, history) clear it here.
   virtual void Reset(std::uint64_t seed) = 0;
   virtual Action Act(const Observation& observation) = 0;

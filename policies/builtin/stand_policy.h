@@ -16,6 +16,7 @@ class StandPolicy final : public Policy {
 
   std::string name() const override { return "builtin:stand"; }
   std::vector<ObservationTerm> required_terms() const override;
+  double control_dt_s() const override { return 1.0 / params_.control_rate_hz; }
   void Reset(std::uint64_t seed) override;
   Action Act(const Observation& observation) override;
 

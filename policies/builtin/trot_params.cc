@@ -100,6 +100,7 @@ void Visit(V& v, TrotParams* p) {
   v("contact_sigma", &p->contact_sigma);
   v("use_gait_command", &p->use_gait_command);
   v("stand_time_s", &p->stand_time_s);
+  v("control_rate_hz", &p->control_rate_hz);
   v("stance_width_m", &p->stance_width_m);
   v("stance_length_m", &p->stance_length_m);
   v("stance_x_offset_m", &p->stance_x_offset_m);
@@ -122,6 +123,7 @@ void Visit(V& v, TrotParams* p) {
   v("swing_kp", &p->swing_kp);
   v("swing_kd", &p->swing_kd);
   v("force_feed_forward", &p->force_feed_forward);
+  v("touchdown_force_ramp_s", &p->touchdown_force_ramp_s);
   v("damping_feed_forward", &p->damping_feed_forward);
   v("extension_ratio", &p->extension_ratio);
   v("attitude_target_blend", &p->attitude_target_blend);
@@ -133,6 +135,7 @@ void Visit(V& v, TrotParams* p) {
 
 template <typename V>
 void Visit(V& v, StandParams* p) {
+  v("control_rate_hz", &p->control_rate_hz);
   v("kp", &p->kp);
   v("kd", &p->kd);
   v("gravity_feed_forward", &p->gravity_feed_forward);
@@ -141,6 +144,7 @@ void Visit(V& v, StandParams* p) {
 
 void CheckTrot(const TrotParams& p, const std::string& file) {
   if (!(p.frequency_hz > 0.0)) throw InputError(file, "trot.frequency_hz", "must be positive");
+  if (!(p.control_rate_hz > 0.0)) throw InputError(file, "trot.control_rate_hz", "must be positive");
   if (!(p.stance_ratio > 0.0 && p.stance_ratio < 1.0)) throw InputError(file, "trot.stance_ratio", "must be in (0, 1)");
   if (!(p.extension_ratio > 0.0 && p.extension_ratio <= 1.0)) {
     throw InputError(file, "trot.extension_ratio", "must be in (0, 1]");
@@ -168,6 +172,7 @@ void FromJson(const nlohmann::json& j, StandParams* params, const std::string& f
   Reader r(j, file, "stand");
   Visit(r, &p);
   r.CheckUnknown();
+  if (!(p.control_rate_hz > 0.0)) throw InputError(file, "stand.control_rate_hz", "must be positive");
   *params = p;
 }
 

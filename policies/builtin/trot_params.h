@@ -21,6 +21,7 @@ struct TrotParams {
   double contact_sigma = 0.07;    // σ of the desired-contact smoothing
   bool use_gait_command = false;  // take f, offsets, d, swing and body height from Observation::gait instead
   double stand_time_s = 0.5;      // all feet in stance at the start of an episode, to settle [s]
+  double control_rate_hz = 50.0;  // the policy's control rate; bench/ runs it at this rate (a multiple of physics)
 
   // Stance shape and height (0: derived from the model's default pose and nominal base height).
   double stance_width_m = 0.0;    // W [m]
@@ -56,6 +57,10 @@ struct TrotParams {
   double swing_kp = 30.0;
   double swing_kd = 0.8;
   bool force_feed_forward = true;  // add −Jᵀ f of the stance forces
+  // A leg's −Jᵀ f ramps in linearly over this time after its stance starts (0: at once). A foot that is still in the
+  // air at the scheduled touchdown (late, or over a dip) is otherwise whipped down by the full stance force: on a light
+  // shank that is metres per second within a control step, and the foot sinks into the ground.
+  double touchdown_force_ramp_s = 0.0;
   // Add kd·q̇_des (q̇_des = J⁻¹ v_foot,des): the PD's damping acts on the velocity error instead of braking the motion
   // it is asked to make (a stance leg sweeping back at 1 m/s turns at ~5 rad/s: 3 N m of braking at kd 0.6).
   bool damping_feed_forward = true;
@@ -72,6 +77,7 @@ struct TrotParams {
 };
 
 struct StandParams {
+  double control_rate_hz = 50.0;     // as TrotParams::control_rate_hz
   double kp = 0.0;                  // 0: the robot's robot.json gains
   double kd = 0.0;
   bool gravity_feed_forward = true;  // −Jᵀ f with f carrying the body weight

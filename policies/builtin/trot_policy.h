@@ -25,6 +25,7 @@ class TrotPolicy final : public Policy {
 
   std::string name() const override { return "builtin:trot"; }
   std::vector<ObservationTerm> required_terms() const override;
+  double control_dt_s() const override { return 1.0 / params_.control_rate_hz; }
   void Reset(std::uint64_t seed) override;
   Action Act(const Observation& observation) override;
 

@@ -104,6 +104,7 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
       EpisodeSetup setup;
       setup.robot = &model;
       setup.policy = policy.get();
+      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = seconds;
       setup.settle_window_s = 1.0;
       setup.commands = c.commands;
@@ -175,6 +176,7 @@ TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
       setup.robot = &model;
       setup.terrain = &field;
       setup.policy = policy.get();
+      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = seconds;
       setup.commands = {CommandSegment{0.0, {0.5, 0.0, 0.0}}};
       setup.init.random_yaw = true;
@@ -226,6 +228,7 @@ TEST_P(TrotWalkTest, StairsSweep) {
       setup.robot = &model;
       setup.terrain = &field;
       setup.policy = policy.get();
+      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = (goal_x_m + 0.5) / 0.4 + 2.0;
       setup.commands = {CommandSegment{0.0, {0.4, 0.0, 0.0}}};
       setup.init.random_yaw = false;

@@ -39,7 +39,9 @@ RunStats Simulate(const robots::RobotModel& model, Policy& policy, const Velocit
   policy.Reset(7);
   RunStats stats;
   int n = 0;
-  const int steps = static_cast<int>(std::round(seconds / 0.02));
+  // The policy's own control rate, as bench/ runs it.
+  const int decimation = std::max(1, static_cast<int>(std::lround(policy.control_dt_s() / world.config().dt_s)));
+  const int steps = static_cast<int>(std::round(seconds / (decimation * world.config().dt_s)));
   for (int k = 0; k < steps; ++k) {
     const robots::RobotState& s = world.state();
     Observation obs;
@@ -51,7 +53,7 @@ RunStats Simulate(const robots::RobotModel& model, Policy& policy, const Velocit
     obs.command = command;
     obs.v_B = s.v_WB_B;
     const Action a = policy.Act(obs);
-    for (int sub = 0; sub < 4; ++sub) world.StepPd(a.q_target, a.kp, a.kd, a.tau_ff);
+    for (int sub = 0; sub < decimation; ++sub) world.StepPd(a.q_target, a.kp, a.kd, a.tau_ff);
     const robots::RobotState& t = world.state();
     const double tilt = t.tilt_rad();
     if (std::getenv("TROT_SIM_TRACE") != nullptr && k % std::atoi(std::getenv("TROT_SIM_TRACE")) == 0) {
