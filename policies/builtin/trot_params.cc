@@ -123,7 +123,6 @@ void Visit(V& v, TrotParams* p) {
   v("swing_kp", &p->swing_kp);
   v("swing_kd", &p->swing_kd);
   v("force_feed_forward", &p->force_feed_forward);
-  v("touchdown_force_ramp_s", &p->touchdown_force_ramp_s);
   v("damping_feed_forward", &p->damping_feed_forward);
   v("extension_ratio", &p->extension_ratio);
   v("attitude_target_blend", &p->attitude_target_blend);

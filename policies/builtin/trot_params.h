@@ -57,10 +57,6 @@ struct TrotParams {
   double swing_kp = 30.0;
   double swing_kd = 0.8;
   bool force_feed_forward = true;  // add −Jᵀ f of the stance forces
-  // A leg's −Jᵀ f ramps in linearly over this time after its stance starts (0: at once). A foot that is still in the
-  // air at the scheduled touchdown (late, or over a dip) is otherwise whipped down by the full stance force: on a light
-  // shank that is metres per second within a control step, and the foot sinks into the ground.
-  double touchdown_force_ramp_s = 0.0;
   // Add kd·q̇_des (q̇_des = J⁻¹ v_foot,des): the PD's damping acts on the velocity error instead of braking the motion
   // it is asked to make (a stance leg sweeping back at 1 m/s turns at ~5 rad/s: 3 N m of braking at kd 0.6).
   bool damping_feed_forward = true;

@@ -263,14 +263,7 @@ Action TrotPolicy::Act(const Observation& obs) {
     const Eigen::Vector3d p_B = R_HB_target.transpose() * p_target_H_[i];
     const LegIkResult ik = SolveLegIkClamped(leg, p_B, params_.extension_ratio);
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-    if (params_.force_feed_forward) {
-      double ramp = 1.0;
-      if (params_.touchdown_force_ramp_s > 0.0 && walking && schedule_[i].stance) {
-        const double time_in_stance_s = schedule_[i].progress * stance_ratio / frequency_hz;
-        ramp = std::min(1.0, (time_in_stance_s + dt) / params_.touchdown_force_ramp_s);
-      }
-      tau = -ramp * J[i].transpose() * (att.R_HB.transpose() * f_H[i]);
-    }
+    if (params_.force_feed_forward) tau = -J[i].transpose() * (att.R_HB.transpose() * f_H[i]);
     Eigen::Vector3d qd_des = Eigen::Vector3d::Zero();
     if (params_.damping_feed_forward) {
       // Damped least squares: bounded joint rates near a stretched (singular) leg.
