@@ -83,6 +83,25 @@ struct CaseResult {
   std::string first_fall;
 };
 
+// A built-in policy runs at its control_rate_hz; a policy that declares no period runs at the default decimation.
+TEST(ControlDecimationTest, BuiltinPoliciesRunAtTheirOwnRate) {
+  const robots::RobotModel model = LoadShippedRobot("go1");
+  const auto at_50 = policies::builtin::MakeBuiltinPolicy("trot", model, nlohmann::json::object());
+  EXPECT_DOUBLE_EQ(at_50->control_dt_s(), 0.02);
+  EXPECT_EQ(ControlDecimation(*at_50, 0.005, 7), 4);
+  const auto at_200 = policies::builtin::MakeBuiltinPolicy("trot", model, {{"control_rate_hz", 200.0}});
+  EXPECT_EQ(ControlDecimation(*at_200, 0.005, 4), 1);
+  const auto stand = policies::builtin::MakeBuiltinPolicy("stand", model, {{"control_rate_hz", 100.0}});
+  EXPECT_EQ(ControlDecimation(*stand, 0.005, 4), 2);
+  struct Undeclared : policies::Policy {
+    std::string name() const override { return "undeclared"; }
+    std::vector<policies::ObservationTerm> required_terms() const override { return {}; }
+    void Reset(std::uint64_t) override {}
+    policies::Action Act(const policies::Observation&) override { return {}; }
+  } undeclared;
+  EXPECT_EQ(ControlDecimation(undeclared, 0.005, 3), 3);
+}
+
 class TrotWalkTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TrotWalkTest, FlatGroundTracking) {
