@@ -1,8 +1,10 @@
-// Inference cost per call of every ONNX fixture, with our evaluator and with OpenCV dnn, the full NeuralPolicy::Act
-// (observation assembly + inference + action mapping), and for scale one 50 Hz control step of Go1 standing on flat
-// ground (4 PD physics steps of 5 ms). Figures go to docs/policies.md; nothing here asserts a time.
+// Inference cost per call of every ONNX fixture, with our evaluator and with OpenCV dnn; the floor of one read of each
+// model's weights; the full NeuralPolicy::Act (observation assembly + inference + action mapping); and for scale one
+// 50 Hz control step of Go1 standing on flat ground (4 PD physics steps of 5 ms). Figures go to docs/policies.md;
+// nothing here asserts a time.
 #include <benchmark/benchmark.h>
 
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "policies/neural/neural_policy.h"
 #include "policies/neural/onnx_model.h"
 #include "policies/neural/opencv_onnx.h"
+#include "policies/neural/simd.h"
 #include "robots/robot_loader.h"
 #include "sim/world.h"
 
@@ -49,6 +52,30 @@ void BM_Ours(benchmark::State& state, const Fixture& fixture) {
     benchmark::DoNotOptimize(y.data());
   }
   state.counters["parameters"] = static_cast<double>(session.model().num_parameters());
+}
+
+// The floor under any float32 evaluation at batch 1: one read of as many floats as the model has parameters, summed
+// into eight independent vector chains, nothing else; same vector width and CPU clones as the product kernel
+// (packed_matrix.cc), and cache-resident across iterations as the weights are in BM_Ours.
+LOCOBENCH_CPU_CLONES
+float SumAll(const float* p, std::int64_t n) {
+  Vec8 acc[8] = {};
+  for (std::int64_t k = 0; k + 64 <= n; k += 64) {
+    for (int v = 0; v < 8; ++v) {
+      Vec8 w;
+      std::memcpy(&w, p + k + 8 * v, sizeof(w));
+      acc[v] += w;
+    }
+  }
+  for (int v = 1; v < 8; ++v) acc[0] += acc[v];
+  return acc[0][0];
+}
+
+void BM_WeightReadFloor(benchmark::State& state, const Fixture& fixture) {
+  const std::int64_t n = OnnxModel::Load(fixture.path)->num_parameters();
+  const std::vector<float> weights(static_cast<size_t>(n), 1e-3f);
+  for (auto _ : state) benchmark::DoNotOptimize(SumAll(weights.data(), n));
+  state.SetBytesProcessed(state.iterations() * n * static_cast<std::int64_t>(sizeof(float)));
 }
 
 void BM_OpenCv(benchmark::State& state, const Fixture& fixture) {
@@ -102,6 +129,8 @@ int main(int argc, char** argv) {
   for (const Fixture& f : Fixtures()) {
     benchmark::RegisterBenchmark(("ours/" + f.name).c_str(), BM_Ours, f)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("opencv_dnn/" + f.name).c_str(), BM_OpenCv, f)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("weight_read_floor/" + f.name).c_str(), BM_WeightReadFloor, f)
+        ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("neural_policy_act/playground-go1", BM_NeuralPolicyAct, std::string("playground-go1"),
                                std::string("go1"))

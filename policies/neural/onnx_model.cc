@@ -9,11 +9,13 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
 
 #include "common/error.h"
+#include "policies/neural/vector_math.h"
 
 namespace locobench::policies::neural {
 namespace {
@@ -76,10 +78,10 @@ std::int64_t NormaliseAxis(const NodeContext& ctx, std::int64_t axis, size_t ran
   return axis;
 }
 
-void SetShape(Tensor* t, Tensor::Type type, const Shape& shape) {
+// Gives t the type and the shape already in t->shape, resizing its storage (which is kept between calls).
+void ResizeStorage(Tensor* t, Tensor::Type type) {
   t->type = type;
-  t->shape = shape;
-  const auto n = static_cast<size_t>(Numel(shape));
+  const auto n = static_cast<size_t>(Numel(t->shape));
   if (type == Tensor::Type::kFloat) {
     t->f.resize(n);
     t->i.clear();
@@ -87,6 +89,17 @@ void SetShape(Tensor* t, Tensor::Type type, const Shape& shape) {
     t->i.resize(n);
     t->f.clear();
   }
+}
+
+void SetShape(Tensor* t, Tensor::Type type, const Shape& shape) {
+  t->shape = shape;
+  ResizeStorage(t, type);
+}
+
+// For shapes written in place ({m, n}): assigning the list reuses t->shape's storage, so a call allocates nothing.
+void SetShape(Tensor* t, Tensor::Type type, std::initializer_list<std::int64_t> shape) {
+  t->shape.assign(shape);
+  ResizeStorage(t, type);
 }
 
 const Tensor& RequireFloat(const NodeContext& ctx, const Tensor* t, const char* what) {
@@ -153,10 +166,16 @@ void Broadcast(const NodeContext& ctx, const Tensor& a, const Tensor& b, Tensor*
   }
 }
 
-template <typename F>
-void Unary(const NodeContext& ctx, const Tensor* in, Tensor* out, F f) {
+// The float input of a one-input operator, with `out` shaped like it.
+const Tensor& UnaryOperand(const NodeContext& ctx, const Tensor* in, Tensor* out) {
   const Tensor& x = RequireFloat(ctx, in, "X");
   SetShape(out, Tensor::Type::kFloat, x.shape);
+  return x;
+}
+
+template <typename F>
+void Unary(const NodeContext& ctx, const Tensor* in, Tensor* out, F f) {
+  const Tensor& x = UnaryOperand(ctx, in, out);
   const std::int64_t n = x.numel();
   for (std::int64_t k = 0; k < n; ++k) out->f[static_cast<size_t>(k)] = f(x.f[static_cast<size_t>(k)]);
 }
@@ -185,38 +204,6 @@ void CopyChunks(const Tensor& in, std::int64_t outer, std::int64_t in_row, std::
   }
 }
 
-// y (N) += x (K) · W (K × N, row-major). The dominant cost of an MLP policy at batch 1. Written as row updates (axpy)
-// so the inner loop is contiguous and vectorises without reassociating a reduction; compiled twice, for x86-64-v3
-// (AVX2, FMA) and for the baseline, and picked at load time by the CPU it runs on. Four rows of W per pass halve the
-// loads and stores of y. Results depend on the order of additions only, which is fixed: deterministic on one machine.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-#endif
-void GemvAccumulate(const float* __restrict x, const float* __restrict w, std::int64_t k_size, std::int64_t n_size,
-                    float* __restrict y) {
-  std::int64_t k = 0;
-  for (; k + 4 <= k_size; k += 4) {
-    const float x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
-    const float* w0 = w + k * n_size;
-    const float* w1 = w0 + n_size;
-    const float* w2 = w1 + n_size;
-    const float* w3 = w2 + n_size;
-    for (std::int64_t n = 0; n < n_size; ++n) y[n] += x0 * w0[n] + x1 * w1[n] + x2 * w2[n] + x3 * w3[n];
-  }
-  for (; k < k_size; ++k) {
-    const float xk = x[k];
-    const float* wk = w + k * n_size;
-    for (std::int64_t n = 0; n < n_size; ++n) y[n] += xk * wk[n];
-  }
-}
-
-// Y (M × N) = A (M × K) · packed B, A row-major and not transposed.
-void PackedProduct(const float* a, std::int64_t m, const OnnxModel::Node& node, float* y) {
-  const std::int64_t k = node.packed_k, n = node.packed_n;
-  std::fill(y, y + m * n, 0.0f);
-  for (std::int64_t r = 0; r < m; ++r) GemvAccumulate(a + r * k, node.packed_b.data(), k, n, y + r * n);
-}
-
 void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tensor* out) {
   const OnnxModel::Node& node = ctx.node;
   const Tensor& a = RequireFloat(ctx, in[0], "A");
@@ -233,8 +220,13 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
                            (node.trans_b ? " (transB)" : ""));
   SetShape(out, Tensor::Type::kFloat, {m, n});
   Eigen::Map<RowMajorMatrixF> Y(out->f.data(), m, n);
+  const Tensor* c = in.size() > 2 ? in[2] : nullptr;
   if (!node.packed_b.empty() && !node.trans_a) {
-    PackedProduct(a.f.data(), m, node, out->f.data());
+    // The usual layer y = x·Wᵀ + b: the bias goes into the product's accumulators, saving a pass over y.
+    const bool fuse_bias = c != nullptr && c->type == Tensor::Type::kFloat && node.alpha == 1.0f &&
+                           node.beta == 1.0f && c->numel() == n && (c->shape.size() == 1 || c->shape[0] == 1);
+    node.packed_b.Multiply(a.f.data(), m, fuse_bias ? c->f.data() : nullptr, out->f.data());
+    if (fuse_bias) return;
   } else if (!node.trans_a && !node.trans_b) {
     Y.noalias() = A * B;
   } else if (!node.trans_a && node.trans_b) {
@@ -245,7 +237,6 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
     Y.noalias() = A.transpose() * B.transpose();
   }
   if (node.alpha != 1.0f) Y *= node.alpha;
-  const Tensor* c = in.size() > 2 ? in[2] : nullptr;
   if (c != nullptr && node.beta != 0.0f) {
     LOCO_NODE_REQUIRE(ctx, c->type == Tensor::Type::kFloat, "C must be float32");
     // C broadcasts unidirectionally to (M, N): scalar, (N), (1, N), (M, 1) or (M, N).
@@ -285,7 +276,7 @@ void EvalMatMul(const NodeContext& ctx, const std::vector<const Tensor*>& in, Te
   SetShape(out, Tensor::Type::kFloat, shape);
   const std::int64_t count = std::max(a_count, b_count);
   if (!ctx.node.packed_b.empty() && b_count == 1) {
-    PackedProduct(a.f.data(), a_count * m, ctx.node, out->f.data());
+    ctx.node.packed_b.Multiply(a.f.data(), a_count * m, nullptr, out->f.data());
     return;
   }
   for (std::int64_t batch = 0; batch < count; ++batch) {
@@ -415,7 +406,10 @@ void EvalSlice(const NodeContext& ctx, int opset, const std::vector<const Tensor
   Shape in_stride(rank, 1);
   for (size_t k = rank; k-- > 1;) in_stride[k - 1] = in_stride[k] * x.shape[k];
   const std::int64_t n = Numel(shape);
-  for (std::int64_t lin = 0; lin < n; ++lin) {
+  // With step 1 on the last axis each output row is one contiguous run of the input: copy it whole (a policy that
+  // slices its observation per call would otherwise pay the index arithmetic per value).
+  const std::int64_t run = rank > 0 && step[rank - 1] == 1 ? shape[rank - 1] : 1;
+  for (std::int64_t lin = 0; lin < n; lin += run) {
     std::int64_t rem = lin, src = 0;
     for (size_t k = rank; k-- > 0;) {
       const std::int64_t idx = rem % shape[k];
@@ -423,9 +417,9 @@ void EvalSlice(const NodeContext& ctx, int opset, const std::vector<const Tensor
       src += (begin[k] + idx * step[k]) * in_stride[k];
     }
     if (x.type == Tensor::Type::kFloat) {
-      out->f[static_cast<size_t>(lin)] = x.f[static_cast<size_t>(src)];
+      std::copy_n(x.f.begin() + src, run, out->f.begin() + lin);
     } else {
-      out->i[static_cast<size_t>(lin)] = x.i[static_cast<size_t>(src)];
+      std::copy_n(x.i.begin() + src, run, out->i.begin() + lin);
     }
   }
 }
@@ -500,24 +494,23 @@ void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node,
       break;
     }
     case Op::kElu: {
-      const float alpha = node.alpha;
-      Unary(ctx, in[0], out, [alpha](float v) { return v < 0.0f ? alpha * std::expm1(v) : v; });
+      const Tensor& x = UnaryOperand(ctx, in[0], out);
+      EluArray(x.f.data(), x.numel(), node.alpha, out->f.data());
       break;
     }
     case Op::kRelu:
       Unary(ctx, in[0], out, [](float v) { return v > 0.0f ? v : 0.0f; });
       break;
-    case Op::kTanh:
-      Unary(ctx, in[0], out, [](float v) { return std::tanh(v); });
+    case Op::kTanh: {
+      const Tensor& x = UnaryOperand(ctx, in[0], out);
+      TanhArray(x.f.data(), x.numel(), out->f.data());
       break;
-    case Op::kSigmoid:
-      // Written so that exp never overflows for large |v|.
-      Unary(ctx, in[0], out, [](float v) {
-        if (v >= 0.0f) return 1.0f / (1.0f + std::exp(-v));
-        const float e = std::exp(v);
-        return e / (1.0f + e);
-      });
+    }
+    case Op::kSigmoid: {
+      const Tensor& x = UnaryOperand(ctx, in[0], out);
+      SigmoidArray(x.f.data(), x.numel(), out->f.data());
       break;
+    }
     case Op::kSplit:
       EvalSplit(ctx, opset, in, outs);
       break;
@@ -812,23 +805,15 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
         model->is_constant_[v] = true;
       }
     } else {
-      // A constant 2-D B of Gemm or MatMul is packed (K × N) once here.
+      // A constant 2-D B of Gemm or MatMul is packed once here (packed_matrix.h).
       const bool gemm = node.op == Op::kGemm, matmul = node.op == Op::kMatMul;
       if ((gemm || matmul) && node.inputs.size() >= 2 && node.inputs[1] >= 0 &&
           model->is_constant_[static_cast<size_t>(node.inputs[1])]) {
         const Tensor& b = model->constants_[static_cast<size_t>(node.inputs[1])];
         if (b.type == Tensor::Type::kFloat && b.shape.size() == 2) {
-          const bool transpose = gemm && node.trans_b;
           const std::int64_t rows = b.shape[0], cols = b.shape[1];
-          node.packed_k = transpose ? cols : rows;
-          node.packed_n = transpose ? rows : cols;
-          node.packed_b.resize(static_cast<size_t>(rows * cols));
-          for (std::int64_t r = 0; r < rows; ++r) {
-            for (std::int64_t c = 0; c < cols; ++c) {
-              const std::int64_t dst = transpose ? c * rows + r : r * cols + c;
-              node.packed_b[static_cast<size_t>(dst)] = b.f[static_cast<size_t>(r * cols + c)];
-            }
-          }
+          node.packed_b = gemm && node.trans_b ? PackedMatrix(b.f.data(), cols, rows, 1, cols)
+                                               : PackedMatrix(b.f.data(), rows, cols, cols, 1);
         }
       }
       model->nodes_.push_back(std::move(node));

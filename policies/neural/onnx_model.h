@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "policies/neural/packed_matrix.h"
+
 namespace locobench::policies::neural {
 
 // A dense row-major tensor: float32 values or int64 values (shapes, indices), never both.
@@ -78,10 +80,8 @@ class OnnxModel {
     bool allow_zero = false;
     std::vector<std::int64_t> ints_a, ints_b, ints_c;  // opset < 10/13 attribute forms (Slice, Split)
     float clip_min = -3.402823466e38f, clip_max = 3.402823466e38f;
-    // Gemm/MatMul with a constant B: B laid out (K × N) row-major with the transposition applied, prepared at load
-    // so the per-call product is one streaming pass over the weights (see GemvAccumulate in onnx_model.cc).
-    std::vector<float> packed_b;
-    std::int64_t packed_k = 0, packed_n = 0;
+    // Gemm/MatMul with a constant 2-D B: B with the transposition applied, packed at load for the per-call product.
+    PackedMatrix packed_b;
   };
 
  private:

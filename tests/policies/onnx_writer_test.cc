@@ -75,6 +75,37 @@ TEST(OnnxWriter, GraphsEvaluateAsBuilt) {
   }
 }
 
+// Slice of a [1, 3, 4] input (values 0..11, reshaped): whole contiguous rows at an offset on two axes, a strided last
+// axis, and a reversed one, each against the element-wise definition.
+TEST(OnnxWriter, SliceRowsStridesAndReversal) {
+  struct Case {
+    std::vector<std::int64_t> starts, ends, axes, steps;
+    std::vector<float> expected;
+  };
+  const std::vector<Case> cases = {
+      {{1, 1}, {3, 4}, {1, 2}, {1, 1}, {5, 6, 7, 9, 10, 11}},  // rows 1–2, columns 1–3: contiguous runs
+      {{0}, {4}, {2}, {2}, {0, 2, 4, 6, 8, 10}},               // every second column
+      {{-1}, {-5}, {2}, {-1}, {3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8}},  // columns reversed
+  };
+  for (size_t c = 0; c < cases.size(); ++c) {
+    OnnxGraphBuilder g("slice", 13);
+    g.AddInput("obs", {1, 12});
+    const auto n = static_cast<std::int64_t>(cases[c].starts.size());
+    std::string x = g.AddNode("Reshape", "cube", {"obs", g.AddInitializerInt64("shape", {3}, {1, 3, 4})})[0];
+    x = g.AddNode("Slice", "slice", {x, g.AddInitializerInt64("starts", {n}, cases[c].starts),
+                                     g.AddInitializerInt64("ends", {n}, cases[c].ends),
+                                     g.AddInitializerInt64("axes", {n}, cases[c].axes),
+                                     g.AddInitializerInt64("steps", {n}, cases[c].steps)})[0];
+    const auto size = static_cast<std::int64_t>(cases[c].expected.size());
+    g.AddNode("Reshape", "flat", {x, g.AddInitializerInt64("flat", {2}, {1, size})}, 1, {}, {"y"});
+    g.AddOutput("y", {1, size});
+    OnnxSession session(OnnxModel::FromBytes(g.Serialize(), "slice"));
+    std::vector<float> obs(12);
+    for (int k = 0; k < 12; ++k) obs[static_cast<size_t>(k)] = static_cast<float>(k);
+    EXPECT_EQ(session.Evaluate(obs), cases[c].expected) << "case " << c;
+  }
+}
+
 TEST(OnnxWriter, SerialisationIsDeterministic) {
   EXPECT_EQ(MixGraph(17).Serialize(), MixGraph(17).Serialize());
 }
