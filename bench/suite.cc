@@ -7,6 +7,7 @@
 
 #include "bench/command.h"
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "terrains/random.h"
 
 namespace locobench::bench {
@@ -15,55 +16,7 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-// Reads one JSON object of the suite, naming every error by its field path and rejecting unknown keys (a misspelt
-// key would otherwise silently take the default).
-class Fields {
- public:
-  Fields(const json& object, std::string file, std::string path, std::set<std::string> known)
-      : object_(object), file_(std::move(file)), path_(std::move(path)) {
-    if (!object_.is_object()) Fail("", "must be an object");
-    for (const auto& [key, value] : object_.items()) {
-      if (!known.count(key)) Fail(key, "unknown field");
-    }
-  }
-
-  bool Has(const std::string& key) const { return object_.contains(key); }
-  const json& At(const std::string& key) const { return object_.at(key); }
-  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& file() const { return file_; }
-
-  template <typename T>
-  T Get(const std::string& key, T fallback) const {
-    if (!Has(key)) return fallback;
-    try {
-      return object_.at(key).get<T>();
-    } catch (const json::exception&) {
-      Fail(key, std::string("has the wrong type (") + object_.at(key).type_name() + ")");
-    }
-  }
-
-  double Number(const std::string& key, double fallback, double lo, double hi) const {
-    const double value = Get<double>(key, fallback);
-    if (!(value >= lo && value <= hi)) {
-      Fail(key, "must be in [" + terrains::FormatNumber(lo) + ", " + terrains::FormatNumber(hi) + "], got " +
-                    terrains::FormatNumber(value));
-    }
-    return value;
-  }
-
-  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
-    throw InputError(file_, key.empty() ? path_ : Path(key), message);
-  }
-
- private:
-  const json& object_;
-  std::string file_;
-  std::string path_;
-};
-
-std::string Indexed(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
-const json& ArrayField(const Fields& f, const std::string& key, bool required) {
+const json& ArrayField(const JsonFields& f, const std::string& key, bool required) {
   static const json kEmpty = json::array();
   if (!f.Has(key)) {
     if (required) f.Fail(key, "is required");
@@ -80,7 +33,7 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   if (j.is_string()) {
     ref.name = j.get<std::string>();
   } else {
-    Fields f(j, file, path, {"label", "name", "path", "params"});
+    JsonFields f(j, file, path, {"label", "name", "path", "params"});
     ref.label = f.Get<std::string>("label", "");
     ref.name = f.Get<std::string>("name", "");
     ref.package_path = f.Get<std::string>("path", "");
@@ -130,10 +83,10 @@ TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::str
     const json& list = j.at("difficulties");
     if (!list.is_array() || list.empty()) throw InputError(file, path + ".difficulties", "must be a non-empty array");
     for (size_t i = 0; i < list.size(); ++i) {
-      const std::string field = Indexed(path + ".difficulties", i);
+      const std::string field = IndexedPath(path + ".difficulties", i);
       if (!list[i].is_number()) throw InputError(file, field, "must be a number");
       const double d = list[i].get<double>();
-      if (!(d >= 0.0 && d <= 1.0)) throw InputError(file, field, "must be in [0, 1], got " + terrains::FormatNumber(d));
+      if (!(d >= 0.0 && d <= 1.0)) throw InputError(file, field, "must be in [0, 1], got " + FormatNumber(d));
       entry.difficulties.push_back(d);
     }
     spec_json.erase("difficulties");
@@ -154,7 +107,7 @@ TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::str
 }
 
 CommandSegment ParseSegment(const json& j, const std::string& file, const std::string& path) {
-  Fields f(j, file, path, {"start_s", "vx_mps", "vy_mps", "yaw_rate_radps"});
+  JsonFields f(j, file, path, {"start_s", "vx_mps", "vy_mps", "yaw_rate_radps"});
   CommandSegment segment;
   segment.start_s = f.Number("start_s", 0.0, 0.0, 1e6);
   segment.command.vx_mps = f.Number("vx_mps", 0.0, -10.0, 10.0);
@@ -164,7 +117,7 @@ CommandSegment ParseSegment(const json& j, const std::string& file, const std::s
 }
 
 CommandSchedule ParseCommand(const json& j, const std::string& file, const std::string& path) {
-  Fields f(j, file, path, {"name", "vx_mps", "vy_mps", "yaw_rate_radps", "segments"});
+  JsonFields f(j, file, path, {"name", "vx_mps", "vy_mps", "yaw_rate_radps", "segments"});
   CommandSchedule schedule;
   schedule.name = f.Get<std::string>("name", "");
   if (schedule.name.empty()) f.Fail("name", "is required");
@@ -174,10 +127,10 @@ CommandSchedule ParseCommand(const json& j, const std::string& file, const std::
     }
     const json& list = ArrayField(f, "segments", true);
     for (size_t i = 0; i < list.size(); ++i) {
-      schedule.segments.push_back(ParseSegment(list[i], file, Indexed(f.Path("segments"), i)));
+      schedule.segments.push_back(ParseSegment(list[i], file, IndexedPath(f.Path("segments"), i)));
       if (i == 0 && schedule.segments[0].start_s != 0.0) f.Fail("segments[0].start_s", "the first segment starts at 0");
       if (i > 0 && !(schedule.segments[i].start_s > schedule.segments[i - 1].start_s)) {
-        throw InputError(file, Indexed(f.Path("segments"), i) + ".start_s", "must be later than the segment before");
+        throw InputError(file, IndexedPath(f.Path("segments"), i) + ".start_s", "must be later than the segment before");
       }
     }
   } else {
@@ -188,23 +141,23 @@ CommandSchedule ParseCommand(const json& j, const std::string& file, const std::
   return schedule;
 }
 
-std::vector<std::uint64_t> ParseSeeds(const Fields& f) {
+std::vector<std::uint64_t> ParseSeeds(const JsonFields& f) {
   if (!f.Has("seeds")) f.Fail("seeds", "is required");
   const json& seeds = f.At("seeds");
   std::vector<std::uint64_t> out;
   if (seeds.is_object()) {
-    Fields s(seeds, f.file(), f.Path("seeds"), {"first", "count"});
+    JsonFields s(seeds, f.file(), f.Path("seeds"), {"first", "count"});
     const auto first = static_cast<std::uint64_t>(s.Number("first", 0, 0, 1e15));
     const auto count = static_cast<std::uint64_t>(s.Number("count", 1, 1, 1e6));
     for (std::uint64_t i = 0; i < count; ++i) out.push_back(first + i);
   } else if (seeds.is_array() && !seeds.empty()) {
     for (size_t i = 0; i < seeds.size(); ++i) {
       if (!seeds[i].is_number_integer() || seeds[i].get<std::int64_t>() < 0) {
-        f.Fail(Indexed("seeds", i), "must be a non-negative integer");
+        f.Fail(IndexedPath("seeds", i), "must be a non-negative integer");
       }
       out.push_back(seeds[i].get<std::uint64_t>());
       for (size_t k = 0; k + 1 < out.size(); ++k) {
-        if (out[k] == out.back()) f.Fail(Indexed("seeds", i), "repeats seed " + std::to_string(out.back()));
+        if (out[k] == out.back()) f.Fail(IndexedPath("seeds", i), "repeats seed " + std::to_string(out.back()));
       }
     }
   } else {
@@ -213,7 +166,7 @@ std::vector<std::uint64_t> ParseSeeds(const Fields& f) {
   return out;
 }
 
-void ParseRange(const Fields& f, const std::string& key, double lo, double hi, double* min, double* max) {
+void ParseRange(const JsonFields& f, const std::string& key, double lo, double hi, double* min, double* max) {
   if (!f.Has(key)) return;
   const json& range = f.At(key);
   if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
@@ -222,14 +175,14 @@ void ParseRange(const Fields& f, const std::string& key, double lo, double hi, d
   *min = range[0].get<double>();
   *max = range[1].get<double>();
   if (!(*min >= lo && *max <= hi && *min <= *max)) {
-    f.Fail(key, "must satisfy " + terrains::FormatNumber(lo) + " <= min <= max <= " + terrains::FormatNumber(hi));
+    f.Fail(key, "must satisfy " + FormatNumber(lo) + " <= min <= max <= " + FormatNumber(hi));
   }
 }
 
 }  // namespace
 
 Suite ParseSuite(const json& doc, const std::string& file) {
-  Fields f(doc, file, "",
+  JsonFields f(doc, file, "",
            {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
             "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces"});
   if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
@@ -241,39 +194,39 @@ Suite ParseSuite(const json& doc, const std::string& file) {
 
   const json& robots = ArrayField(f, "robots", true);
   for (size_t i = 0; i < robots.size(); ++i) {
-    if (!robots[i].is_string()) f.Fail(Indexed("robots", i), "must be a robot name or path");
+    if (!robots[i].is_string()) f.Fail(IndexedPath("robots", i), "must be a robot name or path");
     suite.robots.push_back(robots[i].get<std::string>());
   }
   // Episode ids are built from these names: each must be unique, or two variants' results would merge.
   std::set<std::string> robot_names, policy_labels;
   for (size_t i = 0; i < suite.robots.size(); ++i) {
-    if (!robot_names.insert(suite.robots[i]).second) f.Fail(Indexed("robots", i), "is listed twice");
+    if (!robot_names.insert(suite.robots[i]).second) f.Fail(IndexedPath("robots", i), "is listed twice");
   }
   const json& policies = ArrayField(f, "policies", true);
   for (size_t i = 0; i < policies.size(); ++i) {
-    suite.policies.push_back(ParsePolicy(policies[i], file, Indexed("policies", i), suite_dir));
+    suite.policies.push_back(ParsePolicy(policies[i], file, IndexedPath("policies", i), suite_dir));
     if (!policy_labels.insert(suite.policies.back().label).second) {
-      f.Fail(Indexed("policies", i), "'" + suite.policies.back().label +
+      f.Fail(IndexedPath("policies", i), "'" + suite.policies.back().label +
                                          "' is listed twice (give variants their own \"label\")");
     }
   }
   const json& terrains = ArrayField(f, "terrains", true);
   std::set<std::pair<std::string, double>> terrain_keys;
   for (size_t i = 0; i < terrains.size(); ++i) {
-    suite.terrains.push_back(ParseTerrain(terrains[i], file, Indexed("terrains", i)));
+    suite.terrains.push_back(ParseTerrain(terrains[i], file, IndexedPath("terrains", i)));
     for (double d : suite.terrains.back().difficulties) {
       if (!terrain_keys.insert({suite.terrains.back().label, d}).second) {
-        f.Fail(Indexed("terrains", i), "repeats terrain '" + suite.terrains.back().label + "' at difficulty " +
-                                           terrains::FormatNumber(d) + " (give each entry its own \"name\")");
+        f.Fail(IndexedPath("terrains", i), "repeats terrain '" + suite.terrains.back().label + "' at difficulty " +
+                                           FormatNumber(d) + " (give each entry its own \"name\")");
       }
     }
   }
   const json& commands = ArrayField(f, "commands", true);
   std::set<std::string> command_names;
   for (size_t i = 0; i < commands.size(); ++i) {
-    suite.commands.push_back(ParseCommand(commands[i], file, Indexed("commands", i)));
+    suite.commands.push_back(ParseCommand(commands[i], file, IndexedPath("commands", i)));
     if (!command_names.insert(suite.commands.back().name).second) {
-      f.Fail(Indexed("commands", i) + ".name", "is used twice");
+      f.Fail(IndexedPath("commands", i) + ".name", "is used twice");
     }
   }
   suite.seeds = ParseSeeds(f);
@@ -281,7 +234,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   suite.settle_window_s = f.Number("settle_window_s", 1.0, 0.0, 60.0);
 
   if (f.Has("physics")) {
-    Fields p(f.At("physics"), file, "physics", {"dt_s", "decimation", "solver_iterations", "gravity_mps2"});
+    JsonFields p(f.At("physics"), file, "physics", {"dt_s", "decimation", "solver_iterations", "gravity_mps2"});
     suite.world.dt_s = p.Number("dt_s", suite.world.dt_s, 1e-4, 0.05);
     suite.decimation = static_cast<int>(p.Number("decimation", suite.decimation, 1, 100));
     suite.world.solver_iterations =
@@ -289,27 +242,27 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.world.gravity_mps2 = p.Number("gravity_mps2", suite.world.gravity_mps2, 0.0, 100.0);
   }
   if (f.Has("initial")) {
-    Fields p(f.At("initial"), file, "initial", {"random_yaw", "joint_noise_rad", "base_xy_noise_m"});
+    JsonFields p(f.At("initial"), file, "initial", {"random_yaw", "joint_noise_rad", "base_xy_noise_m"});
     suite.init.random_yaw = p.Get<bool>("random_yaw", suite.init.random_yaw);
     suite.init.joint_noise_rad = p.Number("joint_noise_rad", 0.0, 0.0, 1.0);
     suite.init.base_xy_noise_m = p.Number("base_xy_noise_m", 0.0, 0.0, 10.0);
   }
   if (f.Has("randomisation")) {
-    Fields p(f.At("randomisation"), file, "randomisation",
+    JsonFields p(f.At("randomisation"), file, "randomisation",
              {"friction", "added_base_mass_kg", "motor_strength", "push", "observation_noise"});
     Randomisation& r = suite.randomisation;
     ParseRange(p, "friction", 0.0, 10.0, &r.friction_min, &r.friction_max);
     ParseRange(p, "added_base_mass_kg", -100.0, 100.0, &r.added_base_mass_min_kg, &r.added_base_mass_max_kg);
     ParseRange(p, "motor_strength", 0.0, 10.0, &r.motor_strength_min, &r.motor_strength_max);
     if (p.Has("push")) {
-      Fields push(p.At("push"), file, "randomisation.push", {"interval_s", "max_velocity_mps"});
+      JsonFields push(p.At("push"), file, "randomisation.push", {"interval_s", "max_velocity_mps"});
       r.push_interval_s = push.Number("interval_s", 15.0, 0.02, 3600.0);
       r.push_max_velocity_mps = push.Number("max_velocity_mps", 1.0, 0.0, 10.0);
     }
     r.observation_noise = p.Get<bool>("observation_noise", false);
   }
   if (f.Has("gait")) {
-    Fields g(f.At("gait"), file, "gait",
+    JsonFields g(f.At("gait"), file, "gait",
              {"frequency_hz", "phase_offsets", "stance_ratio", "body_height_m", "swing_height_m"});
     suite.gait.frequency_hz = g.Number("frequency_hz", suite.gait.frequency_hz, 0.1, 10.0);
     suite.gait.stance_ratio = g.Number("stance_ratio", suite.gait.stance_ratio, 0.05, 0.95);
@@ -378,12 +331,12 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
               e.difficulty = difficulty;
               e.seed = suite.seeds[s];
               e.id = suite.robots[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
-                     terrains::FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
+                     FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
                      std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations
               // for a given terrain, difficulty, command and seed (paired comparisons).
               e.episode_seed = terrains::MixSeed(
-                  e.seed, terrains::HashName(suite.terrains[t].label + "@" + terrains::FormatNumber(difficulty) +
+                  e.seed, terrains::HashName(suite.terrains[t].label + "@" + FormatNumber(difficulty) +
                                              "/" + suite.commands[c].name));
               e.keep_trace = suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
               episodes.push_back(std::move(e));

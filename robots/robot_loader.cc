@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "robots/kinematics.h"
 #include "robots/urdf_import.h"
 
@@ -33,17 +34,6 @@ struct RobotJson {
   bool has_spawn_height = false;
 };
 
-template <typename T>
-T Get(const json& object, const std::string& key, const std::string& file, const std::string& field, T fallback) {
-  if (!object.contains(key)) return fallback;
-  try {
-    return object.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw InputError(file, field.empty() ? key : field + "." + key, "has the wrong type (" +
-                                                                        std::string(object.at(key).type_name()) + ")");
-  }
-}
-
 RobotJson ReadRobotJson(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw InputError(path, "", "cannot open");
@@ -54,47 +44,49 @@ RobotJson ReadRobotJson(const std::string& path) {
     throw InputError(path, "", std::string("not valid JSON: ") + error.what());
   }
   if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
-  const int version = Get<int>(doc, "schema_version", path, "", 1);
+  const JsonFields f(doc, path, "",
+                     {"schema_version", "name", "urdf", "package_dirs", "base_link", "foot_links",
+                      "default_joint_angles_rad", "effort_limits_nm", "pd_gains", "nominal_base_height_m",
+                      "spawn_base_height_m", "gravity_compensation", "termination", "notes"});
+  const int version = f.Get<int>("schema_version", 1);
   if (version != 1) throw InputError(path, "schema_version", "unsupported version " + std::to_string(version));
 
   RobotJson out;
   const fs::path dir = fs::path(path).parent_path();
   out.config.robot_json_path = fs::absolute(path).lexically_normal().string();
-  out.config.name = Get<std::string>(doc, "name", path, "", dir.filename().string());
-  const std::string urdf = Get<std::string>(doc, "urdf", path, "", "");
+  out.config.name = f.Get<std::string>("name", dir.filename().string());
+  const std::string urdf = f.Get<std::string>("urdf", "");
   if (urdf.empty()) throw InputError(path, "urdf", "is required");
   out.config.urdf_path = fs::absolute(dir / urdf).lexically_normal().string();
-  for (const auto& [name, package_dir] :
-       Get<std::map<std::string, std::string>>(doc, "package_dirs", path, "", {})) {
+  for (const auto& [name, package_dir] : f.Get<std::map<std::string, std::string>>("package_dirs", {})) {
     out.config.package_dirs[name] = fs::absolute(dir / package_dir).lexically_normal().string();
   }
-  out.base_link = Get<std::string>(doc, "base_link", path, "", "");
-  const auto feet = Get<std::vector<std::string>>(doc, "foot_links", path, "", {});
+  out.base_link = f.Get<std::string>("base_link", "");
+  const auto feet = f.Get<std::vector<std::string>>("foot_links", {});
   if (!feet.empty() && feet.size() != 4) throw InputError(path, "foot_links", "needs 4 names (FL, FR, RL, RR)");
   for (size_t i = 0; i < feet.size(); ++i) out.config.foot_frames[i] = feet[i];
-  out.default_joint_angles_rad = Get<std::map<std::string, double>>(doc, "default_joint_angles_rad", path, "", {});
-  out.effort_limits_nm = Get<std::map<std::string, double>>(doc, "effort_limits_nm", path, "", {});
-  if (doc.contains("pd_gains")) {
-    const json& gains = doc.at("pd_gains");
-    out.kp = Get<double>(gains, "kp", path, "pd_gains", out.kp);
-    out.kd = Get<double>(gains, "kd", path, "pd_gains", out.kd);
+  out.default_joint_angles_rad = f.Get<std::map<std::string, double>>("default_joint_angles_rad", {});
+  out.effort_limits_nm = f.Get<std::map<std::string, double>>("effort_limits_nm", {});
+  if (f.Has("pd_gains")) {
+    const JsonFields gains(f.At("pd_gains"), path, "pd_gains", {"kp", "kd"});
+    out.kp = gains.Get<double>("kp", out.kp);
+    out.kd = gains.Get<double>("kd", out.kd);
     if (!(out.kp >= 0.0)) throw InputError(path, "pd_gains.kp", "must be non-negative");
     if (!(out.kd >= 0.0)) throw InputError(path, "pd_gains.kd", "must be non-negative");
   }
   RobotConfig& c = out.config;
-  out.has_nominal_height = doc.contains("nominal_base_height_m");
-  out.has_spawn_height = doc.contains("spawn_base_height_m");
-  c.nominal_base_height_m = Get<double>(doc, "nominal_base_height_m", path, "", c.nominal_base_height_m);
-  c.spawn_base_height_m = Get<double>(doc, "spawn_base_height_m", path, "", c.spawn_base_height_m);
+  out.has_nominal_height = f.Has("nominal_base_height_m");
+  out.has_spawn_height = f.Has("spawn_base_height_m");
+  c.nominal_base_height_m = f.Get<double>("nominal_base_height_m", c.nominal_base_height_m);
+  c.spawn_base_height_m = f.Get<double>("spawn_base_height_m", c.spawn_base_height_m);
   if (!(c.nominal_base_height_m > 0.0)) throw InputError(path, "nominal_base_height_m", "must be positive");
   if (!(c.spawn_base_height_m > 0.0)) throw InputError(path, "spawn_base_height_m", "must be positive");
-  c.gravity_compensation = Get<bool>(doc, "gravity_compensation", path, "", false);
-  if (doc.contains("termination")) {
-    const json& t = doc.at("termination");
-    c.termination.contact_links = Get<std::vector<std::string>>(t, "contact_links", path, "termination", {});
-    c.termination.max_tilt_rad = Get<double>(t, "max_tilt_rad", path, "termination", c.termination.max_tilt_rad);
-    c.termination.min_base_height_m =
-        Get<double>(t, "min_base_height_m", path, "termination", c.termination.min_base_height_m);
+  c.gravity_compensation = f.Get<bool>("gravity_compensation", false);
+  if (f.Has("termination")) {
+    const JsonFields t(f.At("termination"), path, "termination", {"contact_links", "max_tilt_rad", "min_base_height_m"});
+    c.termination.contact_links = t.Get<std::vector<std::string>>("contact_links", {});
+    c.termination.max_tilt_rad = t.Get<double>("max_tilt_rad", c.termination.max_tilt_rad);
+    c.termination.min_base_height_m = t.Get<double>("min_base_height_m", c.termination.min_base_height_m);
   }
   return out;
 }

@@ -1,7 +1,6 @@
 #include "terrains/terrain_registry.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -18,12 +17,6 @@
 #include "terrains/waves.h"
 
 namespace locobench::terrains {
-
-std::string FormatNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 namespace {
 

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/json_fields.h"  // FormatNumber, for messages and tile names
 #include "terrains/heightfield.h"
 #include "terrains/tile_geometry.h"
 
@@ -72,8 +73,5 @@ Heightfield MakeTerrain(const TerrainSpec& spec, std::uint64_t seed);
 TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, const std::string& field);
 nlohmann::json TerrainSpecToJson(const TerrainSpec& spec);
 nlohmann::json ResolvedTerrainToJson(const ResolvedTerrain& resolved);
-
-// Shortest decimal form of a double that reads back exactly ("0.14", "1.5"), for messages.
-std::string FormatNumber(double value);
 
 }  // namespace locobench::terrains

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "terrains/random.h"
 
 namespace locobench::terrains {

@@ -204,6 +204,21 @@ TEST(RobotLoaderTest, UnknownPackageIsAnErrorForCollisionMeshes) {
   EXPECT_NE(LoadError(path).find("unknown package"), std::string::npos);
 }
 
+// robot.json keys are checked: a misspelt key (here "pd_gain", and "kP" inside pd_gains) is an error naming it, not a
+// silently ignored setting; a value of the wrong type names its field.
+TEST(RobotLoaderTest, RobotJsonRejectsUnknownKeysAndWrongTypes) {
+  WriteTemp("tiny.urdf", TinyUrdf("2"));
+  const std::string top = WriteTemp("misspelt.json", R"({"urdf": "tiny.urdf", "pd_gain": {"kp": 30}})");
+  EXPECT_NE(LoadError(top).find("misspelt.json: pd_gain: unknown field"), std::string::npos) << LoadError(top);
+  const std::string nested = WriteTemp("nested.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kP": 30}})");
+  EXPECT_NE(LoadError(nested).find("pd_gains.kP: unknown field"), std::string::npos) << LoadError(nested);
+  const std::string typed = WriteTemp("typed.json", R"({"urdf": "tiny.urdf", "termination": {"max_tilt_rad": "1"}})");
+  EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: has the wrong type (string)"), std::string::npos)
+      << LoadError(typed);
+  const std::string good = WriteTemp("good.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kp": 30, "kd": 1}, "notes": ["free-form"]})");
+  EXPECT_EQ(LoadError(good), "(no error)");
+}
+
 TEST(RobotLoaderTest, UnknownRobotNameIsAnError) {
   EXPECT_NE(LoadError("no_such_robot").find("no such robot"), std::string::npos);
 }
