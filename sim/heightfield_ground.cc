@@ -9,12 +9,14 @@
 
 #include "common/error.h"
 #include "sim/heightfield_ground_bullet.h"
+#include "sim/one_sided_ground_contact.h"
 
 namespace locobench::sim {
 
 btCollisionObject* GroundCollisionObject(HeightfieldGround& ground) { return ground.object.get(); }
 
-std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightfield& hf, GroundShape kind) {
+std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightfield& hf, GroundShape kind,
+                                                         bool one_sided_contacts) {
   auto ground = std::make_unique<HeightfieldGround>();
   ground->kind = kind;
   const int nx = hf.nx();
@@ -66,6 +68,7 @@ std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightf
   ground->object = std::make_unique<btCollisionObject>();
   ground->object->setCollisionShape(ground->shape.get());
   ground->object->setWorldTransform(X_WG);
+  if (one_sided_contacts) MakeGroundContactsOneSided(ground->object.get());
   return ground;
 }
 
@@ -74,7 +77,7 @@ SphereDropResult DropSpheres(const terrains::Heightfield& hf, const std::vector<
   LOCO_DEMAND(p_W_xy_m.size() == z_start_m.size(), "one start height per sphere");
   SphereDropResult result;
   const std::clock_t build_start = std::clock();
-  std::unique_ptr<HeightfieldGround> ground = MakeHeightfieldGround(hf, options.shape);
+  std::unique_ptr<HeightfieldGround> ground = MakeHeightfieldGround(hf, options.shape, options.one_sided_contacts);
   result.build_cpu_s = static_cast<double>(std::clock() - build_start) / CLOCKS_PER_SEC;
 
   btDefaultCollisionConfiguration config;
@@ -106,6 +109,7 @@ SphereDropResult DropSpheres(const terrains::Heightfield& hf, const std::vector<
     body->setLinearFactor(btVector3(0, 0, 1));
     body->setAngularFactor(btVector3(0, 0, 0));
     body->setActivationState(DISABLE_DEACTIVATION);
+    body->setLinearVelocity(btVector3(0, 0, -options.initial_down_speed_mps));
     world.addRigidBody(body.get(), kSphere, kGround);
     bodies.push_back(std::move(body));
   }

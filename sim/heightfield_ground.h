@@ -26,9 +26,12 @@ enum class GroundShape {
   kTriangleMesh,  // btBvhTriangleMeshShape, two triangles per cell split as the heightfield shape splits them
 };
 
-// The collision object is placed so that its surface is Heightfield::HeightAt in world coordinates.
+// The collision object is placed so that its surface is Heightfield::HeightAt in world coordinates. Its contacts with
+// spheres are one-sided (one_sided_ground_contact.h): a foot whose centre gets under the surface is pushed back out,
+// not further in as by Bullet's two-sided triangles. `one_sided_contacts` false keeps Bullet's behaviour, for tests.
 std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightfield& heightfield,
-                                                         GroundShape shape = GroundShape::kHeightfield);
+                                                         GroundShape shape = GroundShape::kHeightfield,
+                                                         bool one_sided_contacts = true);
 
 struct SphereDropOptions {
   double radius_m = 0.02;     // a Go1 foot
@@ -37,6 +40,8 @@ struct SphereDropOptions {
   int settle_steps = 100;     // steps before the rest height is read (0.5 s; a 5 mm drop settles in ~10)
   int timed_steps = 50;       // further steps at rest, timed for the step cost
   GroundShape shape = GroundShape::kHeightfield;
+  double initial_down_speed_mps = 0.0;  // a touchdown: > r / dt takes the centre under the surface in one step
+  bool one_sided_contacts = true;       // see MakeHeightfieldGround
 };
 
 struct SphereDropResult {

@@ -118,6 +118,45 @@ TEST(HeightfieldGround, BulletAgreesWithTheHeightfieldOnEveryType) {
   }
 }
 
+// A fast touchdown: a 2 cm sphere at 6 m/s moves 3 cm in one 5 ms step, so its centre lands under the surface.
+// Bullet's two-sided triangles then push it further down and it ends up under the ground (shown with the fix off);
+// with one-sided contacts it is pushed back out and rests on the surface. On rough ground, on both ground shapes.
+TEST(HeightfieldGround, FastTouchdownIsPushedOutNotThrough) {
+  const Heightfield hf = terrains::MakeTerrain({"random_uniform", 0.3, {}, 0, 0, 0}, 3);
+  const auto points = SamplePoints(hf, 100, 31, true);
+  std::vector<double> expected, start;
+  for (const auto& p : points) {
+    expected.push_back(SphereRestHeight(hf, p, kRadius_m));
+    start.push_back(expected.back() + 0.001);
+  }
+  for (const GroundShape shape : {GroundShape::kHeightfield, GroundShape::kTriangleMesh}) {
+    for (const bool one_sided : {false, true}) {
+      SphereDropOptions options;
+      options.radius_m = kRadius_m;
+      options.shape = shape;
+      options.initial_down_speed_mps = 6.0;
+      options.one_sided_contacts = one_sided;
+      options.timed_steps = 0;
+      const SphereDropResult drop = DropSpheres(hf, points, start, options);
+      int under = 0;
+      double worst_m = 0.0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (drop.z_rest_m[i] < hf.HeightAt(points[i].x(), points[i].y())) ++under;
+        worst_m = std::max(worst_m, std::abs(drop.z_rest_m[i] - expected[i]));
+      }
+      std::printf("%s, %s: %d of %zu spheres under the surface, worst rest error %.1f mm\n",
+                  shape == GroundShape::kHeightfield ? "heightfield" : "triangle mesh",
+                  one_sided ? "one-sided" : "Bullet's two-sided", under, points.size(), 1e3 * worst_m);
+      if (one_sided) {
+        EXPECT_EQ(under, 0);
+        EXPECT_LT(worst_m, 0.002);
+      } else {
+        EXPECT_GT(under, 50) << "the artefact this fix is for no longer happens: re-check one_sided_ground_contact.h";
+      }
+    }
+  }
+}
+
 TEST(HeightfieldGround, ObjectIsPlacedWithBulletsRecentring) {
   // An off-centre origin and a height range away from zero: pitfall 9's offset and scaling.
   std::vector<double> heights(5 * 4);
