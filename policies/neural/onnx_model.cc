@@ -224,7 +224,8 @@ void EvalGemm(const NodeContext& ctx, const std::vector<const Tensor*>& in, Tens
   if (!node.packed_b.empty() && !node.trans_a) {
     // The usual layer y = x·Wᵀ + b: the bias goes into the product's accumulators, saving a pass over y.
     const bool fuse_bias = c != nullptr && c->type == Tensor::Type::kFloat && node.alpha == 1.0f &&
-                           node.beta == 1.0f && c->numel() == n && (c->shape.size() == 1 || c->shape[0] == 1);
+                           node.beta == 1.0f && c->numel() == n &&
+                           (c->shape.size() == 1 || (c->shape.size() == 2 && c->shape[0] == 1));
     node.packed_b.Multiply(a.f.data(), m, fuse_bias ? c->f.data() : nullptr, out->f.data());
     if (fuse_bias) return;
   } else if (!node.trans_a && !node.trans_b) {

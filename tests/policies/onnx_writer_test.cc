@@ -106,6 +106,44 @@ TEST(OnnxWriter, SliceRowsStridesAndReversal) {
   }
 }
 
+// Gemm with a constant B (packed at load) and each form of C: the bias (N) is added inside the product; a scalar,
+// a column (M, 1) and a full (M, N) C, and alpha/beta other than 1, take the general path after it.
+TEST(OnnxWriter, GemmBiasForms) {
+  struct Case {
+    std::vector<std::int64_t> c_shape;
+    std::vector<float> c;
+    float alpha, beta;
+  };
+  const std::vector<float> b = {1, 2, 3, 4, 5, 6};  // B (3 × 2), row-major
+  const std::vector<Case> cases = {{{2}, {0.5f, -1.0f}, 1.0f, 1.0f},
+                                   {{}, {0.25f}, 1.0f, 1.0f},
+                                   {{2, 1}, {1.0f, 2.0f}, 1.0f, 1.0f},
+                                   {{2, 2}, {1.0f, 2.0f, 3.0f, 4.0f}, 2.0f, 0.5f},
+                                   {{1, 2}, {0.5f, -1.0f}, 1.0f, 3.0f}};
+  const std::vector<float> a = {1, 0, -1, 0.5f, 2, 1};  // A (2 × 3)
+  for (size_t t = 0; t < cases.size(); ++t) {
+    const Case& c = cases[t];
+    OnnxGraphBuilder g("gemm", 13);
+    g.AddInput("obs", {2, 3});
+    g.AddNode("Gemm", "gemm", {"obs", g.AddInitializer("B", {3, 2}, b), g.AddInitializer("C", c.c_shape, c.c)}, 1,
+              {{"alpha", c.alpha}, {"beta", c.beta}}, {"y"});
+    g.AddOutput("y", {2, 2});
+    OnnxSession session(OnnxModel::FromBytes(g.Serialize(), "gemm"));
+    const std::vector<float> y = session.Evaluate(a);
+    ASSERT_EQ(y.size(), 4u);
+    for (int r = 0; r < 2; ++r) {
+      for (int col = 0; col < 2; ++col) {
+        float ab = 0.0f;
+        for (int k = 0; k < 3; ++k) ab += a[static_cast<size_t>(r * 3 + k)] * b[static_cast<size_t>(k * 2 + col)];
+        const size_t ci = c.c.size() == 1 ? 0 : c.c_shape.size() == 1 ? col : c.c_shape[0] == 1 ? col
+                        : c.c_shape[1] == 1 ? r : r * 2 + col;
+        EXPECT_NEAR(y[static_cast<size_t>(r * 2 + col)], c.alpha * ab + c.beta * c.c[ci], 1e-6)
+            << "case " << t << " at (" << r << ", " << col << ")";
+      }
+    }
+  }
+}
+
 TEST(OnnxWriter, SerialisationIsDeterministic) {
   EXPECT_EQ(MixGraph(17).Serialize(), MixGraph(17).Serialize());
 }
