@@ -44,6 +44,7 @@ void RunSuiteCommand(const RunArgs& args) {
   const int jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   const std::string out = args.out.empty() ? "results/" + suite.name : args.out;
 
+  for (const std::string& warning : TileReachWarnings(suite)) std::cerr << "warning: " << warning << "\n";
   const SuiteResources resources = LoadSuiteResources(suite);
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     for (size_t r = 0; r < suite.robots.size(); ++r) {

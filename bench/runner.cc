@@ -27,9 +27,6 @@ std::unique_ptr<policies::Policy> MakePolicy(const Suite& suite, const PolicyRef
   return policies::neural::NeuralPolicy::Load(ref.package_path, robot, options);
 }
 
-// The flat type with nothing set directly is Bullet's exact ground plane; everything else is a heightfield.
-bool IsPlainFlat(const TerrainEntry& entry) { return entry.spec.type == "flat" && entry.spec.params.empty(); }
-
 reports::Command ToReportCommand(const CommandSchedule& schedule) {
   reports::Command command;
   command.name = schedule.name;

@@ -315,6 +315,48 @@ Suite LoadSuite(const std::string& path) {
   return ParseSuite(doc, path);
 }
 
+bool IsPlainFlat(const TerrainEntry& entry) { return entry.spec.type == "flat" && entry.spec.params.empty(); }
+
+std::vector<std::string> TileReachWarnings(const Suite& suite) {
+  constexpr double kBodyMargin_m = 0.5;  // a Go1-sized body reaches this far beyond its base origin
+  double reach_m = 0.0;
+  std::string farthest;
+  for (const CommandSchedule& schedule : suite.commands) {
+    double distance_m = 0.0;
+    for (size_t k = 0; k < schedule.segments.size(); ++k) {
+      const double end_s = k + 1 < schedule.segments.size() ? schedule.segments[k + 1].start_s : suite.episode_length_s;
+      const double duration_s = std::max(0.0, std::min(end_s, suite.episode_length_s) - schedule.segments[k].start_s);
+      const policies::VelocityCommand& c = schedule.segments[k].command;
+      distance_m += std::hypot(c.vx_mps, c.vy_mps) * duration_s;
+    }
+    if (distance_m > reach_m) {
+      reach_m = distance_m;
+      farthest = schedule.name;
+    }
+  }
+  std::vector<std::string> warnings;
+  for (size_t t = 0; t < suite.terrains.size(); ++t) {
+    const TerrainEntry& entry = suite.terrains[t];
+    if (IsPlainFlat(entry)) continue;
+    const terrains::TerrainTypeInfo& type = terrains::FindTerrainType(entry.spec.type);
+    if (type.directional) continue;
+    const double length_m = entry.spec.length_m > 0 ? entry.spec.length_m : type.default_geometry.length_m;
+    const double width_m = entry.spec.width_m > 0 ? entry.spec.width_m : type.default_geometry.width_m;
+    const double edge_m = 0.5 * std::min(length_m, width_m) - suite.init.base_xy_noise_m;
+    if (reach_m + kBodyMargin_m > edge_m) {
+      warnings.push_back(suite.file + ": " + IndexedPath("terrains", t) + " (" + entry.label + "): its " +
+                         FormatNumber(length_m) + " × " + FormatNumber(width_m) + " m tile ends " +
+                         FormatNumber(edge_m) + " m from the spawn, and command '" + farthest + "' can carry the base " +
+                         FormatNumber(std::round(reach_m * 100) / 100) + " m in " +
+                         FormatNumber(suite.episode_length_s) +
+                         " s: a robot that walks off the tile falls, and the fall counts against the policy. Set "
+                         "length_m and width_m to at least " +
+                         FormatNumber(std::ceil(2 * (reach_m + kBodyMargin_m + suite.init.base_xy_noise_m))) + ".");
+    }
+  }
+  return warnings;
+}
+
 std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
   std::vector<EpisodeSpec> episodes;
   for (size_t r = 0; r < suite.robots.size(); ++r) {

@@ -65,6 +65,15 @@ struct Suite {
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
 };
 
+// The flat type with nothing set directly is Bullet's exact ground plane (unbounded); everything else is a heightfield.
+bool IsPlainFlat(const TerrainEntry& entry);
+
+// Terrain tiles a commanded robot can walk off before the episode ends: for each non-directional heightfield tile,
+// the farthest any command takes the base from the spawn (Σ |v_xy| × duration, a straight-line bound) against the
+// distance to the tile's nearest edge. Leaving the tile ends an episode as a fall, which would be charged to the
+// policy; `locobench run` prints these as warnings. Directional tiles (stairs_straight) are laid out along the goal.
+std::vector<std::string> TileReachWarnings(const Suite& suite);
+
 // One episode of a suite, before anything is loaded.
 struct EpisodeSpec {
   std::string id;  // "go1/builtin:trot/stairs_straight@0.5/forward_0.4/seed3": unique, stable

@@ -83,6 +83,30 @@ TEST(SuiteTest, ErrorsNameTheFieldPath) {
   EXPECT_NE(SuiteError(bad).find("randomisation.friction: must satisfy"), std::string::npos);
 }
 
+// A command that can carry the base past a tile's edge is warned about (not an error: a policy that does not walk
+// that far is fine); flat ground, directional tiles and large enough tiles are not.
+TEST(SuiteTest, WarnsAboutTilesACommandCanWalkOff) {
+  json doc = SmallSuite();  // 2 s at 0.4 m/s: 0.8 m, well inside the default 24 × 8 m tile
+  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+
+  doc["episode_length_s"] = 10;
+  doc["commands"].push_back({{"name", "schedule"},
+                             {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
+  doc["terrains"].push_back({{"type", "stairs_straight"}});
+  const std::vector<std::string> warnings = TileReachWarnings(ParseSuite(doc, "suite.json"));
+  ASSERT_EQ(warnings.size(), 1u);  // random_uniform only: flat is a plane, stairs_straight runs along its goal
+  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 + 0.5) = 14 m would do.
+  EXPECT_NE(warnings[0].find("terrains[1] (random_uniform): its 24 × 8 m tile ends 4 m from the spawn, and command "
+                             "'schedule' can carry the base 6.5 m in 10 s"),
+            std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("at least 14."), std::string::npos) << warnings[0];
+
+  doc["terrains"][1]["length_m"] = 14;
+  doc["terrains"][1]["width_m"] = 14;
+  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+}
+
 TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
   const auto episodes = ExpandSuite(suite);
