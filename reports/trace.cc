@@ -92,15 +92,14 @@ std::string TraceToCsv(const Trace& trace) {
     out += trace.columns[c];
   }
   out += '\n';
+  // Shortest text that reads back as the same double (std::to_chars): exact like %.17g, but "0.005" instead of
+  // "0.0050000000000000001", and several times faster to write, which matters at 4000 rows of ~100 columns per trace.
   char buf[32];
   for (const std::vector<double>& row : trace.rows) {
     LOCO_DEMAND(row.size() == trace.columns.size(), "trace row width differs from the header");
     for (size_t c = 0; c < row.size(); ++c) {
       if (c > 0) out += ',';
-      if (std::isfinite(row[c])) {
-        std::snprintf(buf, sizeof(buf), "%.17g", row[c]);
-        out += buf;
-      }
+      if (std::isfinite(row[c])) out.append(buf, std::to_chars(buf, buf + sizeof(buf), row[c]).ptr);
     }
     out += '\n';
   }

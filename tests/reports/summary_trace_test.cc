@@ -74,7 +74,7 @@ TEST(Trace, CsvRoundTripWithBlankNonFinite) {
       if (static_cast<int>(c) == fr) {
         EXPECT_TRUE(std::isnan(b.rows[i][c]));
       } else {
-        EXPECT_EQ(b.rows[i][c], a.rows[i][c]) << a.columns[c];  // %.17g: exact
+        EXPECT_EQ(b.rows[i][c], a.rows[i][c]) << a.columns[c];  // shortest round-trip text: exact
       }
     }
   }
