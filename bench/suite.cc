@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "bench/command.h"
@@ -303,17 +302,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   return suite;
 }
 
-Suite LoadSuite(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "", "cannot open the suite file");
-  json doc;
-  try {
-    doc = json::parse(file);
-  } catch (const json::parse_error& error) {
-    throw InputError(path, "", std::string("not valid JSON: ") + error.what());
-  }
-  return ParseSuite(doc, path);
-}
+Suite LoadSuite(const std::string& path) { return ParseSuite(ReadJsonFile(path, "the suite file"), path); }
 
 bool IsPlainFlat(const TerrainEntry& entry) { return entry.spec.type == "flat" && entry.spec.params.empty(); }
 

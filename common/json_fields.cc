@@ -1,6 +1,8 @@
 #include "common/json_fields.h"
 
 #include <charconv>
+#include <fstream>
+#include <sstream>
 
 namespace locobench {
 
@@ -8,6 +10,22 @@ std::string FormatNumber(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+nlohmann::json ParseJson(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(source, "", std::string("not valid JSON: ") + error.what());
+  }
+}
+
+nlohmann::json ReadJsonFile(const std::string& path, const std::string& what) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "", "cannot open " + what);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return ParseJson(text.str(), path);
 }
 
 std::string IndexedPath(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }

@@ -15,6 +15,11 @@ namespace locobench {
 // The shortest decimal that reads back as the same double ("0.3", "1e-05"): numbers in messages and file names.
 std::string FormatNumber(double value);
 
+// JSON text parsed, or an InputError "source: not valid JSON: ..." naming where the parser stopped.
+nlohmann::json ParseJson(const std::string& text, const std::string& source);
+// The JSON file at `path`; InputError "path: cannot open `what`" or as ParseJson.
+nlohmann::json ReadJsonFile(const std::string& path, const std::string& what = "the file");
+
 // "path[i]"
 std::string IndexedPath(const std::string& path, size_t index);
 

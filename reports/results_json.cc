@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "reports/atomic_file.h"
 
 namespace locobench::reports {
@@ -339,22 +340,11 @@ void WriteResultsJson(const Results& results, const std::string& path) {
 std::string EpisodeToJsonLine(const EpisodeRow& episode) { return EpisodeToJson(episode).dump(); }
 
 EpisodeRow EpisodeFromJsonLine(const std::string& line, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw InputError(source, "", std::string("not valid JSON: ") + e.what());
-  }
-  return ReadEpisode(Reader(source), j, "");
+  return ReadEpisode(Reader(source), ParseJson(line, source), "");
 }
 
 Results ResultsFromJsonString(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source, "", std::string("not valid JSON: ") + e.what());
-  }
+  const json j = ParseJson(text, source);
   const Reader r(source);
   r.Object(j, "");
   Results out;

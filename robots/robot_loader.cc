@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -35,14 +34,7 @@ struct RobotJson {
 };
 
 RobotJson ReadRobotJson(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "", "cannot open");
-  json doc;
-  try {
-    doc = json::parse(file);
-  } catch (const json::parse_error& error) {
-    throw InputError(path, "", std::string("not valid JSON: ") + error.what());
-  }
+  const json doc = ReadJsonFile(path, "the robot file");
   if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
   const JsonFields f(doc, path, "",
                      {"schema_version", "name", "urdf", "package_dirs", "base_link", "foot_links",

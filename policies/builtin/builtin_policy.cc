@@ -1,10 +1,10 @@
 #include "policies/builtin/builtin_policy.h"
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "policies/builtin/stand_policy.h"
 #include "policies/builtin/trot_params.h"
 #include "policies/builtin/trot_policy.h"
@@ -48,13 +48,7 @@ nlohmann::json LoadBuiltinParams(const std::string& data_root, const std::string
   const std::filesystem::path path =
       std::filesystem::path(data_root) / "policies" / "builtin" / "params" / (robot_name + ".json");
   if (!std::filesystem::exists(path)) return nlohmann::json::object();
-  std::ifstream in(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
-  }
+  nlohmann::json j = ReadJsonFile(path.string(), "the tuning file");
   if (!j.is_object()) throw InputError(path.string(), "", "expected a JSON object");
   j["source"] = path.string();
   return j;

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 
 namespace locobench::policies::neural {
 namespace {
@@ -163,15 +163,7 @@ int PolicySpec::observation_size() const {
 PolicySpec LoadPolicySpec(const std::string& path) {
   fs::path file = path;
   if (fs::is_directory(file)) file /= "policy.json";
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "", "cannot open the policy file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(file.string(), "", std::string("invalid JSON: ") + e.what());
-  }
-  return ParsePolicySpec(j, file.string(), fs::absolute(file).parent_path().string());
+  return ParsePolicySpec(ReadJsonFile(file.string(), "the policy file"), file.string(), fs::absolute(file).parent_path().string());
 }
 
 PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::string& dir) {

@@ -148,18 +148,25 @@ TEST(OnnxWriter, SerialisationIsDeterministic) {
   EXPECT_EQ(MixGraph(17).Serialize(), MixGraph(17).Serialize());
 }
 
+// The InputError a graph raises at load; a failed expectation when it loads.
+InputError LoadError(const OnnxGraphBuilder& g, const std::string& source) {
+  try {
+    OnnxModel::FromBytes(g.Serialize(), source);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << source << ": no error";
+  return InputError(source, "", "(loaded)");
+}
+
 TEST(OnnxWriter, UnsupportedOperatorNamesTheNode) {
   OnnxGraphBuilder g("lstm", 17);
   g.AddInput("obs", {1, 4});
   g.AddNode("Softplus", "head/softplus", {"obs"}, 1, {}, {"y"});
   g.AddOutput("y", {1, 4});
-  try {
-    OnnxModel::FromBytes(g.Serialize(), "softplus.onnx");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "node 'head/softplus' (Softplus)");
-    EXPECT_NE(std::string(e.what()).find("unsupported operator Softplus"), std::string::npos) << e.what();
-  }
+  const InputError e = LoadError(g, "softplus.onnx");
+  EXPECT_EQ(e.field(), "node 'head/softplus' (Softplus)");
+  EXPECT_NE(std::string(e.what()).find("unsupported operator Softplus"), std::string::npos) << e.what();
 }
 
 TEST(OnnxWriter, ShapeErrorsSurfaceAtLoad) {
@@ -167,13 +174,9 @@ TEST(OnnxWriter, ShapeErrorsSurfaceAtLoad) {
   g.AddInput("obs", {1, 5});
   g.AddNode("Gemm", "layer0", {"obs", g.AddInitializer("W", {4, 3}, std::vector<float>(12, 0.0f))}, 1, {}, {"y"});
   g.AddOutput("y", {1, 3});
-  try {
-    OnnxModel::FromBytes(g.Serialize(), "bad.onnx");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "node 'layer0' (Gemm)");
-    EXPECT_NE(std::string(e.what()).find("inner dimensions"), std::string::npos) << e.what();
-  }
+  const InputError e = LoadError(g, "bad.onnx");
+  EXPECT_EQ(e.field(), "node 'layer0' (Gemm)");
+  EXPECT_NE(std::string(e.what()).find("inner dimensions"), std::string::npos) << e.what();
 }
 
 TEST(OnnxWriter, NewerOpsetIsRefused) {
@@ -181,12 +184,8 @@ TEST(OnnxWriter, NewerOpsetIsRefused) {
   g.AddInput("obs", {1, 2});
   g.AddNode("Relu", "r", {"obs"}, 1, {}, {"y"});
   g.AddOutput("y", {1, 2});
-  try {
-    OnnxModel::FromBytes(g.Serialize(), "future.onnx");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "opset_import");
-  }
+  const InputError e = LoadError(g, "future.onnx");
+  EXPECT_EQ(e.field(), "opset_import");
 }
 
 }  // namespace
