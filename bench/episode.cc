@@ -228,10 +228,10 @@ metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup) {
         const double vy_mps = rng.Uniform(-v_max, v_max);
         world.SetBaseVelocity(Eigen::Vector3d(vx_mps, vy_mps, before.v_WB_W.z()), before.w_WB_W);
       }
+      // Scaled once per control step, not per physics step (three vector temporaries each).
       const double strength = setup.perturbations.motor_strength;
-      for (int substep = 0; substep < setup.decimation; ++substep) {
-        world.StepPd(action.q_target, strength * action.kp, strength * action.kd, strength * action.tau_ff);
-      }
+      const Eigen::VectorXd kp = strength * action.kp, kd = strength * action.kd, tau_ff = strength * action.tau_ff;
+      for (int substep = 0; substep < setup.decimation; ++substep) world.StepPd(action.q_target, kp, kd, tau_ff);
       last_action = action.raw;
       const robots::RobotState& s = world.state();
       sample.state = s;
