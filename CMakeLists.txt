@@ -29,13 +29,27 @@ find_package(Threads REQUIRED)
 # Where robots/ and suites/ live, so the command finds built-in robots by name from any working directory.
 set(LOCOBENCH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# The rooms to build, in dependency order. A developer working on one room may configure with a subset
-# (-DLOCOBENCH_ROOMS="common;robots;terrains") so that another room's work in progress does not block them.
-set(LOCOBENCH_ROOMS "common;robots;terrains;sim;policies;metrics;reports;bench" CACHE STRING "Rooms to build")
+# The rooms to build, in dependency order (docs/architecture.md). A developer working on one room may configure with a
+# subset closed under dependencies (-DLOCOBENCH_ROOMS="common;robots;terrains") so that another room's work in progress
+# does not block them; a room whose dependency is left out stops the configuration with a message naming it.
+set(LOCOBENCH_ALL_ROOMS common robots terrains sim policies metrics episodes reports bench)
+set(LOCOBENCH_ROOMS "" CACHE STRING "Rooms to build (empty: all of them)")
+if(NOT LOCOBENCH_ROOMS)
+  set(LOCOBENCH_ROOMS ${LOCOBENCH_ALL_ROOMS})
+endif()
+
+# locobench_room_needs(room...): every named room must be built too.
+function(locobench_room_needs)
+  get_filename_component(this_room "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  foreach(needed IN LISTS ARGN)
+    if(NOT needed IN_LIST LOCOBENCH_ROOMS)
+      message(FATAL_ERROR "room ${this_room} needs room ${needed}: add it to LOCOBENCH_ROOMS (${LOCOBENCH_ROOMS})")
+    endif()
+  endforeach()
+endfunction()
+
 foreach(room IN LISTS LOCOBENCH_ROOMS)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
-    add_subdirectory(${room})
-  endif()
+  add_subdirectory(${room})
 endforeach()
 
 if(LOCOBENCH_BUILD_TESTS)
@@ -45,7 +59,8 @@ if(LOCOBENCH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(LOCOBENCH_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt")
+# The benchmarks measure whole episodes: they need every room.
+if(LOCOBENCH_BUILD_BENCHMARKS AND "bench" IN_LIST LOCOBENCH_ROOMS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()

@@ -89,10 +89,11 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool res
 }
 
 void ResultsDirectory::WriteEpisodeFiles(const EpisodeSpec& spec, reports::EpisodeRow* row,
-                                         const metrics::EpisodeRecord& record) const {
+                                         const metrics::EpisodeRecord& record,
+                                         const terrains::Heightfield* terrain) const {
   if (!spec.keep_trace) return;
   std::optional<reports::HeightGrid> grid;
-  if (const auto terrain = MakeEpisodeTerrain(suite_, spec)) grid = ToHeightGrid(*terrain);
+  if (terrain) grid = ToHeightGrid(*terrain);
   reports::WriteEpisodeArtifacts(dir_, record, row, grid);
 }
 

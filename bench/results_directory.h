@@ -13,6 +13,7 @@
 #include "bench/suite.h"
 #include "metrics/episode_record.h"
 #include "reports/results_model.h"
+#include "terrains/heightfield.h"
 
 namespace locobench::bench {
 
@@ -31,7 +32,9 @@ class ResultsDirectory {
 
   // After one episode: its trace and plots when the suite marks it (setting row->trace). Safe to call from several
   // threads at once (each episode writes its own files).
-  void WriteEpisodeFiles(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) const;
+  // `terrain`: the ground it walked on (nullptr: the flat plane), drawn under its path.
+  void WriteEpisodeFiles(const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
+                         const terrains::Heightfield* terrain) const;
   // Then its journal line (one caller at a time).
   void AppendToJournal(const reports::EpisodeRow& row);
 

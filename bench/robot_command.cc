@@ -100,9 +100,10 @@ void PrintStand(const robots::RobotModel& model, const StandReport& r) {
   std::string others;
   for (const auto& name : r.other_links_in_contact) others += (others.empty() ? "" : ", ") + name;
   std::printf("\n  other links on the ground: %s\n", others.empty() ? "none" : others.c_str());
-  std::printf("  non-finite values: %s\n  verdict: %s\n", r.non_finite ? "YES" : "no",
-              r.stood() ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
-                        : "did NOT stand");
+  std::printf("  non-finite values: %s\n", r.non_finite ? "YES" : "no");
+  if (!r.ended_early.empty()) std::printf("  ended at %.2f s: %s\n", r.simulated_s, r.ended_early.c_str());
+  std::printf("  verdict: %s\n", r.stood() ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
+                                           : "did NOT stand");
 }
 
 }  // namespace
@@ -161,6 +162,8 @@ json StandReportJson(const robots::RobotModel& model, const StandReport& r) {
   }
   out["other_links_in_contact"] = r.other_links_in_contact;
   out["non_finite"] = r.non_finite;
+  out["simulated_s"] = r.simulated_s;
+  out["ended_early"] = r.ended_early.empty() ? json(nullptr) : json(r.ended_early);
   out["stood"] = r.stood();
   return out;
 }

@@ -74,8 +74,9 @@ void RunSuiteCommand(const RunArgs& args) {
   RunOptions options;
   options.jobs = jobs;
   std::atomic<long> simulated_us{0};  // episodes that fall end early: the real-time factor counts what ran
-  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) {
-    directory.WriteEpisodeFiles(spec, row, record);
+  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
+                          const terrains::Heightfield* terrain) {
+    directory.WriteEpisodeFiles(spec, row, record, terrain);
     simulated_us += std::lround(static_cast<double>(record.samples.size()) * record.control_dt_s * 1e6);
   };
   options.on_episode = [&](const EpisodeSpec&, const reports::EpisodeRow& row, size_t done, size_t total) {

@@ -1,40 +1,25 @@
 #include "bench/runner.h"
 
+#include <algorithm>
 #include <atomic>
+#include <map>
 #include <mutex>
+#include <numeric>
 #include <thread>
+#include <tuple>
 
 #include "bench/command.h"
 #include "common/error.h"
+#include "common/random.h"
+#include "episodes/episode.h"
 #include "metrics/metric_registry.h"
 #include "policies/builtin/builtin_policy.h"
-#include "policies/neural/neural_policy.h"
 #include "robots/robot_loader.h"
-#include "terrains/random.h"
 
 namespace locobench::bench {
 namespace {
 
-std::unique_ptr<policies::Policy> MakePolicy(const Suite& suite, const PolicyRef& ref,
-                                             const robots::RobotModel& robot) {
-  if (ref.package_path.empty()) {
-    nlohmann::json params = policies::builtin::LoadBuiltinParams(DataRoot(), robot.name());
-    params.merge_patch(ref.params);
-    return policies::builtin::MakeBuiltinPolicy(ref.name, robot, params);
-  }
-  policies::neural::NeuralPolicyOptions options;
-  options.observation_noise = suite.randomisation.observation_noise;
-  return policies::neural::NeuralPolicy::Load(ref.package_path, robot, options);
-}
-
-reports::Command ToReportCommand(const CommandSchedule& schedule) {
-  reports::Command command;
-  command.name = schedule.name;
-  for (const CommandSegment& s : schedule.segments) {
-    command.segments.push_back({s.start_s, s.command.vx_mps, s.command.vy_mps, s.command.yaw_rate_radps});
-  }
-  return command;
-}
+reports::Command ToReportCommand(const CommandSchedule& schedule) { return {schedule.name, schedule.segments}; }
 
 reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
@@ -48,22 +33,130 @@ reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   return row;
 }
 
-// Everything an episode needs, its randomisation drawn from the episode's own stream.
-EpisodeSetup MakeSetup(const Suite& suite, const EpisodeSpec& spec, const robots::RobotModel& robot,
-                       const terrains::Heightfield* terrain, policies::Policy& policy) {
-  EpisodeSetup setup;
+// The ground every robot and policy of one (terrain, difficulty, seed) walks on.
+using TerrainKey = std::tuple<size_t, double, std::uint64_t>;
+TerrainKey KeyOf(const EpisodeSpec& spec) { return {spec.terrain, spec.difficulty, spec.seed}; }
+
+// Terrains shared by the episodes that walk on them: generated once, by the first worker that needs one (the others
+// wait for it), and dropped when the last of its episodes has finished.
+class TerrainCache {
+ public:
+  TerrainCache(const Suite& suite, const std::vector<EpisodeSpec>& episodes) : suite_(suite) {
+    for (const EpisodeSpec& spec : episodes) {
+      auto& entry = entries_[KeyOf(spec)];
+      if (!entry) entry = std::make_shared<Entry>();
+      ++entry->remaining;
+    }
+  }
+
+  std::shared_ptr<const terrains::Heightfield> Acquire(const EpisodeSpec& spec) {
+    std::shared_ptr<Entry> entry;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      entry = entries_.at(KeyOf(spec));
+    }
+    std::lock_guard<std::mutex> lock(entry->mutex);
+    if (!entry->made) {
+      entry->terrain = MakeEpisodeTerrain(suite_, spec);
+      entry->made = true;
+    }
+    return entry->terrain;
+  }
+
+  void Release(const EpisodeSpec& spec) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = entries_.find(KeyOf(spec));
+    if (--it->second->remaining == 0) entries_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    std::mutex mutex;
+    bool made = false;
+    std::shared_ptr<const terrains::Heightfield> terrain;  // nullptr: the flat plane
+    size_t remaining = 0;                                   // episodes still to walk on it
+  };
+  const Suite& suite_;
+  std::mutex mutex_;
+  std::map<TerrainKey, std::shared_ptr<Entry>> entries_;
+};
+
+}  // namespace
+
+SuiteResources LoadSuiteResources(const Suite& suite) {
+  SuiteResources resources;
+  robots::LoadOptions options;
+  options.load_visual_meshes = false;  // visuals are not simulated
+  for (const std::string& robot : suite.robots) resources.robots.push_back(robots::LoadRobot(robot, options));
+  const size_t num_robots = resources.robots.size();
+  for (size_t p = 0; p < suite.policies.size(); ++p) {
+    const PolicyRef& ref = suite.policies[p];
+    auto& params = resources.builtin_params.emplace_back(num_robots, nlohmann::json::object());
+    auto& errors = resources.policy_errors.emplace_back(num_robots);
+    auto& package = resources.packages.emplace_back();
+    std::string package_error;
+    if (!ref.package_path.empty()) {
+      try {
+        package = policies::neural::LoadPolicyPackage(ref.package_path);
+      } catch (const std::exception& error) {
+        package_error = error.what();
+      }
+    }
+    for (size_t r = 0; r < num_robots; ++r) {
+      if (!package_error.empty()) {
+        errors[r] = package_error;
+        continue;
+      }
+      if (ref.package_path.empty()) {
+        params[r] = policies::builtin::LoadBuiltinParams(DataRoot(), resources.robots[r].name());
+        params[r].merge_patch(ref.params);
+      }
+      try {
+        MakePolicy(suite, resources, p, r);  // binds it to the robot: joint names, gains, tuning fields
+      } catch (const std::exception& error) {
+        errors[r] = error.what();
+      }
+    }
+  }
+  return resources;
+}
+
+std::unique_ptr<policies::Policy> MakePolicy(const Suite& suite, const SuiteResources& resources, size_t policy,
+                                             size_t robot) {
+  const PolicyRef& ref = suite.policies[policy];
+  const robots::RobotModel& model = resources.robots[robot];
+  if (ref.package_path.empty()) {
+    return policies::builtin::MakeBuiltinPolicy(ref.name, model, resources.builtin_params[policy][robot],
+                                                suite.world.gravity_mps2);
+  }
+  policies::neural::NeuralPolicyOptions options;
+  options.observation_noise = suite.randomisation.observation_noise;
+  return std::make_unique<policies::neural::NeuralPolicy>(resources.packages[policy], model, options);
+}
+
+std::unique_ptr<terrains::Heightfield> MakeEpisodeTerrain(const Suite& suite, const EpisodeSpec& spec) {
+  const TerrainEntry& entry = suite.terrains[spec.terrain];
+  if (IsPlainFlat(entry)) return nullptr;
+  terrains::TerrainSpec terrain = entry.spec;
+  terrain.difficulty = spec.difficulty;
+  // Seeded by the suite seed and the terrain alone: every robot and policy meets the same ground.
+  const std::uint64_t seed = MixSeed(spec.seed, HashName("terrain." + terrain.type));
+  return std::make_unique<terrains::Heightfield>(terrains::MakeTerrain(terrain, seed));
+}
+
+episodes::EpisodeSetup MakeEpisodeSetup(const Suite& suite, const EpisodeSpec& spec, const robots::RobotModel& robot,
+                                        const terrains::Heightfield* terrain) {
+  episodes::EpisodeSetup setup;
   setup.robot = &robot;
   setup.terrain = terrain;
-  setup.policy = &policy;
   setup.world = suite.world;
-  // A policy runs at its own control period (a neural one at its package's, a built-in one at its control_rate_hz);
-  // the suite's decimation is for policies that declare none.
-  setup.decimation = ControlDecimation(policy, suite.world.dt_s, suite.decimation);
+  setup.fallback_decimation = suite.decimation;
   setup.length_s = suite.episode_length_s;
   setup.settle_window_s = suite.settle_window_s;
   setup.commands = suite.commands[spec.command].segments;
   setup.gait = suite.gait;
   setup.init = suite.init;
+  setup.randomisation = suite.randomisation;
   // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x, and success means
   // reaching the goal.
   terrains::TerrainSpec terrain_spec = suite.terrains[spec.terrain].spec;
@@ -75,50 +168,18 @@ EpisodeSetup MakeSetup(const Suite& suite, const EpisodeSpec& spec, const robots
     setup.goal_distance_m = resolved.goal_distance_m.value_or(0.0);
   }
   setup.seed = spec.episode_seed;
-  const Randomisation& r = suite.randomisation;
-  terrains::Rng rng(terrains::MixSeed(spec.episode_seed, terrains::HashName("episode.randomisation")));
-  setup.world.friction = rng.Uniform(r.friction_min, r.friction_max);
-  setup.world.added_base_mass_kg = rng.Uniform(r.added_base_mass_min_kg, r.added_base_mass_max_kg);
-  setup.perturbations.motor_strength = rng.Uniform(r.motor_strength_min, r.motor_strength_max);
-  setup.perturbations.push_interval_s = r.push_interval_s;
-  setup.perturbations.push_max_velocity_mps = r.push_max_velocity_mps;
   return setup;
-}
-
-}  // namespace
-
-SuiteResources LoadSuiteResources(const Suite& suite) {
-  SuiteResources resources;
-  robots::LoadOptions options;
-  options.load_visual_meshes = false;  // visuals are not simulated
-  for (const std::string& robot : suite.robots) resources.robots.push_back(robots::LoadRobot(robot, options));
-  for (const PolicyRef& ref : suite.policies) {
-    std::vector<std::string>& errors = resources.policy_errors.emplace_back();
-    for (const robots::RobotModel& robot : resources.robots) {
-      try {
-        MakePolicy(suite, ref, robot);
-        errors.emplace_back();
-      } catch (const std::exception& error) {
-        errors.emplace_back(error.what());
-      }
-    }
-  }
-  return resources;
-}
-
-std::unique_ptr<terrains::Heightfield> MakeEpisodeTerrain(const Suite& suite, const EpisodeSpec& spec) {
-  const TerrainEntry& entry = suite.terrains[spec.terrain];
-  if (IsPlainFlat(entry)) return nullptr;
-  terrains::TerrainSpec terrain = entry.spec;
-  terrain.difficulty = spec.difficulty;
-  // Seeded by the suite seed and the terrain alone: every robot and policy meets the same ground.
-  const std::uint64_t seed = terrains::MixSeed(spec.seed, terrains::HashName("terrain." + terrain.type));
-  return std::make_unique<terrains::Heightfield>(terrains::MakeTerrain(terrain, seed));
 }
 
 std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteResources& resources,
                                              const std::vector<EpisodeSpec>& episodes, const RunOptions& options) {
   std::vector<reports::EpisodeRow> rows(episodes.size());
+  TerrainCache terrains(suite, episodes);
+  // Taken grouped by terrain (stable within a group), so that a terrain's episodes run close together.
+  std::vector<size_t> order(episodes.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return KeyOf(episodes[a]) < KeyOf(episodes[b]); });
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
   size_t done = 0;
@@ -128,13 +189,14 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
     reports::EpisodeRow row = BaseRow(suite, spec);
     const robots::RobotModel& robot = resources.robots[spec.robot];
     std::unique_ptr<metrics::EpisodeRecord> record;
+    std::shared_ptr<const terrains::Heightfield> terrain;
     try {
       const std::string& policy_error = resources.policy_errors[spec.policy][spec.robot];
       if (!policy_error.empty()) throw std::runtime_error("the policy cannot drive this robot: " + policy_error);
-      std::unique_ptr<policies::Policy> policy = MakePolicy(suite, suite.policies[spec.policy], robot);
-      const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(suite, spec);
+      const std::unique_ptr<policies::Policy> policy = MakePolicy(suite, resources, spec.policy, spec.robot);
+      terrain = terrains.Acquire(spec);
       record = std::make_unique<metrics::EpisodeRecord>(
-          RunEpisode(MakeSetup(suite, spec, robot, terrain.get(), *policy)));
+          episodes::RunEpisode(MakeEpisodeSetup(suite, spec, robot, terrain.get()), *policy));
       row.status = reports::StatusFromTermination(record->termination);
       row.message = record->termination_detail;
       row.metrics = metrics::ComputeEpisodeMetrics(*record);
@@ -142,7 +204,9 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
       row.status = reports::EpisodeStatus::kError;
       row.message = error.what();
     }
-    if (record && options.on_record) options.on_record(spec, &row, *record);
+    if (record && options.on_record) options.on_record(spec, &row, *record, terrain.get());
+    terrain.reset();
+    terrains.Release(spec);
     std::lock_guard<std::mutex> lock(report_mutex);
     rows[i] = std::move(row);
     ++done;
@@ -153,9 +217,9 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
   // rethrown once all have joined.
   std::exception_ptr failure;
   auto worker = [&] {
-    for (size_t i = next++; i < episodes.size(); i = next++) {
+    for (size_t k = next++; k < episodes.size(); k = next++) {
       try {
-        run_one(i);
+        run_one(order[k]);
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
         if (!failure) failure = std::current_exception();

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "policies/standing_feedforward.h"
+#include "episodes/episode.h"
+#include "policies/builtin/stand_policy.h"
 #include "terrains/heightfield.h"
 
 namespace locobench::bench {
@@ -13,7 +14,8 @@ bool StandReport::stood() const {
   const bool height_ok = std::abs(base_height_mean_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m &&
                          std::abs(base_height_min_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m;
   const bool feet_ok = std::all_of(final_foot_force_N.begin(), final_foot_force_N.end(), [](double f) { return f > 0.0; });
-  return !non_finite && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok && other_links_in_contact.empty();
+  return !non_finite && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
+         other_links_in_contact.empty();
 }
 
 StandReport RunStand(const robots::RobotModel& model, const StandOptions& options,
@@ -27,29 +29,30 @@ StandReport RunStand(const robots::RobotModel& model, const StandOptions& option
   report.ground_height_m =
       options.terrain ? options.terrain->HeightAt(options.spawn_xy_m.x(), options.spawn_xy_m.y()) : 0.0;
 
-  sim::World world(model, options.terrain, options.world);
-  sim::InitialState initial;
-  initial.p_WB << options.spawn_xy_m, report.ground_height_m + config.spawn_base_height_m;
-  world.Reset(initial);
+  // builtin:stand at every physics step: the default pose under the robot's PD gains, with the weight feed-forward
+  // when robot.json asks for it.
+  policies::builtin::StandParams params;
+  params.control_rate_hz = 1.0 / options.world.dt_s;
+  params.gravity_feed_forward = config.gravity_compensation;
+  policies::builtin::StandPolicy policy(model, params, options.world.gravity_mps2);
+  episodes::EpisodeSetup setup;
+  setup.robot = &model;
+  setup.terrain = options.terrain;
+  setup.spawn_xy_m = options.spawn_xy_m;
+  setup.world = options.world;
+  setup.length_s = options.seconds;
+  setup.init.random_yaw = false;
+  const metrics::EpisodeRecord record = episodes::RunEpisode(setup, policy);
+  report.non_finite = record.termination == metrics::Termination::kDiverged;
+  if (record.termination != metrics::Termination::kNone) report.ended_early = record.termination_detail;
+  report.simulated_s = record.samples.empty() ? 0.0 : record.samples.back().state.time_s;
 
-  const int steps = static_cast<int>(std::lround(options.seconds / options.world.dt_s));
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nq());
   double height_sum = 0.0;
   int counted = 0;
   report.base_height_min_m = INFINITY;
-  for (int step = 0; step < steps; ++step) {
-    const robots::RobotState& before = world.state();
-    const Eigen::VectorXd tau_ff = config.gravity_compensation
-                                       ? policies::StandingFeedforwardTorques(model, before.R_WB, before.q,
-                                                                              options.world.gravity_mps2)
-                                       : zero;
-    world.StepPd(config.default_q, config.kp, config.kd, tau_ff);
-    const robots::RobotState& s = world.state();
+  for (const metrics::EpisodeSample& sample : record.samples) {
+    const robots::RobotState& s = sample.state;
     if (on_state) on_state(s);
-    if (!s.IsFinite()) {
-      report.non_finite = true;
-      break;
-    }
     if (s.time_s < options.settle_s) continue;
     const double height_m = s.p_WB.z() - report.ground_height_m;
     report.base_height_min_m = std::min(report.base_height_min_m, height_m);

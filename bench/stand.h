@@ -1,6 +1,7 @@
 // Holding a robot standing on flat ground (or a terrain): the `locobench robot stand` experiment.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,15 +35,18 @@ struct StandReport {
   std::array<double, 4> final_foot_force_N{0, 0, 0, 0};
   std::vector<std::string> other_links_in_contact;          // any time after settle
   bool non_finite = false;              // any state value went NaN or infinite
+  std::string ended_early;              // why the run ended before `seconds` (robot.json's terminations), or empty
+  double simulated_s = 0.0;             // how long it ran
   bool gravity_compensation = false;
 
-  // The standing criteria: tilt < 5°, base height within 15 % of nominal, all four feet in contact at the
-  // end, no other link on the ground, everything finite.
+  // The standing criteria: the whole time without a termination, tilt < 5°, base height within 15 % of nominal, all
+  // four feet in contact at the end, no other link on the ground, everything finite.
   bool stood() const;
 };
 
-// Spawns the robot at its spawn height in the default pose and holds that pose with the robot's PD gains (plus the
-// standing feed-forward when robot.json asks for it) for options.seconds. Each state of the run is passed to
+// Spawns the robot at its spawn height in the default pose and holds that pose for options.seconds: builtin:stand
+// through the episode engine at every physics step (the robot's PD gains, plus the weight feed-forward when robot.json
+// sets gravity_compensation), ending early on robot.json's terminations. Each state of the run is passed to
 // `on_state` if given (determinism tests record them).
 StandReport RunStand(const robots::RobotModel& model, const StandOptions& options,
                      const std::function<void(const robots::RobotState&)>& on_state = {});

@@ -7,7 +7,7 @@
 #include "bench/command.h"
 #include "common/error.h"
 #include "common/json_fields.h"
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::bench {
 namespace {
@@ -249,7 +249,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   if (f.Has("randomisation")) {
     JsonFields p(f.At("randomisation"), file, "randomisation",
              {"friction", "added_base_mass_kg", "motor_strength", "push", "observation_noise"});
-    Randomisation& r = suite.randomisation;
+    episodes::Randomisation& r = suite.randomisation;
     ParseRange(p, "friction", 0.0, 10.0, &r.friction_min, &r.friction_max);
     ParseRange(p, "added_base_mass_kg", -100.0, 100.0, &r.added_base_mass_min_kg, &r.added_base_mass_max_kg);
     ParseRange(p, "motor_strength", 0.0, 10.0, &r.motor_strength_min, &r.motor_strength_max);
@@ -315,7 +315,7 @@ std::vector<std::string> TileReachWarnings(const Suite& suite) {
     for (size_t k = 0; k < schedule.segments.size(); ++k) {
       const double end_s = k + 1 < schedule.segments.size() ? schedule.segments[k + 1].start_s : suite.episode_length_s;
       const double duration_s = std::max(0.0, std::min(end_s, suite.episode_length_s) - schedule.segments[k].start_s);
-      const policies::VelocityCommand& c = schedule.segments[k].command;
+      const VelocityCommand& c = schedule.segments[k].command;
       distance_m += std::hypot(c.vx_mps, c.vy_mps) * duration_s;
     }
     if (distance_m > reach_m) {
@@ -366,8 +366,8 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
                      std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations
               // for a given terrain, difficulty, command and seed (paired comparisons).
-              e.episode_seed = terrains::MixSeed(
-                  e.seed, terrains::HashName(suite.terrains[t].label + "@" + FormatNumber(difficulty) +
+              e.episode_seed = MixSeed(
+                  e.seed, HashName(suite.terrains[t].label + "@" + FormatNumber(difficulty) +
                                              "/" + suite.commands[c].name));
               e.keep_trace = suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
               episodes.push_back(std::move(e));

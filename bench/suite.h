@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/episode.h"
+#include "common/velocity_command.h"
+#include "episodes/episode_setup.h"
 #include "terrains/terrain_registry.h"
 
 namespace locobench::bench {
@@ -31,18 +32,6 @@ struct CommandSchedule {
   std::vector<CommandSegment> segments;  // first starts at 0
 };
 
-struct Randomisation {
-  double friction_min = 1.0;  // ground friction drawn uniformly per episode
-  double friction_max = 1.0;
-  double added_base_mass_min_kg = 0.0;
-  double added_base_mass_max_kg = 0.0;
-  double motor_strength_min = 1.0;  // factor on every commanded torque
-  double motor_strength_max = 1.0;
-  double push_interval_s = 0.0;     // 0: no pushes
-  double push_max_velocity_mps = 0.0;  // base xy velocity set to U(±max) at each push (legged_gym)
-  bool observation_noise = false;   // neural policies apply their spec's noise when true
-};
-
 enum class TraceSelection { kNone, kFirstSeed, kAll };
 
 struct Suite {
@@ -57,9 +46,9 @@ struct Suite {
   double episode_length_s = 20.0;
   double settle_window_s = 1.0;
   sim::WorldConfig world;
-  int decimation = 4;
-  InitialRandomisation init;
-  Randomisation randomisation;
+  int decimation = 4;  // physics steps per control step of policies that declare no control period
+  episodes::InitialRandomisation init;
+  episodes::Randomisation randomisation;
   policies::GaitCommand gait;
   TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context

@@ -1,15 +1,9 @@
-# Google Benchmark programs: each benchmarks/*_benchmark.cc is one executable. Never run as tests: figures go in docs/.
-file(GLOB benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cc)
-set(benchmark_libs "")
-foreach(lib locobench_sim locobench_policies locobench_neural locobench_metrics locobench_reports locobench_bench)
-  if(TARGET ${lib})
-    list(APPEND benchmark_libs ${lib})
-  endif()
-endforeach()
-foreach(source IN LISTS benchmark_sources)
-  get_filename_component(name "${source}" NAME_WE)
-  add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE ${benchmark_libs} benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LOCOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# Google Benchmark programs, each linking what it measures. Never run as tests: figures go in docs/.
+add_executable(episode_benchmark episode_benchmark.cc)
+target_link_libraries(episode_benchmark PRIVATE locobench_episodes locobench_bench benchmark::benchmark)
+add_executable(onnx_benchmark onnx_benchmark.cc)
+target_link_libraries(onnx_benchmark PRIVATE locobench_neural locobench_sim benchmark::benchmark)
+foreach(target episode_benchmark onnx_benchmark)
+  target_compile_definitions(${target} PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             LOCOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endforeach()

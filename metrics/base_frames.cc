@@ -5,12 +5,6 @@
 
 namespace locobench::metrics {
 
-double YawOf(const Eigen::Quaterniond& R_WB) {
-  // Heading of the base x axis projected on the ground. Well defined unless the base x axis is vertical.
-  const Eigen::Vector3d x_W = R_WB.normalized() * Eigen::Vector3d::UnitX();
-  return std::atan2(x_W.y(), x_W.x());
-}
-
 RollPitch RollPitchOf(const Eigen::Quaterniond& R_WB) {
   const Eigen::Matrix3d R = R_WB.normalized().toRotationMatrix();
   RollPitch rp;
@@ -21,7 +15,7 @@ RollPitch RollPitchOf(const Eigen::Quaterniond& R_WB) {
 }
 
 Eigen::Matrix3d R_WY(const robots::RobotState& state) {
-  return Eigen::AngleAxisd(YawOf(state.R_WB), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return Eigen::AngleAxisd(robots::YawOf(state.R_WB), Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 Eigen::Vector3d BaseVelocityInYawFrame(const robots::RobotState& state) {

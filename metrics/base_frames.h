@@ -1,5 +1,5 @@
 // Base-frame read-outs shared by several metrics: the yaw-aligned base frame ("Y": origin at the base, z up along
-// world z, x along the base's heading projected onto the ground) and roll/pitch/yaw angles.
+// world z, x along the base's heading projected onto the ground; the heading is robots::YawOf) and roll/pitch angles.
 //
 // Velocity commands are expressed in Y (Isaac Lab's yaw_quat frame, legged_gym's commands), so tracking compares the
 // command with the base velocity in Y, not in the tilted base frame B: a pitched robot walking straight is not
@@ -11,9 +11,6 @@
 #include "robots/robot_state.h"
 
 namespace locobench::metrics {
-
-// Heading of the base: rotation about world z of the base x axis [rad], in (-pi, pi].
-double YawOf(const Eigen::Quaterniond& R_WB);
 
 // Roll and pitch of the base [rad] (intrinsic z-y-x: R_WB = Rz(yaw) Ry(pitch) Rx(roll)).
 struct RollPitch {

@@ -36,7 +36,7 @@ MetricValue CostOfTransport(const EpisodeRecord& record) {
   }
   const double speed_mps = sum_mps / n;  // n > 0: MechPowerW had steady samples
   if (speed_mps < kCotMinSpeedMps) return MetricValue::Missing("robot (nearly) stationary");
-  return MetricValue::Of(*power.value / (record.total_mass_kg * kStandardGravityMps2 * speed_mps));
+  return MetricValue::Of(*power.value / (record.total_mass_kg * record.gravity_mps2 * speed_mps));
 }
 
 }  // namespace locobench::metrics

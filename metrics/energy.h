@@ -3,7 +3,7 @@
 //   mech_power_w      = (1/N) Σ_i Σ_j |τ_j,i · q̇_j,i|                       [W]
 //     Absolute value per joint: negative (braking) work is not recovered by the motors.
 //   cost_of_transport = mech_power_w / (m g v̄)                              [-]
-//     m = EpisodeRecord::total_mass_kg, g = 9.81 m/s², v̄ = (1/N) Σ_i ‖(v_WB,x, v_WB,y)_i‖ mean horizontal base speed.
+//     m = EpisodeRecord::total_mass_kg, g = EpisodeRecord::gravity_mps2 (the world's), v̄ = (1/N) Σ_i ‖(v_WB,x, v_WB,y)_i‖ mean horizontal base speed.
 //     v̄ < 0.05 m/s: missing, "robot (nearly) stationary" (the ratio diverges); m ≤ 0: missing, "total mass unknown".
 #pragma once
 
@@ -12,7 +12,6 @@
 
 namespace locobench::metrics {
 
-inline constexpr double kStandardGravityMps2 = 9.81;
 inline constexpr double kCotMinSpeedMps = 0.05;
 
 MetricValue MechPowerW(const EpisodeRecord& record);

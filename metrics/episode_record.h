@@ -1,5 +1,5 @@
 // EpisodeRecord: everything metrics need from one episode, recorded at the control rate by the episode loop
-// (bench/). Metrics are pure functions of it (metrics/*.h); it holds no Bullet and no policy types.
+// (episodes/). Metrics are pure functions of it (metrics/*.h); it holds no Bullet and no policy types.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,20 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "common/gravity.h"
+#include "common/velocity_command.h"
 #include "robots/robot_state.h"
 
 namespace locobench::metrics {
 
-// Commanded base motion in the yaw-aligned base frame.
-struct CommandSample {
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-};
-
 struct EpisodeSample {
   robots::RobotState state;        // after the control step's physics substeps
-  CommandSample command;           // the command in force during this step
+  VelocityCommand command;         // the command in force during this step (yaw-aligned base frame)
   int command_segment = 0;         // index of the command schedule segment
   Eigen::VectorXd action;          // the policy's raw output (empty if none)
   Eigen::VectorXd q_target;        // joint targets sent to the PD [rad]
@@ -42,6 +37,7 @@ struct EpisodeRecord {
   double control_dt_s = 0.02;
   double episode_length_s = 20.0;         // requested length
   double total_mass_kg = 0.0;
+  double gravity_mps2 = kDefaultGravity_mps2;  // the world's [m/s²]
   double settle_window_s = 1.0;           // excluded after the start and after each command change
   double nominal_base_height_m = 0.0;
   Eigen::VectorXd effort_limit;           // [N m] (nq)

@@ -1,6 +1,6 @@
 // Velocity-tracking errors (Isaac Lab envs/mdp/commands/velocity_command.py metrics; reference-facts §6).
 //
-// Per steady sample i (settle_window.h), with the command c_i (EpisodeRecord CommandSample, yaw-aligned frame Y) and
+// Per steady sample i (settle_window.h), with the command c_i (EpisodeRecord VelocityCommand, yaw-aligned frame Y) and
 // the measured base velocity v_i in Y (base_frames.h):
 //   e_lin,i = ‖(c_vx, c_vy)_i − (v_x, v_y)_i‖₂            [m/s]
 //   e_yaw,i = |c_ωz,i − ω_z,i|                            [rad/s]

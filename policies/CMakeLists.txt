@@ -1,10 +1,7 @@
-# Policy interface and built-in controllers (builtin/); neural policies (ONNX) build in neural/ as locobench_neural.
+# locobench_policies: the Policy interface, the observation catalogue, the gait clock and the built-in controllers
+# (builtin/); neural policies (ONNX) build in neural/ as locobench_neural.
+locobench_room_needs(robots terrains)
 file(GLOB policies_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/builtin/*.cc)
 add_library(locobench_policies ${policies_sources})
-target_link_libraries(locobench_policies PUBLIC locobench_robots)
-if(TARGET locobench_terrains)
-  target_link_libraries(locobench_policies PUBLIC locobench_terrains)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/neural/CMakeLists.txt)
-  add_subdirectory(neural)
-endif()
+target_link_libraries(locobench_policies PUBLIC locobench_robots locobench_terrains)
+add_subdirectory(neural)

@@ -1,6 +1,7 @@
 // Policy: what drives a robot at the control rate. Built-in controllers (builtin:stand, builtin:trot) and neural
-// policies (ONNX) implement it the same way: the harness fills an Observation with the terms the policy declares, the
-// policy returns an Action (joint targets, gains and feed-forward torques) that sim/ applies at the physics rate.
+// policies (ONNX) implement it the same way: the episode engine fills an Observation with the terms the policy declares
+// (policies/observation_terms.h), the policy returns an Action (joint targets, gains and feed-forward torques) that
+// sim/ applies at the physics rate.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,14 +11,10 @@
 #include <string>
 #include <vector>
 
-namespace locobench::policies {
+#include "common/velocity_command.h"
+#include "policies/observation_terms.h"
 
-// Commanded base motion, in the yaw-aligned base frame.
-struct VelocityCommand {
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-};
+namespace locobench::policies {
 
 // Commanded gait (walk-these-ways parameters, reference-facts §5). Policies that have no gait input ignore it.
 struct GaitCommand {
@@ -26,22 +23,7 @@ struct GaitCommand {
   double stance_ratio = 0.5;                           // duty factor d
   double body_height_m = 0.0;                          // 0: the robot's nominal height
   double swing_height_m = 0.08;
-};
-
-// Observation terms a policy may read. Proprioceptive terms exist on the real robot; privileged ones only in
-// simulation, and a policy that declares one says so in its docs (and in results, as "privileged").
-enum class ObservationTerm {
-  kBaseAngularVelocity,  // gyro w_B [rad/s]
-  kProjectedGravity,     // gravity direction in B (IMU attitude)
-  kBaseOrientation,      // full IMU attitude R_WB (yaw included: drifts on a real robot)
-  kJointPositions,       // q [rad]
-  kJointVelocities,      // q̇ [rad/s]
-  kLastAction,           // the policy's previous action
-  kVelocityCommand,
-  kGaitCommand,
-  kBaseLinearVelocity,   // privileged: true v_B [m/s]
-  kHeightScan,           // privileged: 187 heights around the base
-  kFootContacts,         // privileged on Ask1 (no foot sensors): contact flags FL, FR, RL, RR
+  double start_s = 0.0;  // the gait clock starts here; all feet stand before (policies/gait_clock.h's start rule)
 };
 
 // One control step's inputs. Only the declared terms are guaranteed to be filled; joint vectors are in the robot's
@@ -77,9 +59,9 @@ class Policy {
  public:
   virtual ~Policy() = default;
   virtual std::string name() const = 0;
-  virtual std::vector<ObservationTerm> required_terms() const = 0;
+  virtual std::vector<ObsTerm> required_terms() const = 0;
   // The control period the policy was made for [s]. 0 declares none: the harness runs it at its own decimation
-  // (a suite's physics.decimation). Built-in and neural policies declare theirs, and bench/ runs them at it.
+  // (a suite's physics.decimation). Built-in and neural policies declare theirs, and the engine runs them at it.
   virtual double control_dt_s() const { return 0.0; }
   // Start of an episode. Policies with internal state (gait clock, estimators, history) clear it here.
   virtual void Reset(std::uint64_t seed) = 0;

@@ -1,5 +1,6 @@
 # locobench_reports: the results directory (results.json read/write, summary.md, trace CSVs, PNG plots).
 # Depends on metrics types only; never on Bullet, sim or terrains (design.md "Rooms").
+locobench_room_needs(metrics)
 file(GLOB reports_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(locobench_reports ${reports_sources})
 target_link_libraries(locobench_reports PUBLIC locobench_metrics nlohmann_json::nlohmann_json

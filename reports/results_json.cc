@@ -40,8 +40,8 @@ ojson CommandToJson(const Command& c) {
   j["segments"] = ojson::array();
   for (const CommandSegment& s : c.segments) {
     j["segments"].push_back(
-        {{"start_s", Num(s.start_s)}, {"vx_mps", Num(s.vx_mps)}, {"vy_mps", Num(s.vy_mps)},
-         {"yaw_rate_radps", Num(s.yaw_rate_radps)}});
+        {{"start_s", Num(s.start_s)}, {"vx_mps", Num(s.command.vx_mps)}, {"vy_mps", Num(s.command.vy_mps)},
+         {"yaw_rate_radps", Num(s.command.yaw_rate_radps)}});
   }
   return j;
 }
@@ -210,8 +210,9 @@ Command ReadCommand(const Reader& r, const json& j, const std::string& p) {
     for (size_t i = 0; i < v->size(); ++i) {
       const std::string ip = Reader::Index(sp, i);
       const json& s = r.Object((*v)[i], ip);
-      c.segments.push_back({r.ReqNumber(s, ip, "start_s"), r.ReqNumber(s, ip, "vx_mps"), r.ReqNumber(s, ip, "vy_mps"),
-                            r.ReqNumber(s, ip, "yaw_rate_radps")});
+      c.segments.push_back({r.ReqNumber(s, ip, "start_s"),
+                            {r.ReqNumber(s, ip, "vx_mps"), r.ReqNumber(s, ip, "vy_mps"),
+                             r.ReqNumber(s, ip, "yaw_rate_radps")}});
     }
   }
   return c;

@@ -42,13 +42,6 @@ std::optional<EpisodeStatus> ParseEpisodeStatus(std::string_view text);
 // kNone → completed; a fall (metrics::IsFall) → fell; kDiverged → diverged; kError → error.
 EpisodeStatus StatusFromTermination(metrics::Termination termination);
 
-struct CommandSegment {
-  double start_s = 0.0;  // segment start time [s]
-  double vx_mps = 0.0;   // yaw-aligned base frame
-  double vy_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-};
-
 struct Command {
   std::string name;                      // the suite's name for the schedule ("forward_0.5")
   std::vector<CommandSegment> segments;  // in time order; the first starts at 0

@@ -73,7 +73,7 @@ Trace MakeTrace(const metrics::EpisodeRecord& record) {
                             s.state.p_WB.z(),
                             rp.roll_rad,
                             rp.pitch_rad,
-                            metrics::YawOf(s.state.R_WB),
+                            robots::YawOf(s.state.R_WB),
                             s.terrain_height_under_base_m};
     for (size_t f = 0; f < 4; ++f) {
       row.insert(row.end(), {s.state.p_WF[f].x(), s.state.p_WF[f].y(), s.state.p_WF[f].z(),

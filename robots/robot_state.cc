@@ -10,6 +10,12 @@ double RobotState::tilt_rad() const {
   return std::acos(std::clamp(cos_tilt, -1.0, 1.0));
 }
 
+double YawOf(const Eigen::Quaterniond& R_WB) {
+  // Heading of the base x axis projected on the ground. Well defined unless the base x axis is vertical.
+  const Eigen::Vector3d x_W = R_WB.normalized() * Eigen::Vector3d::UnitX();
+  return std::atan2(x_W.y(), x_W.x());
+}
+
 bool RobotState::IsFinite() const {
   bool finite = p_WB.allFinite() && R_WB.coeffs().allFinite() && v_WB_W.allFinite() && w_WB_W.allFinite() &&
                 q.allFinite() && qd.allFinite() && tau.allFinite();

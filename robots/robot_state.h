@@ -42,4 +42,7 @@ struct RobotState {
   bool IsFinite() const;
 };
 
+// Heading of a base orientation: rotation about world z of the base x axis [rad], in (-pi, pi].
+double YawOf(const Eigen::Quaterniond& R_WB);
+
 }  // namespace locobench::robots

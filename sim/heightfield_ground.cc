@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/gravity.h"
 #include "sim/heightfield_ground_bullet.h"
 #include "sim/one_sided_ground_contact.h"
 
@@ -85,7 +86,7 @@ SphereDropResult DropSpheres(const terrains::Heightfield& hf, const std::vector<
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
-  world.setGravity(btVector3(0, 0, -9.81));
+  world.setGravity(btVector3(0, 0, -kDefaultGravity_mps2));
   // Groups: ground 1, spheres 2; spheres collide with the ground only.
   constexpr int kGround = 1, kSphere = 2;
   btCollisionObject* ground_object = GroundCollisionObject(*ground);

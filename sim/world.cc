@@ -11,6 +11,9 @@
 
 namespace locobench::sim {
 
+// Contact manifolds and collision algorithms kept in Bullet's pools (see Build).
+constexpr int kPoolSize = 64;
+
 struct World::Impl {
   const robots::RobotModel& model;
   const terrains::Heightfield* terrain;
@@ -48,7 +51,13 @@ struct World::Impl {
   }
 
   void Build() {
-    collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+    // Bullet's defaults pre-allocate (and zero) 4096 contact manifolds and collision algorithms, about 6.4 MB per
+    // world; one legged robot on its ground uses a few dozen. Pools that run out fall back to the heap, so the sizes
+    // change no result, only the cost of building a world for every episode.
+    btDefaultCollisionConstructionInfo pools;
+    pools.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+    pools.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+    collision_config = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     solver = std::make_unique<btMultiBodyConstraintSolver>();
@@ -180,13 +189,26 @@ struct World::Impl {
   }
 };
 
-World::World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config)
-    : impl_(std::make_unique<Impl>(model, terrain, config)) {
-  LOCO_DEMAND(config.dt_s > 0.0, "dt must be positive");
+namespace {
+
+InitialState DefaultSpawn(const robots::RobotModel& model) {
   InitialState initial;
   initial.p_WB.z() = model.config().spawn_base_height_m;
-  Reset(initial);
+  return initial;
 }
+
+}  // namespace
+
+World::World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config,
+             const InitialState& initial)
+    : impl_(std::make_unique<Impl>(model, terrain, config)) {
+  LOCO_DEMAND(config.dt_s > 0.0, "dt must be positive");
+  impl_->Build();
+  impl_->Place(initial);
+}
+
+World::World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config)
+    : World(model, terrain, config, DefaultSpawn(model)) {}
 
 World::~World() = default;
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/gravity.h"
 #include "robots/robot_model.h"
 #include "robots/robot_state.h"
 
@@ -23,7 +24,7 @@ struct WorldConfig {
   double dt_s = 0.005;               // physics step [s]
   double friction = 1.0;             // ground and feet friction coefficient (Bullet multiplies the two: set both)
   int solver_iterations = 10;        // PGS iterations
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = kDefaultGravity_mps2;  // [m/s²] along −z
   double added_base_mass_kg = 0.0;   // domain randomisation: added to the base body, its inertia unchanged (legged_gym)
 };
 
@@ -38,7 +39,10 @@ struct InitialState {
 
 class World {
  public:
-  // terrain == nullptr: a flat ground plane at z = 0.
+  // terrain == nullptr: a flat ground plane at z = 0. Builds the Bullet world once and places the robot at `initial`.
+  World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config,
+        const InitialState& initial);
+  // The same with the robot in its default pose at its spawn height above z = 0, at the origin.
   World(const robots::RobotModel& model, const terrains::Heightfield* terrain, const WorldConfig& config = {});
   ~World();
   World(const World&) = delete;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::terrains {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "terrains/heightfield.h"
-#include "terrains/random.h"
+#include "common/random.h"
 #include "terrains/tile_geometry.h"
 
 namespace locobench::terrains {

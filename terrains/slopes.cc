@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "terrains/random.h"
+#include "common/random.h"
 #include "terrains/random_uniform.h"
 
 namespace locobench::terrains {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::terrains {
 

@@ -6,7 +6,7 @@
 
 #include "common/error.h"
 #include "common/json_fields.h"
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::terrains {
 

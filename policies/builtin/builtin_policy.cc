@@ -27,19 +27,19 @@ const nlohmann::json& Section(const nlohmann::json& params, const char* key, con
 }  // namespace
 
 std::unique_ptr<Policy> MakeBuiltinPolicy(const std::string& name, const robots::RobotModel& model,
-                                          const nlohmann::json& params) {
+                                          const nlohmann::json& params, double gravity_mps2) {
   const std::string bare = name.rfind("builtin:", 0) == 0 ? name.substr(8) : name;
   const nlohmann::json empty = nlohmann::json::object();
   const std::string source = params.is_object() && params.contains("source") ? params["source"].get<std::string>() : "";
   if (bare == "stand") {
     StandParams p;
     FromJson(Section(params, "stand", empty), &p, source);
-    return std::make_unique<StandPolicy>(model, p);
+    return std::make_unique<StandPolicy>(model, p, gravity_mps2);
   }
   if (bare == "trot") {
     TrotParams p;
     FromJson(Section(params, "trot", empty), &p, source);
-    return std::make_unique<TrotPolicy>(model, p);
+    return std::make_unique<TrotPolicy>(model, p, gravity_mps2);
   }
   throw InputError("", "policy", "unknown built-in policy '" + name + "' (known: stand, trot)");
 }

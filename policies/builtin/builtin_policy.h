@@ -5,6 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
+#include "common/gravity.h"
 #include "policies/policy.h"
 #include "robots/robot_model.h"
 
@@ -13,8 +14,9 @@ namespace locobench::policies::builtin {
 // NAME is "stand" or "trot" (a leading "builtin:" is accepted). `params` may be empty (null or {}): defaults; an object
 // with "stand"/"trot" sections (the per-robot file format) or the fields of that policy's params directly.
 // Throws InputError for an unknown name or bad parameters.
+// `gravity_mps2`: the world's gravity, which the controllers' weight feed-forward carries.
 std::unique_ptr<Policy> MakeBuiltinPolicy(const std::string& name, const robots::RobotModel& model,
-                                          const nlohmann::json& params);
+                                          const nlohmann::json& params, double gravity_mps2 = kDefaultGravity_mps2);
 
 // policies/builtin/params/<robot>.json under data_root (the source tree or $LOCOBENCH_HOME), parsed; an empty object
 // when the robot has no tuning file.

@@ -25,7 +25,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 #include "policies/policy.h"
 
 namespace locobench::policies::builtin {

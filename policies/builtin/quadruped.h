@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 #include "policies/builtin/leg_ik.h"
 #include "robots/robot_model.h"
 

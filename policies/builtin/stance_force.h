@@ -9,7 +9,8 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "common/gravity.h"
+#include "policies/gait_clock.h"
 
 namespace locobench::policies::builtin {
 
@@ -47,7 +48,7 @@ struct BodyPdGains {
 
 struct BodyPdInput {
   double mass_kg = 0.0;
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = kDefaultGravity_mps2;
   double height_error_m = 0.0;                          // desired − estimated base height
   double vz_mps = 0.0;                                  // vertical velocity estimate
   double roll_rad = 0.0, pitch_rad = 0.0;               // from the IMU's projected gravity

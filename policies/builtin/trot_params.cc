@@ -138,7 +138,6 @@ void Visit(V& v, StandParams* p) {
   v("kp", &p->kp);
   v("kd", &p->kd);
   v("gravity_feed_forward", &p->gravity_feed_forward);
-  v.Nested("force", &p->force);
 }
 
 void CheckTrot(const TrotParams& p, const std::string& file) {

@@ -76,8 +76,7 @@ struct StandParams {
   double control_rate_hz = 50.0;     // as TrotParams::control_rate_hz
   double kp = 0.0;                  // 0: the robot's robot.json gains
   double kd = 0.0;
-  bool gravity_feed_forward = true;  // −Jᵀ f with f carrying the body weight
-  StanceForceParams force;
+  bool gravity_feed_forward = true;  // the static torques that carry the weight on four feet (StandingTorques)
 };
 
 // Overrides the fields present in `j` (a JSON object). Throws InputError(file, "trot.<key>", ...) on unknown keys or

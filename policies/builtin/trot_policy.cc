@@ -11,8 +11,6 @@
 namespace locobench::policies::builtin {
 namespace {
 
-constexpr double kGravity = 9.81;
-
 Gait ParseGait(const std::string& name) {
   if (name == "pace") return Gait::kPace;
   if (name == "bound") return Gait::kBound;
@@ -26,7 +24,8 @@ double RampTowards(double current, double target, double max_step) {
 
 }  // namespace
 
-TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params) : robot_(model), params_(params) {
+TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2)
+    : robot_(model), params_(params), gravity_mps2_(gravity_mps2) {
   // Stance shape from the default pose unless the tuning file sets it.
   const auto& p = robot_.default_p_BF_B();
   const double x_front = 0.5 * (p[0].x() + p[1].x()), x_rear = 0.5 * (p[2].x() + p[3].x());
@@ -39,21 +38,22 @@ TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params
   Reset(0);
 }
 
-std::vector<ObservationTerm> TrotPolicy::required_terms() const {
-  std::vector<ObservationTerm> terms{ObservationTerm::kBaseAngularVelocity, ObservationTerm::kProjectedGravity,
-                                     ObservationTerm::kJointPositions, ObservationTerm::kJointVelocities,
-                                     ObservationTerm::kVelocityCommand};
-  if (params_.use_gait_command) terms.push_back(ObservationTerm::kGaitCommand);
-  if (params_.privileged) terms.push_back(ObservationTerm::kBaseLinearVelocity);
+std::vector<ObsTerm> TrotPolicy::required_terms() const {
+  std::vector<ObsTerm> terms{ObsTerm::kBaseAngularVelocity, ObsTerm::kProjectedGravity, ObsTerm::kJointPositions,
+                             ObsTerm::kJointVelocities, ObsTerm::kVelocityCommand};
+  if (params_.use_gait_command) {
+    terms.push_back(ObsTerm::kGaitClock);
+    terms.push_back(ObsTerm::kGaitParameters);
+  }
+  if (params_.privileged) terms.push_back(ObsTerm::kBaseLinearVelocity);
   return terms;
 }
 
 double TrotPolicy::desired_foot_z_H() const { return -(body_height_m_ - robot_.foot_radius_m()); }
 
 void TrotPolicy::Reset(std::uint64_t /*seed*/) {
-  clock_.Reset(0.0);
+  clock_.Reset(params_.stand_time_s, control_dt_s());
   estimator_.Reset();
-  time_s_ = 0.0;
   first_step_ = true;
   command_ = VelocityCommand{};
   v_H_.setZero();
@@ -103,6 +103,7 @@ Action TrotPolicy::Act(const Observation& obs) {
     v_BF_B[i] = J[i] * robot_.LegAngles(obs.qd, foot);
   }
   if (first_step_) {
+    clock_.Reset(params_.use_gait_command ? obs.gait.start_s : params_.stand_time_s, dt);
     // Start the foot targets where the feet are, at the stance height, so the first targets do not jump.
     for (size_t i = 0; i < kNumFeet; ++i) {
       const Eigen::Vector3d p_H = att.R_HB * p_BF_B[i];
@@ -111,17 +112,13 @@ Action TrotPolicy::Act(const Observation& obs) {
     first_step_ = false;
   }
 
-  // Gait clock: all feet stand during the settling time, then the clock runs.
-  const bool walking = time_s_ >= params_.stand_time_s;
-  if (walking) {
-    clock_.Advance(dt, frequency_hz);
-    schedule_ = clock_.Evaluate(offsets, stance_ratio, params_.contact_sigma);
-  } else {
-    for (auto& s : schedule_) s = FootSchedule{};
-  }
+  // Gait clock: all feet stand during the settling time (the commanded gait's start when it follows the command),
+  // then the clock runs (policies/gait_clock.h's start rule).
+  const std::array<FootSchedule, kNumFeet>& schedule = clock_.Step({frequency_hz, offsets, stance_ratio, params_.contact_sigma});
+  const bool walking = clock_.running();
   std::array<double, kNumFeet> stance_weight{};
   for (size_t i = 0; i < kNumFeet; ++i) {
-    stance_weight[i] = schedule_[i].stance ? std::max(schedule_[i].desired_contact, params_.force.min_weight) : 0.0;
+    stance_weight[i] = schedule[i].stance ? std::max(schedule[i].desired_contact, params_.force.min_weight) : 0.0;
   }
 
   // Velocity: leg odometry (or privileged truth), in H.
@@ -174,7 +171,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   // Ground slope: where the feet stand (pressed down by the stance forces, so on the ground), once all four have stood.
   if (params_.estimate_ground_slope && walking) {
     for (size_t i = 0; i < kNumFeet; ++i) {
-      if (schedule_[i].stance && schedule_[i].progress > 0.2) {
+      if (schedule[i].stance && schedule[i].progress > 0.2) {
         p_last_stance_H_[i] = att.R_HB * p_BF_B[i];
         has_stood_[i] = true;
       }
@@ -199,7 +196,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   for (size_t i = 0; i < kNumFeet; ++i) {
     const int foot = static_cast<int>(i);
     Eigen::Vector3d& p = p_target_H_[i];
-    if (schedule_[i].stance) {
+    if (schedule[i].stance) {
       // A standing foot stays put in the world while the body moves at the command: in H it moves at
       // −(v_cmd + ω_cmd ẑ × p). The joint PD on this moving target drives the body.
       const Eigen::Vector2d xy = p.head<2>();
@@ -219,24 +216,24 @@ Action TrotPolicy::Act(const Observation& obs) {
                    .cwiseMin(params_.max_feedback_step_m);
       const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
-      const double tau = std::min(1.0, schedule_[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
+      const double tau = std::min(1.0, schedule[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
       p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
       v_target_H[i] = SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
     }
-    was_stance_[i] = schedule_[i].stance;
+    was_stance_[i] = schedule[i].stance;
   }
 
   // Stance forces: weight, height, attitude and velocity PD, distributed over the stance feet.
   double height_sum = 0.0, height_weight = 0.0;
   for (size_t i = 0; i < kNumFeet; ++i) {
-    if (!schedule_[i].stance) continue;
+    if (!schedule[i].stance) continue;
     height_sum += stance_weight[i] * (-(att.R_HB * p_BF_B[i]).z() + robot_.foot_radius_m());
     height_weight += stance_weight[i];
   }
   const double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
   BodyPdInput pd;
   pd.mass_kg = robot_.mass_kg();
-  pd.gravity_mps2 = kGravity;
+  pd.gravity_mps2 = gravity_mps2_;
   pd.height_error_m = body_height_m - height_est;
   pd.vz_mps = v_H_.z();
   pd.roll_rad = att.roll_rad;
@@ -275,7 +272,7 @@ Action TrotPolicy::Act(const Observation& obs) {
       const int qi = leg.q_index[k];
       a.q_target[qi] = ik.q[static_cast<int>(k)];
       a.tau_ff[qi] = tau[static_cast<int>(k)];
-      if (!schedule_[i].stance) {
+      if (!schedule[i].stance) {
         a.kp[qi] = params_.swing_kp;
         a.kd[qi] = params_.swing_kd;
       }
@@ -283,7 +280,6 @@ Action TrotPolicy::Act(const Observation& obs) {
     }
   }
   a.raw = a.q_target - model.config().default_q;
-  time_s_ += dt;
   return a;
 }
 

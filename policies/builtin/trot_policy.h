@@ -10,28 +10,29 @@
 
 #include <array>
 
+#include "common/gravity.h"
 #include "policies/builtin/foot_placement.h"
-#include "policies/builtin/gait_scheduler.h"
 #include "policies/builtin/quadruped.h"
 #include "policies/builtin/trot_params.h"
 #include "policies/builtin/velocity_estimator.h"
+#include "policies/gait_clock.h"
 #include "policies/policy.h"
 
 namespace locobench::policies::builtin {
 
 class TrotPolicy final : public Policy {
  public:
-  TrotPolicy(const robots::RobotModel& model, const TrotParams& params);
+  TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2 = kDefaultGravity_mps2);
 
   std::string name() const override { return "builtin:trot"; }
-  std::vector<ObservationTerm> required_terms() const override;
+  std::vector<ObsTerm> required_terms() const override;
   double control_dt_s() const override { return 1.0 / params_.control_rate_hz; }
   void Reset(std::uint64_t seed) override;
   Action Act(const Observation& observation) override;
 
   // Introspection for tests and records.
   const TrotParams& params() const { return params_; }
-  const std::array<FootSchedule, kNumFeet>& schedule() const { return schedule_; }
+  const std::array<FootSchedule, kNumFeet>& schedule() const { return clock_.schedule(); }
   const Eigen::Vector3d& estimated_v_H() const { return v_H_; }
   const std::array<Eigen::Vector3d, kNumFeet>& foot_targets_H() const { return p_target_H_; }
   double desired_foot_z_H() const;
@@ -39,13 +40,13 @@ class TrotPolicy final : public Policy {
  private:
   Quadruped robot_;
   TrotParams params_;
+  double gravity_mps2_;
   StanceShape stance_;
   double body_height_m_ = 0.0;
 
   // Per-episode state.
-  GaitScheduler clock_;
+  GaitClock clock_;
   VelocityEstimator estimator_;
-  double time_s_ = 0.0;
   bool first_step_ = true;
   VelocityCommand command_;  // the ramped command
   Eigen::Vector3d v_H_ = Eigen::Vector3d::Zero();
@@ -54,7 +55,6 @@ class TrotPolicy final : public Policy {
   std::array<Eigen::Vector3d, kNumFeet> p_last_stance_H_;  // where each foot last stood (measured, in H)
   std::array<bool, kNumFeet> has_stood_{false, false, false, false};
   Eigen::Vector2d ground_slope_ = Eigen::Vector2d::Zero();  // (∂z/∂x, ∂z/∂y) of the ground plane in H
-  std::array<FootSchedule, kNumFeet> schedule_{};
   std::array<bool, kNumFeet> was_stance_{true, true, true, true};
   std::array<Eigen::Vector3d, kNumFeet> p_target_H_;
   std::array<Eigen::Vector3d, kNumFeet> p_liftoff_H_;

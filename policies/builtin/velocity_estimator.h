@@ -14,7 +14,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 
 namespace locobench::policies::builtin {
 

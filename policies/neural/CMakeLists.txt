@@ -15,8 +15,6 @@ target_include_directories(locobench_neural SYSTEM PRIVATE ${Protobuf_INCLUDE_DI
 target_compile_definitions(locobench_neural PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Writes policies/ask1-seed-init/ (the seed's actor with deterministic, untrained weights).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/make_seed_policy_main.cc)
-  add_executable(locobench_make_seed_policy make_seed_policy_main.cc)
-  target_link_libraries(locobench_make_seed_policy PRIVATE locobench_neural)
-  target_compile_definitions(locobench_make_seed_policy PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+add_executable(locobench_make_seed_policy make_seed_policy_main.cc)
+target_link_libraries(locobench_make_seed_policy PRIVATE locobench_neural)
+target_compile_definitions(locobench_make_seed_policy PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

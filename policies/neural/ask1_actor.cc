@@ -1,22 +1,15 @@
 #include "policies/neural/ask1_actor.h"
 
 #include <cmath>
-#include <random>
 
 #include "common/error.h"
+#include "common/random.h"
 #include "policies/neural/onnx_writer.h"
 
 namespace locobench::policies::neural {
 namespace {
 
-// Uniform in [-1, 1) from the top 53 bits of one mt19937_64 draw (std::uniform_real_distribution's algorithm is not
-// fixed by the standard; this is).
-float UniformSymmetric(std::mt19937_64* rng) {
-  const double u = static_cast<double>((*rng)() >> 11) * 0x1.0p-53;
-  return static_cast<float>(2.0 * u - 1.0);
-}
-
-std::vector<LinearLayer> InitMlp(int in, const std::vector<int>& hidden, int out, std::mt19937_64* rng) {
+std::vector<LinearLayer> InitMlp(int in, const std::vector<int>& hidden, int out, Rng* rng) {
   std::vector<LinearLayer> layers;
   std::vector<int> widths = hidden;
   widths.push_back(out);
@@ -25,9 +18,9 @@ std::vector<LinearLayer> InitMlp(int in, const std::vector<int>& hidden, int out
     const float bound = 1.0f / std::sqrt(static_cast<float>(fan_in));
     LinearLayer layer{Eigen::MatrixXf(width, fan_in), Eigen::VectorXf(width)};
     for (int r = 0; r < width; ++r) {
-      for (int c = 0; c < fan_in; ++c) layer.W(r, c) = bound * UniformSymmetric(rng);
+      for (int c = 0; c < fan_in; ++c) layer.W(r, c) = bound * static_cast<float>(rng->Uniform(-1.0, 1.0));
     }
-    for (int r = 0; r < width; ++r) layer.b(r) = bound * UniformSymmetric(rng);
+    for (int r = 0; r < width; ++r) layer.b(r) = bound * static_cast<float>(rng->Uniform(-1.0, 1.0));
     layers.push_back(std::move(layer));
     fan_in = width;
   }
@@ -69,7 +62,7 @@ std::string AddMlp(OnnxGraphBuilder* g, const std::string& prefix, const std::ve
 }  // namespace
 
 Ask1ActorWeights InitAsk1ActorWeights(const Ask1ActorConfig& config, std::uint64_t seed, float actor_output_gain) {
-  std::mt19937_64 rng(seed);
+  Rng rng(seed);
   Ask1ActorWeights w;
   w.encoder = InitMlp(config.history_size(), config.encoder_hidden, config.latent_size, &rng);
   w.estimator = InitMlp(config.history_size(), config.estimator_hidden, config.velocity_size, &rng);

@@ -16,24 +16,6 @@ using json = nlohmann::json;
 
 constexpr int kSchemaVersion = 1;
 
-struct TermInfo {
-  ObsTerm term;
-  const char* name;
-};
-constexpr TermInfo kTerms[] = {
-    {ObsTerm::kBaseLinearVelocity, "base_linear_velocity"},
-    {ObsTerm::kBaseAngularVelocity, "base_angular_velocity"},
-    {ObsTerm::kProjectedGravity, "projected_gravity"},
-    {ObsTerm::kVelocityCommand, "velocity_command"},
-    {ObsTerm::kJointPositions, "joint_positions"},
-    {ObsTerm::kJointVelocities, "joint_velocities"},
-    {ObsTerm::kLastAction, "last_action"},
-    {ObsTerm::kHeightScan, "height_scan"},
-    {ObsTerm::kGaitClock, "gait_clock"},
-    {ObsTerm::kGaitParameters, "gait_parameters"},
-    {ObsTerm::kFootContacts, "foot_contacts"},
-};
-
 // Reads JSON fields with errors naming the file and the field path.
 struct Reader {
   const std::string& file;
@@ -111,48 +93,6 @@ json VectorJson(const Eigen::VectorXd& v) {
 json Bound(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 }  // namespace
-
-const char* ObsTermName(ObsTerm term) {
-  for (const TermInfo& info : kTerms) {
-    if (info.term == term) return info.name;
-  }
-  return "?";
-}
-
-std::optional<ObsTerm> ObsTermFromName(const std::string& name) {
-  for (const TermInfo& info : kTerms) {
-    if (name == info.name) return info.term;
-  }
-  return std::nullopt;
-}
-
-std::vector<std::string> ObsTermNames() {
-  std::vector<std::string> names;
-  for (const TermInfo& info : kTerms) names.emplace_back(info.name);
-  return names;
-}
-
-int ObsTermSize(ObsTerm term, int num_joints, int height_scan_size) {
-  switch (term) {
-    case ObsTerm::kBaseLinearVelocity:
-    case ObsTerm::kBaseAngularVelocity:
-    case ObsTerm::kProjectedGravity:
-    case ObsTerm::kVelocityCommand:
-      return 3;
-    case ObsTerm::kJointPositions:
-    case ObsTerm::kJointVelocities:
-    case ObsTerm::kLastAction:
-      return num_joints;
-    case ObsTerm::kHeightScan:
-      return height_scan_size;
-    case ObsTerm::kGaitClock:
-      return 8;
-    case ObsTerm::kGaitParameters:
-    case ObsTerm::kFootContacts:
-      return 4;
-  }
-  return 0;
-}
 
 int PolicySpec::observation_size() const {
   int n = 0;

@@ -9,30 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "policies/observation_terms.h"
+
 namespace locobench::policies::neural {
-
-// The observation catalogue (docs/policies.md "Observation terms"). Values are in the policy's joint order.
-enum class ObsTerm {
-  kBaseLinearVelocity,   // v_B [m/s] (3), privileged
-  kBaseAngularVelocity,  // w_B [rad/s] (3)
-  kProjectedGravity,     // gravity direction in B (3)
-  kVelocityCommand,      // vx [m/s], vy [m/s], yaw rate [rad/s] (3)
-  kJointPositions,       // q − q_default [rad] (njoint)
-  kJointVelocities,      // q̇ [rad/s] (njoint)
-  kLastAction,           // the policy's previous network output after clipping (njoint)
-  kHeightScan,           // Observation::height_scan (187), privileged
-  kGaitClock,            // sin(2π t′_leg) for FL, FR, RL, RR, then cos(2π t′_leg) (8)
-  kGaitParameters,       // frequency [Hz], stance ratio, body height [m], swing height [m] (4)
-  kFootContacts,         // 1 in contact, 0 not, FL, FR, RL, RR (4)
-};
-
-// The policy.json name of a term ("base_linear_velocity", ...), and the inverse (nullopt when unknown).
-const char* ObsTermName(ObsTerm term);
-std::optional<ObsTerm> ObsTermFromName(const std::string& name);
-// All catalogue names, for error messages and docs.
-std::vector<std::string> ObsTermNames();
-// Values one frame of the term has.
-int ObsTermSize(ObsTerm term, int num_joints, int height_scan_size);
 
 // value = clip(scale ⊙ (x + offset + noise)), noise ~ U(±noise) per component; `history` frames stacked oldest → newest.
 // scale, offset and noise hold 1 value (applied to every component) or one per component.

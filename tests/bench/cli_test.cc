@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/temp_dir.h"
+
 namespace {
 
 struct Result {
@@ -15,7 +17,7 @@ struct Result {
 };
 
 Result Locobench(const std::string& args) {
-  const std::string command = std::string(LOCOBENCH_BINARY_DIR) + "/bench/locobench " + args + " 2>&1";
+  const std::string command = std::string(LOCOBENCH_CLI) + " " + args + " 2>&1";
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer{};
@@ -69,10 +71,11 @@ TEST(CliTest, BadTerrainArgumentsExitTwoNamingTheParameter) {
 }
 
 TEST(CliTest, BadSuiteExitsTwoNamingTheField) {
-  const auto path = std::filesystem::temp_directory_path() / "locobench_cli_bad_suite.json";
+  const auto dir = locobench::testing::UniqueTempDir("cli-bad-suite");
+  const auto path = dir / "bad_suite.json";
   std::ofstream(path) << R"({"robots": ["go1"], "policies": ["builtin:trot"], "terrains": [{"type": "flat",
     "difficulties": [0.5, 2]}], "commands": [{"name": "f", "vx_mps": 0.5}], "seeds": [0]})";
-  const Result r = Locobench("run " + path.string() + " --out /tmp/locobench_cli_never");
+  const Result r = Locobench("run " + path.string() + " --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("terrains[0].difficulties[1]: must be in [0, 1], got 2"), std::string::npos) << r.output;
 }

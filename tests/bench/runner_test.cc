@@ -15,6 +15,7 @@
 #include "common/error.h"
 #include "policies/neural/onnx_writer.h"
 #include "reports/results_json.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::bench {
 namespace {
@@ -23,10 +24,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "locobench_runner_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return locobench::testing::UniqueTempDir("runner-" + name);
 }
 
 json SmallSuite() {
@@ -192,8 +190,9 @@ reports::Results RunIntoDirectory(const Suite& suite, const std::vector<EpisodeS
   }
   RunOptions options;
   options.jobs = 2;
-  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record) {
-    directory.WriteEpisodeFiles(spec, row, record);
+  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
+                          const terrains::Heightfield* terrain) {
+    directory.WriteEpisodeFiles(spec, row, record, terrain);
   };
   options.on_episode = [&](const EpisodeSpec&, const reports::EpisodeRow& row, size_t, size_t) {
     directory.AppendToJournal(row);

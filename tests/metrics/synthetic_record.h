@@ -12,7 +12,7 @@ inline constexpr int kNq = 12;
 
 // A robot moving at constant velocity v_W (world frame, yaw 0 unless yaw_rad is given) under a constant command,
 // all feet on the ground, for duration_s at dt_s. Sample i has time (i + 1) dt.
-inline EpisodeRecord MakeConstantRecord(double duration_s, double dt_s, const CommandSample& command,
+inline EpisodeRecord MakeConstantRecord(double duration_s, double dt_s, const VelocityCommand& command,
                                         const Eigen::Vector3d& v_W, double yaw_rad = 0.0) {
   EpisodeRecord r;
   r.robot = "synthetic";

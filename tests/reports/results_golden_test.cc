@@ -33,7 +33,7 @@ Results MakeTinyResults() {
     e.policy = "builtin:trot";
     e.terrain_type = "flat";
     e.difficulty = k < 2 ? 0.0 : 1.0;
-    e.command = Command{"forward_0.5", {{0.0, 0.5, 0.0, 0.0}}};
+    e.command = Command{"forward_0.5", {{0.0, {0.5, 0.0, 0.0}}}};
     e.seed = static_cast<std::uint64_t>(7 + k);
     e.status = k == 0 ? EpisodeStatus::kCompleted : EpisodeStatus::kFell;
     e.message = k == 0 ? "" : "base touched the ground";

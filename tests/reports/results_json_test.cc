@@ -86,7 +86,7 @@ TEST(ResultsJson, RoundTripKeepsEveryFieldAndTheBytes) {
     EXPECT_EQ(eb.trace, ea.trace);
     EXPECT_EQ(eb.command.name, ea.command.name);
     ASSERT_EQ(eb.command.segments.size(), ea.command.segments.size());
-    EXPECT_EQ(eb.command.segments[1].yaw_rate_radps, ea.command.segments[1].yaw_rate_radps);
+    EXPECT_EQ(eb.command.segments[1].command.yaw_rate_radps, ea.command.segments[1].command.yaw_rate_radps);
     ASSERT_EQ(eb.metrics.size(), ea.metrics.size()) << ea.id;
     for (const auto& [name, va] : ea.metrics) {
       const metrics::MetricValue& vb = eb.metrics.at(name);

@@ -10,6 +10,7 @@
 #include "metrics/metric_registry.h"
 #include "reports/aggregation.h"
 #include "reports/results_model.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::reports::testing {
 
@@ -46,7 +47,7 @@ inline metrics::EpisodeRecord MakeWalkingRecord(double riser_m = 0.05, double du
     const double t = (i + 1) * r.control_dt_s;
     s.state.time_s = t;
     const bool turning = t >= 6.0 - 1e-9;
-    s.command = turning ? metrics::CommandSample{0.3, 0.0, 0.4} : metrics::CommandSample{0.5, 0.0, 0.0};
+    s.command = turning ? VelocityCommand{0.3, 0.0, 0.4} : VelocityCommand{0.5, 0.0, 0.0};
     s.command_segment = turning ? 1 : 0;
     // Measured: lags the command for 0.5 s after each change, with a 2 Hz sway.
     const double since = turning ? t - 6.0 : t;
@@ -85,7 +86,7 @@ inline metrics::EpisodeRecord MakeWalkingRecord(double riser_m = 0.05, double du
   return r;
 }
 
-inline Command ForwardCommand() { return Command{"forward_then_turn", {{0.0, 0.5, 0.0, 0.0}, {6.0, 0.3, 0.0, 0.4}}}; }
+inline Command ForwardCommand() { return Command{"forward_then_turn", {{0.0, {0.5, 0.0, 0.0}}, {6.0, {0.3, 0.0, 0.4}}}}; }
 
 // go1 × builtin:trot on stairs at difficulties 0, 0.5, 1 with 4 seeds each: 4/4, 2/4 and 0/4 successes (the failures
 // fall), plus one diverged and one error episode at difficulty 1.
@@ -147,12 +148,7 @@ inline Results MakeSweepResults() {
   return res;
 }
 
-// A fresh directory under the build tree for one test's files (kept after the test for inspection).
-inline std::string TestOutputDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(LOCOBENCH_BINARY_DIR) / "test-output" / "reports" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+// A fresh directory of this test's own (LOCOBENCH_KEEP_TEST_FILES=1 keeps it for inspection).
+inline std::string TestOutputDir(const std::string& name) { return locobench::testing::UniqueTempDir(name).string(); }
 
 }  // namespace locobench::reports::testing

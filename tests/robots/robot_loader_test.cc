@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "test_paths.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::robots {
 namespace {
@@ -133,8 +134,7 @@ std::string TinyUrdf(const std::string& base_mass, const std::string& collision_
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "locobench_robot_loader_test";
-  fs::create_directories(dir);
+  static const fs::path dir = locobench::testing::UniqueTempDir("robot-loader");
   const fs::path path = dir / name;
   std::ofstream(path) << text;
   return path.string();

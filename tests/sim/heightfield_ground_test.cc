@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "common/error.h"
-#include "terrains/random.h"
+#include "common/random.h"
 #include "terrains/terrain_registry.h"
 
 namespace locobench::sim {
@@ -41,7 +41,7 @@ double LocalMaxSlope(const Heightfield& hf, const Eigen::Vector2d& p, double rea
 // surface (ray casts are checked there too).
 std::vector<Eigen::Vector2d> SamplePoints(const Heightfield& hf, int count, std::uint64_t seed, bool rest_only,
                                           int* rejected = nullptr) {
-  terrains::Rng rng(seed);
+  Rng rng(seed);
   std::vector<Eigen::Vector2d> points;
   int skipped = 0;
   const Eigen::Vector2d lo = hf.origin_m().array() + 0.2, hi = (hf.origin_m() + hf.size_m()).array() - 0.2;
@@ -175,7 +175,7 @@ TEST(HeightfieldGround, ObjectIsPlacedWithBulletsRecentring) {
 TEST(HeightfieldGround, PointsNextToRisersAreMeasuredNotAsserted) {
   // The points the agreement test skips: a sphere touching a one-cell riser ramp. Printed for docs/terrains.md.
   const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 1.0, {}, 0, 0, 0}, 5);
-  terrains::Rng rng(29);
+  Rng rng(29);
   std::vector<Eigen::Vector2d> points;
   std::vector<double> expected, start;
   while (points.size() < 100) {

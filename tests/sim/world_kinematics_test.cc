@@ -10,6 +10,7 @@
 #include "robots/kinematics.h"
 #include "robots/robot_loader.h"
 #include "sim/world.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::sim {
 namespace {
@@ -104,7 +105,7 @@ TEST(WorldKinematicsTest, PrismaticAndContinuousJointsAgree) {
   <joint name="tip_fixed" type="fixed"><parent link="wheel"/><child link="tip_foot"/><origin xyz="0.05 0 0"/></joint>
   <link name="tip_foot"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>
 </robot>)";
-  const auto path = std::filesystem::temp_directory_path() / "locobench_joints_test.urdf";
+  const auto path = locobench::testing::UniqueTempDir("joints") / "joints.urdf";
   std::ofstream(path) << urdf;
   robots::RobotConfig config;
   config.foot_frames = {"tip_foot", "tip_foot", "tip_foot", "tip_foot"};

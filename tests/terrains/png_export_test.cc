@@ -7,13 +7,13 @@
 
 #include "common/error.h"
 #include "terrains/terrain_registry.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::terrains {
 namespace {
 
 TEST(PngExport, WritesAPng) {
-  const auto path = std::filesystem::temp_directory_path() / "locobench_png_export_test.png";
-  std::filesystem::remove(path);
+  const auto path = locobench::testing::UniqueTempDir("png-export") / "stairs.png";
   WriteHeightfieldPng(MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0}, 0), path.string(), {"stairs d=0.5"});
   ASSERT_TRUE(std::filesystem::exists(path));
   std::ifstream in(path, std::ios::binary);

@@ -1,10 +1,10 @@
-// The issue's flat-ground checks of builtin:trot, run through bench::RunEpisode and scored with metrics/:
+// The issue's flat-ground checks of builtin:trot, run through episodes::RunEpisode and scored with metrics/:
 // both robots, random initial yaw and small pose noise, vx ∈ {0.3, 0.6, 1.0} m/s, vy 0.3 m/s, yaw rate 0.5 rad/s and a
 // schedule changing every 5 s; no falls, mean ‖v_xy − c_xy‖ ≤ 0.10 m/s, mean |ω_z − c_ωz| ≤ 0.15 rad/s, the first
 // second after the start and after each change excluded (EpisodeRecord::settle_window_s).
 //
 // CI runs a reduced matrix (2 seeds of 20 s; about 3 s of wall time at ~150× real time). The full matrix of the issue (10 seeds, 20 s) runs with
-//   TROT_WALK_FULL=1 build/tests/bench_trot_walk_test
+//   TROT_WALK_FULL=1 build/tests/policies/builtin/policies_builtin_trot_walk_test
 // and prints the table recorded in docs/trot.md. TROT_WALK_SEEDS / TROT_WALK_SECONDS override either.
 #include <gtest/gtest.h>
 
@@ -16,14 +16,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "bench/episode.h"
+#include "episodes/episode.h"
 #include "metrics/falls.h"
 #include "metrics/tracking.h"
 #include "policies/builtin/builtin_policy.h"
 #include "robots/robot_loader.h"
 #include "terrains/terrain_registry.h"
 
-namespace locobench::bench {
+namespace locobench::episodes {
 namespace {
 
 struct Case {
@@ -39,7 +39,7 @@ std::vector<Case> Cases(double seconds) {
                           constant("vx 1.0", 1.0, 0.0, 0.0), constant("vy 0.3", 0.0, 0.3, 0.0),
                           constant("yaw 0.5", 0.0, 0.0, 0.5)};
   // Every 5 s a new command: forward, sideways, turning while walking, fast forward.
-  const std::vector<policies::VelocityCommand> schedule{{0.6, 0.0, 0.0}, {0.0, 0.3, 0.0}, {0.3, 0.0, -0.5},
+  const std::vector<VelocityCommand> schedule{{0.6, 0.0, 0.0}, {0.0, 0.3, 0.0}, {0.3, 0.0, -0.5},
                                                         {1.0, 0.0, 0.0}};
   Case changing{"schedule 5 s", {}};
   for (size_t k = 0; k < schedule.size() && 5.0 * static_cast<double>(k) < seconds; ++k) {
@@ -95,7 +95,7 @@ TEST(ControlDecimationTest, BuiltinPoliciesRunAtTheirOwnRate) {
   EXPECT_EQ(ControlDecimation(*stand, 0.005, 4), 2);
   struct Undeclared : policies::Policy {
     std::string name() const override { return "undeclared"; }
-    std::vector<policies::ObservationTerm> required_terms() const override { return {}; }
+    std::vector<policies::ObsTerm> required_terms() const override { return {}; }
     void Reset(std::uint64_t) override {}
     policies::Action Act(const policies::Observation&) override { return {}; }
   } undeclared;
@@ -122,8 +122,6 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
     for (int seed = 0; seed < seeds; ++seed) {
       EpisodeSetup setup;
       setup.robot = &model;
-      setup.policy = policy.get();
-      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = seconds;
       setup.settle_window_s = 1.0;
       setup.commands = c.commands;
@@ -132,7 +130,7 @@ TEST_P(TrotWalkTest, FlatGroundTracking) {
       setup.init.base_xy_noise_m = 0.1;
       setup.seed = 1000 + static_cast<std::uint64_t>(seed);
       const auto t0 = std::chrono::steady_clock::now();
-      const metrics::EpisodeRecord record = RunEpisode(setup);
+      const metrics::EpisodeRecord record = RunEpisode(setup, *policy);
       wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       simulated_s += record.samples.empty() ? 0.0 : record.samples.back().state.time_s;
       ++r.episodes;
@@ -194,14 +192,12 @@ TEST_P(TrotWalkTest, RoughAndSlopesWithoutFalls) {
       EpisodeSetup setup;
       setup.robot = &model;
       setup.terrain = &field;
-      setup.policy = policy.get();
-      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = seconds;
       setup.commands = {CommandSegment{0.0, {0.5, 0.0, 0.0}}};
       setup.init.random_yaw = true;
       setup.init.joint_noise_rad = 0.05;
       setup.seed = 3000 + static_cast<std::uint64_t>(seed);
-      const metrics::EpisodeRecord record = RunEpisode(setup);
+      const metrics::EpisodeRecord record = RunEpisode(setup, *policy);
       if (record.termination != metrics::Termination::kNone) {
         ++falls;
         if (first_fall.empty()) {
@@ -246,14 +242,12 @@ TEST_P(TrotWalkTest, StairsSweep) {
       EpisodeSetup setup;
       setup.robot = &model;
       setup.terrain = &field;
-      setup.policy = policy.get();
-      setup.decimation = ControlDecimation(*policy, setup.world.dt_s, setup.decimation);
       setup.length_s = (goal_x_m + 0.5) / 0.4 + 2.0;
       setup.commands = {CommandSegment{0.0, {0.4, 0.0, 0.0}}};
       setup.init.random_yaw = false;
       setup.init.joint_noise_rad = 0.05;
       setup.seed = 4000 + static_cast<std::uint64_t>(seed);
-      const metrics::EpisodeRecord record = RunEpisode(setup);
+      const metrics::EpisodeRecord record = RunEpisode(setup, *policy);
       double max_x = 0.0;
       for (const auto& sample : record.samples) max_x = std::max(max_x, sample.state.p_WB.x());
       if (max_x >= goal_x_m) {
@@ -276,4 +270,4 @@ INSTANTIATE_TEST_SUITE_P(Robots, TrotWalkTest, ::testing::Values("go1", "ask1"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
-}  // namespace locobench::bench
+}  // namespace locobench::episodes

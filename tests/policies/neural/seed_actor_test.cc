@@ -5,7 +5,7 @@
 #include <fstream>
 #include <random>
 
-#include "neural_test_util.h"
+#include "test_util.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/neural_policy.h"
 #include "policies/neural/onnx_model.h"

@@ -1,10 +1,10 @@
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 
 #include <cmath>
 
 #include "common/error.h"
 
-namespace locobench::policies::builtin {
+namespace locobench::policies {
 namespace {
 
 double Wrap01(double x) {
@@ -59,16 +59,12 @@ double DesiredContact(double remapped_phase, double sigma) {
          NormalCdf(t - 1.0, sigma) * (1.0 - NormalCdf(t - 1.5, sigma));
 }
 
-void GaitScheduler::Reset(double clock) { clock_ = Wrap01(clock); }
-
-void GaitScheduler::Advance(double dt_s, double frequency_hz) { clock_ = Wrap01(clock_ + dt_s * frequency_hz); }
-
-std::array<FootSchedule, kNumFeet> GaitScheduler::Evaluate(const std::array<double, 3>& offsets,
-                                                           double stance_ratio, double contact_sigma) const {
+std::array<FootSchedule, kNumFeet> EvaluateGait(double clock, const std::array<double, 3>& offsets, double stance_ratio,
+                                                double contact_sigma) {
   std::array<FootSchedule, kNumFeet> out;
   for (int i = 0; i < kNumFeet; ++i) {
     FootSchedule& s = out[static_cast<size_t>(i)];
-    s.phase = FootPhase(clock_, offsets, i);
+    s.phase = FootPhase(clock, offsets, i);
     s.remapped_phase = RemapPhase(s.phase, stance_ratio);
     s.stance = s.phase < stance_ratio;
     s.progress = s.stance ? s.phase / stance_ratio : (s.phase - stance_ratio) / (1.0 - stance_ratio);
@@ -77,4 +73,27 @@ std::array<FootSchedule, kNumFeet> GaitScheduler::Evaluate(const std::array<doub
   return out;
 }
 
-}  // namespace locobench::policies::builtin
+void GaitClock::Reset(double start_time_s, double control_dt_s) {
+  LOCO_DEMAND(control_dt_s > 0.0, "the control period must be positive");
+  control_dt_s_ = control_dt_s;
+  // A start within a millionth of a step of a step's time begins at that step, whatever rounding the division did.
+  start_steps_ = start_time_s > 0.0 ? static_cast<long>(std::ceil(start_time_s / control_dt_s - 1e-6)) : 0;
+  steps_ = 0;
+  running_ = false;
+  clock_ = 0.0;
+  schedule_.fill(FootSchedule{});
+}
+
+const std::array<FootSchedule, kNumFeet>& GaitClock::Step(const GaitTiming& timing) {
+  running_ = steps_ >= start_steps_;
+  ++steps_;
+  if (!running_) {
+    schedule_.fill(FootSchedule{});
+    return schedule_;
+  }
+  clock_ = Wrap01(clock_ + control_dt_s_ * timing.frequency_hz);
+  schedule_ = EvaluateGait(clock_, timing.phase_offsets, timing.stance_ratio, timing.contact_sigma);
+  return schedule_;
+}
+
+}  // namespace locobench::policies

@@ -1,8 +1,8 @@
-#include "terrains/random.h"
+#include "common/random.h"
 
 #include "common/error.h"
 
-namespace locobench::terrains {
+namespace locobench {
 
 std::int64_t Rng::UniformInt(std::int64_t lo, std::int64_t hi) {
   LOCO_DEMAND(lo <= hi, "empty integer range");
@@ -31,4 +31,4 @@ std::uint64_t HashName(std::string_view name) {
   return h;
 }
 
-}  // namespace locobench::terrains
+}  // namespace locobench

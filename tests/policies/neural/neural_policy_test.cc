@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "neural_test_util.h"
+#include "test_util.h"
 #include "policies/neural/neural_policy.h"
 #include "robots/robot_loader.h"
 
@@ -122,16 +122,16 @@ TEST_F(NeuralPolicyTest, PlaygroundActionIsHomePlusHalfTheOutput) {
 
 TEST_F(NeuralPolicyTest, RequiredTermsFollowTheSpec) {
   NeuralPolicy policy(LoadPolicyPackage(PlaygroundDir()), go1());
-  const std::vector<ObservationTerm> terms = policy.required_terms();
-  auto has = [&](ObservationTerm t) { return std::find(terms.begin(), terms.end(), t) != terms.end(); };
-  EXPECT_TRUE(has(ObservationTerm::kBaseLinearVelocity));
-  EXPECT_TRUE(has(ObservationTerm::kBaseAngularVelocity));
-  EXPECT_TRUE(has(ObservationTerm::kProjectedGravity));
-  EXPECT_TRUE(has(ObservationTerm::kJointPositions));
-  EXPECT_TRUE(has(ObservationTerm::kJointVelocities));
-  EXPECT_TRUE(has(ObservationTerm::kVelocityCommand));
-  EXPECT_FALSE(has(ObservationTerm::kHeightScan));
-  EXPECT_FALSE(has(ObservationTerm::kGaitCommand));
+  const std::vector<ObsTerm> terms = policy.required_terms();
+  auto has = [&](ObsTerm t) { return std::find(terms.begin(), terms.end(), t) != terms.end(); };
+  EXPECT_TRUE(has(ObsTerm::kBaseLinearVelocity));
+  EXPECT_TRUE(has(ObsTerm::kBaseAngularVelocity));
+  EXPECT_TRUE(has(ObsTerm::kProjectedGravity));
+  EXPECT_TRUE(has(ObsTerm::kJointPositions));
+  EXPECT_TRUE(has(ObsTerm::kJointVelocities));
+  EXPECT_TRUE(has(ObsTerm::kVelocityCommand));
+  EXPECT_FALSE(has(ObsTerm::kHeightScan));
+  EXPECT_FALSE(has(ObsTerm::kGaitClock));
 }
 
 // A package with history, scales, offsets, clips, noise, a gait clock, contacts and a height scan on a tiny model.

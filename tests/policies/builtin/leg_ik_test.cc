@@ -4,7 +4,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "builtin_test_robots.h"
+#include "test_robots.h"
 #include "policies/builtin/leg_ik.h"
 #include "robots/kinematics.h"
 

@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 
-namespace locobench::policies::builtin {
+namespace locobench::policies {
 namespace {
 
-TEST(GaitScheduler, FootPhasesFollowWtwOffsets) {
+TEST(GaitClock, FootPhasesFollowWtwOffsets) {
   // FL = g + p + o + b, FR = g + o, RL = g + b, RR = g + p.
   const std::array<double, 3> pob{0.3, 0.2, 0.1};
   const double g = 0.25;
@@ -19,7 +19,7 @@ TEST(GaitScheduler, FootPhasesFollowWtwOffsets) {
   EXPECT_NEAR(FootPhase(0.9, pob, 0), 0.5, 1e-12);  // wraps mod 1
 }
 
-TEST(GaitScheduler, NamedGaitsPairTheRightFeet) {
+TEST(GaitClock, NamedGaitsPairTheRightFeet) {
   auto phases = [](Gait gait) {
     std::array<double, 4> p{};
     for (int i = 0; i < 4; ++i) p[static_cast<size_t>(i)] = FootPhase(0.1, GaitPhaseOffsets(gait), i);
@@ -41,7 +41,7 @@ TEST(GaitScheduler, NamedGaitsPairTheRightFeet) {
   for (int i = 1; i < 4; ++i) EXPECT_NEAR(pronk[static_cast<size_t>(i)], pronk[0], 1e-12);
 }
 
-TEST(GaitScheduler, StanceRatioRemapping) {
+TEST(GaitClock, StanceRatioRemapping) {
   // t < d: t' = 0.5 t / d; else t' = 0.5 + 0.5 (t − d) / (1 − d).
   const double d = 0.6;
   EXPECT_NEAR(RemapPhase(0.0, d), 0.0, 1e-12);
@@ -51,7 +51,7 @@ TEST(GaitScheduler, StanceRatioRemapping) {
   EXPECT_NEAR(RemapPhase(0.5, 0.5), 0.5, 1e-12);
 }
 
-TEST(GaitScheduler, DesiredContactIsSmoothStanceIndicator) {
+TEST(GaitClock, DesiredContactIsSmoothStanceIndicator) {
   // Mid-stance ≈ 1, mid-swing ≈ 0, exactly 1/2 (to 1e-4) at the switches, with σ = 0.07.
   EXPECT_NEAR(DesiredContact(0.25), 1.0, 1e-3);
   EXPECT_NEAR(DesiredContact(0.75), 0.0, 1e-3);
@@ -63,15 +63,8 @@ TEST(GaitScheduler, DesiredContactIsSmoothStanceIndicator) {
   EXPECT_NEAR(DesiredContact(t), Phi(t) * (1 - Phi(t - 0.5)) + Phi(t - 1) * (1 - Phi(t - 1.5)), 1e-12);
 }
 
-TEST(GaitScheduler, ClockAdvancesByFrequency) {
-  GaitScheduler s;
-  s.Reset();
-  for (int k = 0; k < 10; ++k) s.Advance(0.02, 2.0);  // 0.2 s at 2 Hz: 0.4 of a cycle
-  EXPECT_NEAR(s.clock(), 0.4, 1e-12);
-  for (int k = 0; k < 40; ++k) s.Advance(0.02, 2.0);
-  EXPECT_NEAR(s.clock(), 0.0, 1e-9);  // a whole number of cycles later
-  s.Reset(0.1);
-  const auto feet = s.Evaluate(GaitPhaseOffsets(Gait::kTrot), 0.5);
+TEST(GaitClock, EvaluateGaitGivesEachFootItsPhase) {
+  const auto feet = EvaluateGait(0.1, GaitPhaseOffsets(Gait::kTrot), 0.5);
   EXPECT_TRUE(feet[1].stance);   // FR at 0.1
   EXPECT_FALSE(feet[0].stance);  // FL at 0.6
   EXPECT_NEAR(feet[1].progress, 0.2, 1e-12);
@@ -82,5 +75,55 @@ TEST(GaitScheduler, ClockAdvancesByFrequency) {
   EXPECT_DOUBLE_EQ(feet[0].remapped_phase, 0.6);
 }
 
+TEST(GaitClock, AdvancesByFrequencyFromTheFirstStepWithoutAStandTime) {
+  GaitClock clock;
+  clock.Reset(0.0, 0.02);
+  const GaitTiming timing{2.0, GaitPhaseOffsets(Gait::kTrot), 0.5};
+  clock.Step(timing);
+  EXPECT_TRUE(clock.running());
+  EXPECT_NEAR(clock.clock(), 0.04, 1e-12);  // the first step advances, then reads: g = dt·f
+  for (int k = 1; k < 10; ++k) clock.Step(timing);
+  EXPECT_NEAR(clock.clock(), 0.4, 1e-12);  // 0.2 s at 2 Hz
+  for (int k = 0; k < 40; ++k) clock.Step(timing);
+  EXPECT_NEAR(clock.clock(), 0.0, 1e-9);  // a whole number of cycles later
+}
+
+TEST(GaitClock, StandsUntilTheStartTimeThenWalks) {
+  for (const double dt : {0.005, 0.02}) {
+    GaitClock clock;
+    clock.Reset(0.5, dt);
+    const GaitTiming timing{3.0, GaitPhaseOffsets(Gait::kTrot), 0.5};
+    const long start_steps = std::lround(0.5 / dt);
+    for (long k = 0; k < start_steps; ++k) {
+      const auto& feet = clock.Step(timing);
+      ASSERT_FALSE(clock.running()) << "step " << k;
+      for (const FootSchedule& foot : feet) {
+        EXPECT_TRUE(foot.stance);
+        EXPECT_EQ(foot.desired_contact, 1.0);
+      }
+    }
+    clock.Step(timing);
+    EXPECT_TRUE(clock.running());
+    EXPECT_NEAR(clock.clock(), dt * 3.0, 1e-12);
+    // Frequencies may change between steps (commands are resampled): the clock integrates them.
+    clock.Step({2.0, GaitPhaseOffsets(Gait::kTrot), 0.5});
+    EXPECT_NEAR(clock.clock(), dt * 5.0, 1e-12);
+  }
+}
+
+TEST(GaitClock, ResetStartsOver) {
+  GaitClock clock;
+  clock.Reset(0.0, 0.02);
+  for (int k = 0; k < 7; ++k) clock.Step({2.0, GaitPhaseOffsets(Gait::kTrot), 0.5});
+  clock.Reset(0.04, 0.02);
+  EXPECT_FALSE(clock.running());
+  EXPECT_EQ(clock.clock(), 0.0);
+  clock.Step({2.0, GaitPhaseOffsets(Gait::kTrot), 0.5});
+  clock.Step({2.0, GaitPhaseOffsets(Gait::kTrot), 0.5});
+  EXPECT_FALSE(clock.running());
+  clock.Step({2.0, GaitPhaseOffsets(Gait::kTrot), 0.5});
+  EXPECT_TRUE(clock.running());
+}
+
 }  // namespace
-}  // namespace locobench::policies::builtin
+}  // namespace locobench::policies

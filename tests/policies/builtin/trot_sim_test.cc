@@ -1,6 +1,6 @@
 // Closed-loop checks of builtin:stand and builtin:trot in a sim::World on flat ground, driven directly at 50 Hz with
 // PD at 200 Hz (the episode loop's rates). The full figures of the issue come from tests/bench/trot_walk_test.cc
-// (bench::RunEpisode); these short runs guard the controller itself. TROT_SIM_VERBOSE=1 prints per-run statistics.
+// (episodes::RunEpisode); these short runs guard the controller itself. TROT_SIM_VERBOSE=1 prints per-run statistics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "builtin_test_robots.h"
+#include "test_robots.h"
 #include "policies/builtin/builtin_policy.h"
 #include "sim/world.h"
 

@@ -1,4 +1,5 @@
-// Portable deterministic randomness for terrain generators. std::mt19937_64's output sequence is fixed by the C++
+// Portable deterministic randomness: the one random-draw helper of every room (terrains, episode randomisation, policy
+// observation noise, network initialisation). std::mt19937_64's output sequence is fixed by the C++
 // standard, but std::uniform_*_distribution is not (libstdc++ and libc++ map it differently), so every draw goes
 // through the mappings below: the same seed gives byte-identical terrain on every platform.
 #pragma once
@@ -7,7 +8,7 @@
 #include <random>
 #include <string_view>
 
-namespace locobench::terrains {
+namespace locobench {
 
 class Rng {
  public:
@@ -29,4 +30,4 @@ std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t stream);
 // FNV-1a of a name: lets each terrain type draw from its own stream for the same user seed.
 std::uint64_t HashName(std::string_view name);
 
-}  // namespace locobench::terrains
+}  // namespace locobench

@@ -8,6 +8,8 @@
 #include <random>
 #include <string>
 
+#include "tests/temp_dir.h"
+
 namespace locobench::policies::neural::testing {
 
 inline std::string SourceDir() { return LOCOBENCH_SOURCE_DIR; }
@@ -19,11 +21,10 @@ inline nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(file);
 }
 
-// A fresh folder under the build tree holding `policy` as policy.json; relative model paths are made absolute against
+// A fresh folder of this test's own holding `policy` as policy.json; relative model paths are made absolute against
 // `model_dir` so the package can point at a shipped ONNX file.
 inline std::string WritePackage(const std::string& name, nlohmann::json policy, const std::string& model_dir) {
-  const std::filesystem::path dir = std::filesystem::path(LOCOBENCH_BINARY_DIR) / "test_policies" / name;
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = locobench::testing::UniqueTempDir("policy-" + name);
   if (policy.contains("model") && policy["model"].contains("onnx")) {
     const std::filesystem::path onnx = policy["model"]["onnx"].get<std::string>();
     if (onnx.is_relative()) policy["model"]["onnx"] = (std::filesystem::path(model_dir) / onnx).string();

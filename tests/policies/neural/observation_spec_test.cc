@@ -6,7 +6,8 @@
 #include <numbers>
 
 #include "common/error.h"
-#include "neural_test_util.h"
+#include "test_util.h"
+#include "tests/temp_dir.h"
 #include "policies/neural/neural_policy.h"
 #include "policies/neural/onnx_writer.h"
 #include "robots/robot_loader.h"
@@ -50,18 +51,6 @@ TEST(PolicySpec, ParsesThePlaygroundPackage) {
   EXPECT_EQ(spec.model.output, "continuous_actions");
   EXPECT_TRUE(std::filesystem::exists(spec.model.onnx_path));
   EXPECT_EQ(PolicySpecToJson(spec)["observation_size"], 48);
-}
-
-TEST(PolicySpec, TermCatalogueRoundTrips) {
-  for (const std::string& name : ObsTermNames()) {
-    const auto term = ObsTermFromName(name);
-    ASSERT_TRUE(term.has_value()) << name;
-    EXPECT_EQ(ObsTermName(*term), name);
-  }
-  EXPECT_EQ(ObsTermNames().size(), 11u);
-  EXPECT_EQ(ObsTermSize(ObsTerm::kHeightScan, 12, 187), 187);
-  EXPECT_EQ(ObsTermSize(ObsTerm::kGaitClock, 12, 187), 8);
-  EXPECT_EQ(ObsTermSize(ObsTerm::kJointVelocities, 12, 187), 12);
 }
 
 TEST(PolicySpec, ErrorsNameTheField) {
@@ -157,7 +146,7 @@ class ShapedTermsTest : public ::testing::Test {
              {"action", {{"scale", 0.25}, {"clip", 0.3}}},
              {"control_dt_s", 0.02},
              {"model", {{"onnx", "echo.onnx"}}}};
-    const std::string dir = std::string(LOCOBENCH_BINARY_DIR) + "/test_policies/shaped";
+    const std::string dir = locobench::testing::UniqueTempDir("shaped-policy").string();
     WriteEchoModel(dir, 227);
     std::ofstream(dir + "/policy.json") << spec_.dump(2);
     package_ = LoadPolicyPackage(dir);
@@ -259,16 +248,18 @@ TEST_F(ShapedTermsTest, GaitClockAdvancesWithFrequency) {
   policy.Reset(0);
   policy.Act(Obs(0.0));
   const std::vector<float> x = policy.last_network_input();
-  // g = 0, trot (0.5, 0, 0): FL phase 0.5, FR 0, RL 0, RR 0.5, stance ratio 0.5 (no warp).
-  EXPECT_NEAR(x[12], 0.0, 1e-6);   // sin FL
-  EXPECT_NEAR(x[16], -1.0, 1e-6);  // cos FL
-  EXPECT_NEAR(x[17], 1.0, 1e-6);   // cos FR
-  EXPECT_NEAR(x[19], -1.0, 1e-6);  // cos RR
-  EXPECT_NEAR(policy.gait_clock(), 0.02 * 2.5, 1e-12);
+  // The gait clock's start rule (policies/gait_clock.h): the first step advances, then reads, g = dt·f = 0.05.
+  // Trot (0.5, 0, 0), stance ratio 0.5 (no warp): FL phase 0.55, FR 0.05, RL 0.05, RR 0.55.
+  const double pi = std::numbers::pi;
+  EXPECT_NEAR(x[12], std::sin(2 * pi * 0.55), 1e-6);  // sin FL
+  EXPECT_NEAR(x[13], std::sin(2 * pi * 0.05), 1e-6);  // sin FR
+  EXPECT_NEAR(x[16], std::cos(2 * pi * 0.55), 1e-6);  // cos FL
+  EXPECT_NEAR(x[19], std::cos(2 * pi * 0.55), 1e-6);  // cos RR
+  EXPECT_NEAR(policy.gait_clock().clock(), 0.02 * 2.5, 1e-12);
   policy.Act(Obs(0.0));
-  EXPECT_NEAR(policy.last_network_input()[13], std::sin(2.0 * std::numbers::pi * 0.05), 1e-6);  // sin FR at g = 0.05
+  EXPECT_NEAR(policy.last_network_input()[13], std::sin(2 * pi * 0.1), 1e-6);  // sin FR at g = 0.1
   policy.Reset(0);
-  EXPECT_EQ(policy.gait_clock(), 0.0);
+  EXPECT_EQ(policy.gait_clock().clock(), 0.0);
 }
 
 }  // namespace

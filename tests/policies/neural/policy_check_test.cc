@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
-#include "neural_test_util.h"
+#include "test_util.h"
 #include "policies/neural/policy_check.h"
 #include "robots/robot_loader.h"
 

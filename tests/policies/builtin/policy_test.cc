@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "builtin_test_robots.h"
+#include "test_robots.h"
 #include "common/error.h"
 #include "policies/builtin/builtin_policy.h"
 #include "policies/builtin/leg_ik.h"
@@ -57,6 +57,14 @@ Observation StandingObservation(const robots::RobotModel& model) {
   return obs;
 }
 
+// Potential energy of every link's weight at pose q, base level at the origin [J].
+double PotentialEnergy(const robots::RobotModel& model, const Eigen::VectorXd& q) {
+  const auto X_WL = robots::ComputeLinkPoses(model, Eigen::Isometry3d::Identity(), q);
+  double v = 0.0;
+  for (size_t l = 0; l < X_WL.size(); ++l) v += model.links()[l].mass_kg * 9.81 * (X_WL[l] * model.links()[l].p_LCom).z();
+  return v;
+}
+
 TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
@@ -71,9 +79,18 @@ TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
   }
   const Action a = policy->Act(obs);
   EXPECT_EQ(a.q_target, model->config().default_q);
-  // The feed-forward torques are those of feet pushing the ground with the body weight: Σ f = m g.
+  // Static equilibrium: τ = ∂V/∂q − Σ J_footᵀ f. ∂V/∂q by central differences, independent of the policy's Jacobians;
+  // then each leg's foot force from its three joints. The feet carry m g, vertically.
+  Eigen::VectorXd dV = Eigen::VectorXd::Zero(model->nq());
+  for (int i = 0; i < model->nq(); ++i) {
+    Eigen::VectorXd qp = obs.q, qm = obs.q;
+    qp[i] += 1e-6;
+    qm[i] -= 1e-6;
+    dV[i] = (PotentialEnergy(*model, qp) - PotentialEnergy(*model, qm)) / 2e-6;
+  }
+  const Eigen::VectorXd pushed = dV - a.tau_ff;  // = Σ J_footᵀ f
   const auto X_BL = robots::ComputeLinkPoses(*model, Eigen::Isometry3d::Identity(), obs.q);
-  double total_fz = 0.0;
+  Eigen::Vector3d total_f = Eigen::Vector3d::Zero();
   for (int foot = 0; foot < 4; ++foot) {
     const LegGeometry leg = ExtractLegGeometry(*model, foot);
     const Eigen::Matrix3Xd J = robots::FramePositionJacobian(*model, X_BL, model->foot_frame(foot));
@@ -81,28 +98,28 @@ TEST_P(BuiltinPolicyTest, StandCarriesTheWeight) {
     Eigen::Vector3d tau;
     for (int k = 0; k < 3; ++k) {
       J_leg.col(k) = J.col(leg.q_index[static_cast<size_t>(k)]);
-      tau[k] = a.tau_ff[leg.q_index[static_cast<size_t>(k)]];
+      tau[k] = pushed[leg.q_index[static_cast<size_t>(k)]];
     }
-    // τ = −Jᵀ f  ⇒  f = −J⁻ᵀ τ.
-    const Eigen::Vector3d f = -J_leg.transpose().colPivHouseholderQr().solve(tau);
-    total_fz += f.z();
+    total_f += J_leg.transpose().colPivHouseholderQr().solve(tau);
   }
-  // Exact but for the least-squares regulariser (relative bias ~ λ).
-  EXPECT_NEAR(total_fz, model->total_mass_kg() * 9.81, 1e-3 * model->total_mass_kg() * 9.81);
+  const double weight_N = model->total_mass_kg() * 9.81;
+  EXPECT_NEAR(total_f.z(), weight_N, 1e-4 * weight_N);
+  EXPECT_NEAR(total_f.x(), 0.0, 1e-4 * weight_N);
+  EXPECT_NEAR(total_f.y(), 0.0, 1e-4 * weight_N);
 }
 
 TEST_P(BuiltinPolicyTest, TrotDeclaresProprioceptionOnlyUnlessPrivileged) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
   auto policy = MakeBuiltinPolicy("trot", *model, nlohmann::json::object());
-  for (ObservationTerm t : policy->required_terms()) {
-    EXPECT_NE(t, ObservationTerm::kBaseLinearVelocity);
-    EXPECT_NE(t, ObservationTerm::kHeightScan);
-    EXPECT_NE(t, ObservationTerm::kFootContacts);
+  for (ObsTerm t : policy->required_terms()) {
+    EXPECT_NE(t, ObsTerm::kBaseLinearVelocity);
+    EXPECT_NE(t, ObsTerm::kHeightScan);
+    EXPECT_NE(t, ObsTerm::kFootContacts);
   }
   auto privileged = MakeBuiltinPolicy("trot", *model, nlohmann::json::parse(R"({"privileged": true})"));
   const auto terms = privileged->required_terms();
-  EXPECT_NE(std::find(terms.begin(), terms.end(), ObservationTerm::kBaseLinearVelocity), terms.end());
+  EXPECT_NE(std::find(terms.begin(), terms.end(), ObsTerm::kBaseLinearVelocity), terms.end());
   EXPECT_THROW(MakeBuiltinPolicy("gallop", *model, nlohmann::json()), InputError);
 }
 

@@ -1,0 +1,47 @@
+#include "episodes/observe.h"
+
+#include <algorithm>
+
+#include "terrains/height_scan.h"
+#include "terrains/heightfield.h"
+
+namespace locobench::episodes {
+namespace {
+
+bool Needs(const std::vector<policies::ObsTerm>& terms, policies::ObsTerm term) {
+  return std::find(terms.begin(), terms.end(), term) != terms.end();
+}
+
+}  // namespace
+
+double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m) {
+  return terrain ? terrain->HeightAt(x_m, y_m) : 0.0;
+}
+
+void Observe(const robots::RobotState& s, const std::vector<policies::ObsTerm>& terms,
+             const terrains::Heightfield* terrain, policies::Observation* obs) {
+  using policies::ObsTerm;
+  obs->time_s = s.time_s;
+  obs->w_B = s.w_WB_B;
+  obs->projected_gravity_B = s.projected_gravity_B();
+  obs->R_WB_wxyz << s.R_WB.w(), s.R_WB.x(), s.R_WB.y(), s.R_WB.z();
+  obs->q = s.q;
+  obs->qd = s.qd;
+  if (Needs(terms, ObsTerm::kBaseLinearVelocity)) obs->v_B = s.v_WB_B;
+  if (Needs(terms, ObsTerm::kFootContacts)) {
+    for (size_t foot = 0; foot < 4; ++foot) obs->foot_contacts[foot] = s.foot_normal_force_N[foot] > 0.0;
+  }
+  if (Needs(terms, ObsTerm::kHeightScan)) {
+    obs->height_scan.resize(terrains::kHeightScanPoints);
+    if (terrain) {
+      const auto heights = terrains::ScanHeights(*terrain, s.p_WB.head<2>(), robots::YawOf(s.R_WB));
+      for (int i = 0; i < terrains::kHeightScanPoints; ++i) {
+        obs->height_scan[i] = s.p_WB.z() - heights[static_cast<size_t>(i)];
+      }
+    } else {
+      obs->height_scan.setConstant(s.p_WB.z());
+    }
+  }
+}
+
+}  // namespace locobench::episodes

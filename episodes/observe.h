@@ -1,0 +1,24 @@
+// What a policy sees of the simulated robot at a control step: the proprioceptive read-outs always, the privileged
+// terms (true base velocity, contact flags, height scan) only when the policy declares them.
+#pragma once
+
+#include <vector>
+
+#include "policies/policy.h"
+#include "robots/robot_state.h"
+
+namespace locobench::terrains {
+class Heightfield;
+}
+
+namespace locobench::episodes {
+
+// Fills `obs`'s state terms from `state` (time, gyro, gravity, attitude, q, q̇, and the declared privileged terms);
+// command, gait and last action are the caller's. `terrain` nullptr: flat ground at z = 0.
+void Observe(const robots::RobotState& state, const std::vector<policies::ObsTerm>& terms,
+             const terrains::Heightfield* terrain, policies::Observation* obs);
+
+// Terrain height under (x, y): 0 on flat ground.
+double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m);
+
+}  // namespace locobench::episodes

@@ -1,0 +1,1 @@
+locobench_test(room_dependencies_test.cc LIBS locobench_common)

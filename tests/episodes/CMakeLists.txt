@@ -1,0 +1,1 @@
+locobench_test(episode_test.cc LIBS locobench_episodes locobench_neural)

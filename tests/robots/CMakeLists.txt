@@ -1,0 +1,1 @@
+locobench_test(robot_loader_test.cc LIBS locobench_robots)
