@@ -108,8 +108,8 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
         continue;
       }
       if (ref.package_path.empty()) {
-        params[r] = policies::builtin::LoadBuiltinParams(DataRoot(), resources.robots[r].name());
-        params[r].merge_patch(ref.params);
+        params[r] = policies::builtin::MergeBuiltinParams(
+            ref.name, policies::builtin::LoadBuiltinParams(DataRoot(), resources.robots[r].name()), ref.params);
       }
       try {
         MakePolicy(suite, resources, p, r);  // binds it to the robot: joint names, gains, tuning fields

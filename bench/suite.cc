@@ -5,9 +5,35 @@
 #include <set>
 
 #include "bench/command.h"
+#include "policies/builtin/builtin_policy.h"
 #include "common/error.h"
 #include "common/json_fields.h"
 #include "common/random.h"
+
+namespace locobench::episodes {
+
+template <class Archive>
+void Serialize(Archive* a, InitialRandomisation* p) {
+  a->Visit("random_yaw", &p->random_yaw);
+  a->Visit("joint_noise_rad", &p->joint_noise_rad, Range{0.0, 1.0});
+  a->Visit("base_xy_noise_m", &p->base_xy_noise_m, Range{0.0, 10.0});
+}
+
+}  // namespace locobench::episodes
+
+namespace locobench::policies {
+
+template <class Archive>
+void Serialize(Archive* a, GaitCommand* g) {
+  a->Visit("frequency_hz", &g->frequency_hz, Range{0.1, 10.0});
+  a->Visit("phase_offsets", &g->phase_offsets, Range{-1.0, 1.0});
+  a->Visit("stance_ratio", &g->stance_ratio, Range{0.05, 0.95});
+  a->Visit("body_height_m", &g->body_height_m, Range{0.0, 2.0});
+  a->Visit("swing_height_m", &g->swing_height_m, Range{0.0, 1.0});
+  a->Visit("start_s", &g->start_s, Range{0.0, 3600.0});
+}
+
+}  // namespace locobench::policies
 
 namespace locobench::bench {
 namespace {
@@ -45,8 +71,13 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
     if (ref.name != "builtin:stand" && ref.name != "builtin:trot") {
       throw InputError(file, path, "unknown built-in policy '" + ref.name + "' (known: builtin:stand, builtin:trot)");
     }
+    // The policy's own fields, checked now rather than as every episode's error.
+    policies::builtin::CheckBuiltinParams(ref.name, ref.params, file, FieldPath(path, "params"));
     if (ref.label.empty()) ref.label = ref.name;
     return ref;
+  }
+  if (!ref.params.empty()) {
+    throw InputError(file, FieldPath(path, "params"), "only built-in policies take params (a package has policy.json)");
   }
   // A neural policy package: "policies/NAME" relative to the suite's data root, or an explicit path.
   if (ref.package_path.empty()) {
@@ -144,7 +175,10 @@ std::vector<std::uint64_t> ParseSeeds(const JsonFields& f) {
   if (!f.Has("seeds")) f.Fail("seeds", "is required");
   const json& seeds = f.At("seeds");
   std::vector<std::uint64_t> out;
-  if (seeds.is_object()) {
+  if (seeds.is_number()) {  // N: seeds 0 … N−1
+    const auto count = static_cast<std::uint64_t>(f.Required("seeds").Integer(Range{1, 1e6}));
+    for (std::uint64_t i = 0; i < count; ++i) out.push_back(i);
+  } else if (seeds.is_object()) {
     JsonFields s(seeds, f.file(), f.Path("seeds"), {"first", "count"});
     const auto first = static_cast<std::uint64_t>(s.Number("first", 0, 0, 1e15));
     const auto count = static_cast<std::uint64_t>(s.Number("count", 1, 1, 1e6));
@@ -160,22 +194,64 @@ std::vector<std::uint64_t> ParseSeeds(const JsonFields& f) {
       }
     }
   } else {
-    f.Fail("seeds", "must be a non-empty array of integers or {\"first\": N, \"count\": M}");
+    f.Fail("seeds", "must be a count N (seeds 0 … N−1), a non-empty array of integers or {\"first\": N, \"count\": M}");
   }
   return out;
 }
 
-void ParseRange(const JsonFields& f, const std::string& key, double lo, double hi, double* min, double* max) {
-  if (!f.Has(key)) return;
-  const json& range = f.At(key);
-  if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
-    f.Fail(key, "must be [min, max]");
-  }
-  *min = range[0].get<double>();
-  *max = range[1].get<double>();
-  if (!(*min >= lo && *max <= hi && *min <= *max)) {
-    f.Fail(key, "must satisfy " + FormatNumber(lo) + " <= min <= max <= " + FormatNumber(hi));
-  }
+// The suite's settings sections (docs/suites.md), read and written through one Serialize each.
+struct PhysicsSection {
+  double dt_s;
+  int decimation;
+  int solver_iterations;
+  double gravity_mps2;
+};
+
+template <class Archive>
+void Serialize(Archive* a, PhysicsSection* p) {
+  a->Visit("dt_s", &p->dt_s, Range{1e-4, 0.05});
+  a->Visit("decimation", &p->decimation, Range{1, 100});
+  a->Visit("solver_iterations", &p->solver_iterations, Range{1, 1000});
+  a->Visit("gravity_mps2", &p->gravity_mps2, Range{0.0, 100.0});
+}
+
+struct PushSection {
+  double interval_s = 15.0;        // legged_gym's push_interval_s
+  double max_velocity_mps = 1.0;   // legged_gym's max_push_vel_xy
+};
+
+template <class Archive>
+void Serialize(Archive* a, PushSection* p) {
+  a->Visit("interval_s", &p->interval_s, Range{0.02, 3600.0});
+  a->Visit("max_velocity_mps", &p->max_velocity_mps, Range{0.0, 10.0});
+}
+
+struct RandomisationSection {
+  episodes::Randomisation ranges;
+  std::optional<PushSection> push;  // absent: no pushes
+};
+
+RandomisationSection ToSection(const episodes::Randomisation& r) {
+  RandomisationSection section{r, std::nullopt};
+  if (r.push_interval_s > 0.0) section.push = PushSection{r.push_interval_s, r.push_max_velocity_mps};
+  return section;
+}
+
+episodes::Randomisation FromSection(const RandomisationSection& section) {
+  episodes::Randomisation r = section.ranges;
+  r.push_interval_s = section.push ? section.push->interval_s : 0.0;
+  r.push_max_velocity_mps = section.push ? section.push->max_velocity_mps : 0.0;
+  return r;
+}
+
+template <class Archive>
+void Serialize(Archive* a, RandomisationSection* s) {
+  episodes::Randomisation& r = s->ranges;
+  a->VisitInterval("friction", &r.friction_min, &r.friction_max, Range{0.0, 10.0});
+  a->VisitInterval("added_base_mass_kg", &r.added_base_mass_min_kg, &r.added_base_mass_max_kg, Range{-100.0, 100.0});
+  a->VisitInterval("motor_strength", &r.motor_strength_min, &r.motor_strength_max, Range{0.0, 10.0});
+  a->Nested("push", &s->push);
+  a->Visit("observation_noise", &r.observation_noise);
 }
 
 }  // namespace
@@ -232,47 +308,17 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   suite.episode_length_s = f.Number("episode_length_s", 20.0, 0.02, 3600.0);
   suite.settle_window_s = f.Number("settle_window_s", 1.0, 0.0, 60.0);
 
-  if (f.Has("physics")) {
-    JsonFields p(f.At("physics"), file, "physics", {"dt_s", "decimation", "solver_iterations", "gravity_mps2"});
-    suite.world.dt_s = p.Number("dt_s", suite.world.dt_s, 1e-4, 0.05);
-    suite.decimation = static_cast<int>(p.Number("decimation", suite.decimation, 1, 100));
-    suite.world.solver_iterations =
-        static_cast<int>(p.Number("solver_iterations", suite.world.solver_iterations, 1, 1000));
-    suite.world.gravity_mps2 = p.Number("gravity_mps2", suite.world.gravity_mps2, 0.0, 100.0);
-  }
-  if (f.Has("initial")) {
-    JsonFields p(f.At("initial"), file, "initial", {"random_yaw", "joint_noise_rad", "base_xy_noise_m"});
-    suite.init.random_yaw = p.Get<bool>("random_yaw", suite.init.random_yaw);
-    suite.init.joint_noise_rad = p.Number("joint_noise_rad", 0.0, 0.0, 1.0);
-    suite.init.base_xy_noise_m = p.Number("base_xy_noise_m", 0.0, 0.0, 10.0);
-  }
-  if (f.Has("randomisation")) {
-    JsonFields p(f.At("randomisation"), file, "randomisation",
-             {"friction", "added_base_mass_kg", "motor_strength", "push", "observation_noise"});
-    episodes::Randomisation& r = suite.randomisation;
-    ParseRange(p, "friction", 0.0, 10.0, &r.friction_min, &r.friction_max);
-    ParseRange(p, "added_base_mass_kg", -100.0, 100.0, &r.added_base_mass_min_kg, &r.added_base_mass_max_kg);
-    ParseRange(p, "motor_strength", 0.0, 10.0, &r.motor_strength_min, &r.motor_strength_max);
-    if (p.Has("push")) {
-      JsonFields push(p.At("push"), file, "randomisation.push", {"interval_s", "max_velocity_mps"});
-      r.push_interval_s = push.Number("interval_s", 15.0, 0.02, 3600.0);
-      r.push_max_velocity_mps = push.Number("max_velocity_mps", 1.0, 0.0, 10.0);
-    }
-    r.observation_noise = p.Get<bool>("observation_noise", false);
-  }
-  if (f.Has("gait")) {
-    JsonFields g(f.At("gait"), file, "gait",
-             {"frequency_hz", "phase_offsets", "stance_ratio", "body_height_m", "swing_height_m"});
-    suite.gait.frequency_hz = g.Number("frequency_hz", suite.gait.frequency_hz, 0.1, 10.0);
-    suite.gait.stance_ratio = g.Number("stance_ratio", suite.gait.stance_ratio, 0.05, 0.95);
-    suite.gait.body_height_m = g.Number("body_height_m", suite.gait.body_height_m, 0.0, 2.0);
-    suite.gait.swing_height_m = g.Number("swing_height_m", suite.gait.swing_height_m, 0.0, 1.0);
-    if (g.Has("phase_offsets")) {
-      const json& o = g.At("phase_offsets");
-      if (!o.is_array() || o.size() != 3) g.Fail("phase_offsets", "must be [p, o, b]");
-      for (size_t i = 0; i < 3; ++i) suite.gait.phase_offsets[i] = o[i].get<double>();
-    }
-  }
+  PhysicsSection physics{suite.world.dt_s, suite.decimation, suite.world.solver_iterations, suite.world.gravity_mps2};
+  RandomisationSection randomisation = ToSection(suite.randomisation);
+  if (f.Has("physics")) ReadJsonObject(f.At("physics"), file, "physics", &physics);
+  if (f.Has("initial")) ReadJsonObject(f.At("initial"), file, "initial", &suite.init);
+  if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
+  if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &suite.gait);
+  suite.world.dt_s = physics.dt_s;
+  suite.decimation = physics.decimation;
+  suite.world.solver_iterations = physics.solver_iterations;
+  suite.world.gravity_mps2 = physics.gravity_mps2;
+  suite.randomisation = FromSection(randomisation);
   const std::string traces = f.Get<std::string>("traces", "first_seed");
   if (traces == "none") {
     suite.traces = TraceSelection::kNone;
@@ -291,13 +337,10 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["seeds"] = suite.seeds;
   r["episode_length_s"] = suite.episode_length_s;
   r["settle_window_s"] = suite.settle_window_s;
-  r["physics"] = {{"dt_s", suite.world.dt_s},
-                  {"decimation", suite.decimation},
-                  {"solver_iterations", suite.world.solver_iterations},
-                  {"gravity_mps2", suite.world.gravity_mps2}};
-  r["initial"] = {{"random_yaw", suite.init.random_yaw},
-                  {"joint_noise_rad", suite.init.joint_noise_rad},
-                  {"base_xy_noise_m", suite.init.base_xy_noise_m}};
+  r["physics"] = WriteJsonObject(physics);
+  r["initial"] = WriteJsonObject(suite.init);
+  r["randomisation"] = WriteJsonObject(randomisation);
+  r["gait"] = WriteJsonObject(suite.gait);
   r["traces"] = traces;
   return suite;
 }

@@ -1,6 +1,7 @@
 #include "common/json_fields.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -15,7 +16,7 @@ std::string FormatNumber(double value) {
 nlohmann::json ParseJson(const std::string& text, const std::string& source) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
     throw InputError(source, "", std::string("not valid JSON: ") + error.what());
   }
 }
@@ -29,30 +30,186 @@ nlohmann::json ReadJsonFile(const std::string& path, const std::string& what) {
 }
 
 std::string IndexedPath(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }
+std::string FieldPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string Range::Describe() const {
+  if (std::isinf(lo) && std::isinf(hi)) return "a finite number";
+  if (std::isinf(hi)) return "at least " + FormatNumber(lo);
+  if (std::isinf(lo)) return "at most " + FormatNumber(hi);
+  return "in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+}
+
+std::string UnknownFieldMessage(const std::set<std::string>& known) {
+  std::string list;
+  for (const std::string& key : known) list += (list.empty() ? "" : ", ") + key;
+  return "unknown field (known: " + list + ")";
+}
+
+// ---- JsonValue ----
+
+void JsonValue::Fail(const std::string& message) const { throw InputError(file_, path_, message); }
+
+namespace {
+std::string TypeOf(const nlohmann::json& v) { return v.type_name(); }
+}  // namespace
+
+std::string JsonValue::String() const {
+  if (!value_->is_string()) Fail("must be a string, got " + TypeOf(*value_));
+  return value_->get<std::string>();
+}
+
+bool JsonValue::Bool() const {
+  if (!value_->is_boolean()) Fail("must be true or false, got " + TypeOf(*value_));
+  return value_->get<bool>();
+}
+
+double JsonValue::Number(Range range) const {
+  if (!value_->is_number()) Fail("must be a number, got " + TypeOf(*value_));
+  const double value = value_->get<double>();
+  if (!std::isfinite(value) || !range.Contains(value)) Fail("must be " + range.Describe() + ", got " + FormatNumber(value));
+  return value;
+}
+
+std::int64_t JsonValue::Integer(Range range) const {
+  if (value_->is_number_integer()) {
+    const auto value = value_->get<std::int64_t>();
+    if (value_->is_number_unsigned() && value_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+      Fail("is too large");
+    }
+    if (!range.Contains(static_cast<double>(value))) {
+      Fail("must be an integer " + range.Describe() + ", got " + std::to_string(value));
+    }
+    return value;
+  }
+  const double value = Number();
+  if (value != std::floor(value) || std::abs(value) > 9.007199254740992e15) Fail("must be an integer, got " + FormatNumber(value));
+  if (!range.Contains(value)) Fail("must be an integer " + range.Describe() + ", got " + FormatNumber(value));
+  return static_cast<std::int64_t>(value);
+}
+
+std::uint64_t JsonValue::Unsigned() const {
+  if (value_->is_number_unsigned()) return value_->get<std::uint64_t>();
+  if (value_->is_number_integer() && value_->get<std::int64_t>() >= 0) return value_->get<std::uint64_t>();
+  Fail("must be a non-negative integer, got " + value_->dump());
+}
+
+std::optional<double> JsonValue::NumberOrNull() const {
+  if (value_->is_null()) return std::nullopt;
+  if (!value_->is_number()) Fail("must be a number or null, got " + TypeOf(*value_));
+  return value_->get<double>();
+}
+
+size_t JsonValue::ArraySize(size_t size) const {
+  if (!value_->is_array()) Fail("must be an array, got " + TypeOf(*value_));
+  if (size > 0 && value_->size() != size) {
+    Fail("must have " + std::to_string(size) + " elements, got " + std::to_string(value_->size()));
+  }
+  return value_->size();
+}
+
+JsonValue JsonValue::Element(size_t index) const {
+  ArraySize();
+  return JsonValue((*value_)[index], file_, IndexedPath(path_, index));
+}
+
+std::vector<double> JsonValue::Numbers(size_t size, Range range) const {
+  std::vector<double> out(ArraySize(size));
+  for (size_t i = 0; i < out.size(); ++i) out[i] = Element(i).Number(range);
+  return out;
+}
+
+std::vector<std::string> JsonValue::Strings() const {
+  std::vector<std::string> out(ArraySize());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = Element(i).String();
+  return out;
+}
+
+// ---- JsonFields ----
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string path)
-    : object_(object), file_(std::move(file)), path_(std::move(path)) {
-  if (!object_.is_object()) Fail("", "must be an object");
+    : object_(&object), file_(std::move(file)), path_(std::move(path)) {
+  if (!object_->is_object()) Fail("", "must be an object, got " + TypeOf(*object_));
 }
 
 JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string path,
                        const std::set<std::string>& known)
     : JsonFields(object, std::move(file), std::move(path)) {
-  for (const auto& [key, value] : object_.items()) {
-    if (!known.count(key)) Fail(key, "unknown field");
+  for (const auto& [key, value] : object_->items()) {
+    if (!known.count(key) && key != "comment") Fail(key, UnknownFieldMessage(known));
   }
 }
 
+JsonValue JsonFields::Required(const std::string& key) const {
+  if (!Has(key)) Fail(key, "is required");
+  return JsonValue(object_->at(key), file_, Path(key));
+}
+
+std::optional<JsonValue> JsonFields::Optional(const std::string& key) const {
+  if (!Has(key)) return std::nullopt;
+  return JsonValue(object_->at(key), file_, Path(key));
+}
+
 double JsonFields::Number(const std::string& key, double fallback, double lo, double hi) const {
-  const double value = Get<double>(key, fallback);
-  if (!(value >= lo && value <= hi)) {
-    Fail(key, "must be in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got " + FormatNumber(value));
-  }
-  return value;
+  if (!Has(key)) return fallback;
+  return Required(key).Number(Range{lo, hi});
 }
 
 void JsonFields::Fail(const std::string& key, const std::string& message) const {
   throw InputError(file_, key.empty() ? path_ : Path(key), message);
+}
+
+// ---- JsonReader / JsonWriter ----
+
+JsonReader::JsonReader(const nlohmann::json& object, std::string file, std::string path)
+    : object_(&object), file_(std::move(file)), path_(std::move(path)) {
+  if (!object_->is_object()) throw InputError(file_, path_, "must be an object, got " + TypeOf(*object_));
+}
+
+std::optional<JsonValue> JsonReader::Take(const char* key) {
+  visited_.insert(key);
+  const auto it = object_->find(key);
+  if (it == object_->end()) return std::nullopt;
+  return JsonValue(*it, file_, FieldPath(path_, key));
+}
+
+void JsonReader::Visit(const char* key, double* value, Range range) {
+  if (const auto v = Take(key)) *value = v->Number(range);
+}
+
+void JsonReader::Visit(const char* key, int* value, Range range) {
+  const Range bounded{std::max(range.lo, static_cast<double>(INT32_MIN)), std::min(range.hi, static_cast<double>(INT32_MAX))};
+  if (const auto v = Take(key)) *value = static_cast<int>(v->Integer(bounded));
+}
+
+void JsonReader::Visit(const char* key, bool* value) {
+  if (const auto v = Take(key)) *value = v->Bool();
+}
+
+void JsonReader::Visit(const char* key, std::string* value) {
+  if (const auto v = Take(key)) *value = v->String();
+}
+
+void JsonReader::VisitInterval(const char* key, double* min, double* max, Range range) {
+  if (const auto v = Take(key)) {
+    const std::vector<double> pair = v->Numbers(2, range);
+    if (!(pair[0] <= pair[1])) v->Fail("must be [min, max] with min ≤ max");
+    *min = pair[0];
+    *max = pair[1];
+  }
+}
+
+void JsonReader::Finish() const {
+  for (const auto& [key, value] : object_->items()) {
+    if (!visited_.count(key) && key != "comment") Fail(key, UnknownFieldMessage(visited_));
+  }
+}
+
+void JsonReader::Fail(const std::string& key, const std::string& message) const {
+  throw InputError(file_, key.empty() ? path_ : FieldPath(path_, key), message);
+}
+
+void JsonWriter::Fail(const std::string& key, const std::string& message) const {
+  ThrowInternalError("JsonWriter", __FILE__, __LINE__, key + ": " + message);
 }
 
 }  // namespace locobench

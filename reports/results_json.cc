@@ -107,213 +107,148 @@ ojson ThresholdToJson(const ThresholdRow& t) {
 }
 
 // ---- reading ----
+// results.json is written by locobench: unknown fields are ignored (a newer writer's additions), everything read is
+// type-checked with its field path in the error (common/json_fields.h).
 
-// Field access with the path of the field in every error, e.g. "episodes[3].metrics.distance_m".
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+std::string OptString(const JsonFields& f, const std::string& key) {
+  const auto v = f.Optional(key);
+  return v ? v->String() : std::string();
+}
 
-  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
-    throw InputError(source_, field, what);
-  }
-  static std::string Key(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
-  static std::string Index(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+std::optional<double> OptNumberOrNull(const JsonFields& f, const std::string& key) {
+  const auto v = f.Optional(key);
+  return v ? v->NumberOrNull() : std::nullopt;
+}
 
-  const json& Object(const json& j, const std::string& path) const {
-    if (!j.is_object()) Fail(path, "must be an object");
-    return j;
-  }
-  const json& Array(const json& j, const std::string& path) const {
-    if (!j.is_array()) Fail(path, "must be an array");
-    return j;
-  }
-  // Required member of an object.
-  const json& Required(const json& obj, const std::string& path, const std::string& key) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) Fail(Key(path, key), "missing");
-    return *it;
-  }
-  // Optional member; nullptr when absent.
-  static const json* Optional(const json& obj, const std::string& key) {
-    const auto it = obj.find(key);
-    return it == obj.end() ? nullptr : &*it;
-  }
-  std::string String(const json& j, const std::string& path) const {
-    if (!j.is_string()) Fail(path, "must be a string");
-    return j.get<std::string>();
-  }
-  double Number(const json& j, const std::string& path) const {
-    if (!j.is_number()) Fail(path, "must be a number");
-    return j.get<double>();
-  }
-  std::optional<double> NumberOrNull(const json& j, const std::string& path) const {
-    if (j.is_null()) return std::nullopt;
-    return Number(j, path);
-  }
-  int Int(const json& j, const std::string& path) const {
-    if (!j.is_number_integer()) Fail(path, "must be an integer");
-    return j.get<int>();
-  }
-  std::uint64_t UInt(const json& j, const std::string& path) const {
-    if (!j.is_number_unsigned() && !(j.is_number_integer() && j.get<std::int64_t>() >= 0)) {
-      Fail(path, "must be a non-negative integer");
-    }
-    return j.get<std::uint64_t>();
-  }
-  // Convenience: required member of a given kind.
-  std::string ReqString(const json& o, const std::string& p, const std::string& k) const {
-    return String(Required(o, p, k), Key(p, k));
-  }
-  double ReqNumber(const json& o, const std::string& p, const std::string& k) const {
-    return Number(Required(o, p, k), Key(p, k));
-  }
-  std::optional<double> ReqNumberOrNull(const json& o, const std::string& p, const std::string& k) const {
-    return NumberOrNull(Required(o, p, k), Key(p, k));
-  }
-  int ReqInt(const json& o, const std::string& p, const std::string& k) const { return Int(Required(o, p, k), Key(p, k)); }
-  std::string OptString(const json& o, const std::string& p, const std::string& k) const {
-    const json* v = Optional(o, k);
-    return v ? String(*v, Key(p, k)) : std::string();
-  }
+int Int(const JsonValue& v) { return static_cast<int>(v.Integer(Range{INT32_MIN, INT32_MAX})); }
 
- private:
-  std::string source_;
-};
+JsonFields Object(const JsonValue& v) { return JsonFields(v.json(), v.file(), v.path()); }
 
-Context ReadContext(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+Context ReadContext(const JsonValue& value) {
+  const JsonFields f = Object(value);
   Context c;
-  c.locobench_version = r.OptString(j, p, "locobench_version");
-  c.git_commit = r.OptString(j, p, "git_commit");
-  c.build_type = r.OptString(j, p, "build_type");
-  c.bullet_version = r.OptString(j, p, "bullet_version");
-  c.host = r.OptString(j, p, "host");
-  c.cpu = r.OptString(j, p, "cpu");
-  c.created_utc = r.OptString(j, p, "created_utc");
-  if (const json* v = Reader::Optional(j, "jobs")) c.jobs = r.Int(*v, Reader::Key(p, "jobs"));
-  if (const json* v = Reader::Optional(j, "suite")) c.suite = r.Object(*v, Reader::Key(p, "suite"));
-  if (const json* v = Reader::Optional(j, "seeds")) {
-    const std::string sp = Reader::Key(p, "seeds");
-    r.Array(*v, sp);
-    for (size_t i = 0; i < v->size(); ++i) c.seeds.push_back(r.UInt((*v)[i], Reader::Index(sp, i)));
+  c.locobench_version = OptString(f, "locobench_version");
+  c.git_commit = OptString(f, "git_commit");
+  c.build_type = OptString(f, "build_type");
+  c.bullet_version = OptString(f, "bullet_version");
+  c.host = OptString(f, "host");
+  c.cpu = OptString(f, "cpu");
+  c.created_utc = OptString(f, "created_utc");
+  if (const auto v = f.Optional("jobs")) c.jobs = Int(*v);
+  if (const auto v = f.Optional("suite")) c.suite = Object(*v).object();
+  if (const auto v = f.Optional("seeds")) {
+    for (size_t i = 0; i < v->ArraySize(); ++i) c.seeds.push_back(v->Element(i).Unsigned());
   }
   return c;
 }
 
-Command ReadCommand(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+Command ReadCommand(const JsonValue& value) {
+  const JsonFields f = Object(value);
   Command c;
-  c.name = r.ReqString(j, p, "name");
-  if (const json* v = Reader::Optional(j, "segments")) {
-    const std::string sp = Reader::Key(p, "segments");
-    r.Array(*v, sp);
-    for (size_t i = 0; i < v->size(); ++i) {
-      const std::string ip = Reader::Index(sp, i);
-      const json& s = r.Object((*v)[i], ip);
-      c.segments.push_back({r.ReqNumber(s, ip, "start_s"),
-                            {r.ReqNumber(s, ip, "vx_mps"), r.ReqNumber(s, ip, "vy_mps"),
-                             r.ReqNumber(s, ip, "yaw_rate_radps")}});
+  c.name = f.Required("name").String();
+  if (const auto v = f.Optional("segments")) {
+    for (size_t i = 0; i < v->ArraySize(); ++i) {
+      const JsonFields s = Object(v->Element(i));
+      c.segments.push_back({s.Required("start_s").Number(),
+                            {s.Required("vx_mps").Number(), s.Required("vy_mps").Number(),
+                             s.Required("yaw_rate_radps").Number()}});
     }
   }
   return c;
 }
 
-EpisodeRow ReadEpisode(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+EpisodeRow ReadEpisode(const JsonValue& value) {
+  const JsonFields f = Object(value);
   EpisodeRow e;
-  e.id = r.ReqString(j, p, "id");
-  e.robot = r.ReqString(j, p, "robot");
-  e.policy = r.ReqString(j, p, "policy");
-  e.terrain_type = r.ReqString(j, p, "terrain_type");
-  e.difficulty = r.ReqNumber(j, p, "difficulty");
-  if (const json* v = Reader::Optional(j, "command")) e.command = ReadCommand(r, *v, Reader::Key(p, "command"));
-  e.seed = r.UInt(r.Required(j, p, "seed"), Reader::Key(p, "seed"));
-  const std::string status = r.ReqString(j, p, "status");
+  e.id = f.Required("id").String();
+  e.robot = f.Required("robot").String();
+  e.policy = f.Required("policy").String();
+  e.terrain_type = f.Required("terrain_type").String();
+  e.difficulty = f.Required("difficulty").Number();
+  if (const auto v = f.Optional("command")) e.command = ReadCommand(*v);
+  e.seed = f.Required("seed").Unsigned();
+  const std::string status = f.Required("status").String();
   const std::optional<EpisodeStatus> parsed = ParseEpisodeStatus(status);
-  if (!parsed) r.Fail(Reader::Key(p, "status"), "must be one of completed, fell, diverged, error (got \"" + status + "\")");
+  if (!parsed) f.Fail("status", "must be one of completed, fell, diverged, error (got \"" + status + "\")");
   e.status = *parsed;
-  e.message = r.OptString(j, p, "message");
-  e.trace = r.OptString(j, p, "trace");
-  const std::string mp = Reader::Key(p, "metrics");
-  const json& m = r.Object(r.Required(j, p, "metrics"), mp);
-  const json* why = Reader::Optional(j, "metric_status");
-  if (why) r.Object(*why, Reader::Key(p, "metric_status"));
-  for (const auto& [name, value] : m.items()) {
-    const std::optional<double> v = r.NumberOrNull(value, Reader::Key(mp, name));
+  e.message = OptString(f, "message");
+  e.trace = OptString(f, "trace");
+  const JsonFields m = Object(f.Required("metrics"));
+  const auto why = f.Optional("metric_status");
+  const std::optional<JsonFields> reasons = why ? std::optional<JsonFields>(Object(*why)) : std::nullopt;
+  for (const auto& [name, unused] : m.object().items()) {
+    const std::optional<double> v = m.Required(name).NumberOrNull();
     if (v) {
       e.metrics[name] = metrics::MetricValue::Of(*v);
     } else {
-      std::string reason = "null";
-      if (why && why->contains(name)) reason = r.String((*why)[name], Reader::Key(Reader::Key(p, "metric_status"), name));
+      const std::string reason = reasons && reasons->Has(name) ? reasons->Required(name).String() : "null";
       e.metrics[name] = metrics::MetricValue::Missing(reason);
     }
   }
   return e;
 }
 
-metrics::MetricSummary ReadSummary(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+metrics::MetricSummary ReadSummary(const JsonValue& value) {
+  const JsonFields f = Object(value);
   metrics::MetricSummary s;
-  s.n = r.ReqInt(j, p, "n");
-  if (const json* v = Reader::Optional(j, "n_missing")) s.n_missing = r.Int(*v, Reader::Key(p, "n_missing"));
-  s.mean = r.ReqNumberOrNull(j, p, "mean");
-  if (const json* v = Reader::Optional(j, "std")) s.std = r.NumberOrNull(*v, Reader::Key(p, "std"));
-  if (const json* v = Reader::Optional(j, "median")) s.median = r.NumberOrNull(*v, Reader::Key(p, "median"));
-  if (const json* v = Reader::Optional(j, "ci_low")) s.ci_low = r.NumberOrNull(*v, Reader::Key(p, "ci_low"));
-  if (const json* v = Reader::Optional(j, "ci_high")) s.ci_high = r.NumberOrNull(*v, Reader::Key(p, "ci_high"));
+  s.n = Int(f.Required("n"));
+  if (const auto v = f.Optional("n_missing")) s.n_missing = Int(*v);
+  s.mean = f.Required("mean").NumberOrNull();
+  s.std = OptNumberOrNull(f, "std");
+  s.median = OptNumberOrNull(f, "median");
+  s.ci_low = OptNumberOrNull(f, "ci_low");
+  s.ci_high = OptNumberOrNull(f, "ci_high");
   return s;
 }
 
-AggregateRow ReadAggregate(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+AggregateRow ReadAggregate(const JsonValue& value) {
+  const JsonFields f = Object(value);
   AggregateRow a;
-  a.key.robot = r.ReqString(j, p, "robot");
-  a.key.policy = r.ReqString(j, p, "policy");
-  a.key.terrain_type = r.ReqString(j, p, "terrain_type");
-  a.key.difficulty = r.ReqNumber(j, p, "difficulty");
-  a.key.command = r.ReqString(j, p, "command");
-  a.n_episodes = r.ReqInt(j, p, "n_episodes");
-  if (const json* v = Reader::Optional(j, "status_counts")) {
-    const std::string sp = Reader::Key(p, "status_counts");
-    r.Object(*v, sp);
-    for (const auto& [status, n] : v->items()) a.status_counts[status] = r.Int(n, Reader::Key(sp, status));
+  a.key.robot = f.Required("robot").String();
+  a.key.policy = f.Required("policy").String();
+  a.key.terrain_type = f.Required("terrain_type").String();
+  a.key.difficulty = f.Required("difficulty").Number();
+  a.key.command = f.Required("command").String();
+  a.n_episodes = Int(f.Required("n_episodes"));
+  if (const auto v = f.Optional("status_counts")) {
+    const JsonFields counts = Object(*v);
+    for (const auto& [status, n] : counts.object().items()) a.status_counts[status] = Int(counts.Required(status));
   }
-  const std::string sp = Reader::Key(p, "success_rate");
-  const json& s = r.Object(r.Required(j, p, "success_rate"), sp);
-  a.success_rate.successes = r.ReqInt(s, sp, "successes");
-  a.success_rate.n = r.ReqInt(s, sp, "n");
-  a.success_rate.rate = r.ReqNumberOrNull(s, sp, "value");
-  a.success_rate.lower = r.ReqNumberOrNull(s, sp, "lower");
-  a.success_rate.upper = r.ReqNumberOrNull(s, sp, "upper");
-  if (const json* v = Reader::Optional(j, "metrics")) {
-    const std::string mp = Reader::Key(p, "metrics");
-    r.Object(*v, mp);
-    for (const auto& [name, summary] : v->items()) a.metrics[name] = ReadSummary(r, summary, Reader::Key(mp, name));
+  const JsonFields s = Object(f.Required("success_rate"));
+  a.success_rate.successes = Int(s.Required("successes"));
+  a.success_rate.n = Int(s.Required("n"));
+  a.success_rate.rate = s.Required("value").NumberOrNull();
+  a.success_rate.lower = s.Required("lower").NumberOrNull();
+  a.success_rate.upper = s.Required("upper").NumberOrNull();
+  if (const auto v = f.Optional("metrics")) {
+    const JsonFields m = Object(*v);
+    for (const auto& [name, summary] : m.object().items()) a.metrics[name] = ReadSummary(m.Required(name));
   }
   return a;
 }
 
-metrics::ThresholdStatus ParseThresholdStatus(const Reader& r, const std::string& text, const std::string& path) {
+metrics::ThresholdStatus ParseThresholdStatus(const JsonValue& value) {
   using metrics::ThresholdStatus;
+  const std::string text = value.String();
   for (ThresholdStatus s : {ThresholdStatus::kCrossed, ThresholdStatus::kBelowRange, ThresholdStatus::kAboveRange,
                             ThresholdStatus::kNoData}) {
     if (metrics::ToString(s) == text) return s;
   }
-  r.Fail(path, "must be one of crossed, below_range, above_range, no_data (got \"" + text + "\")");
+  value.Fail("must be one of crossed, below_range, above_range, no_data (got \"" + text + "\")");
 }
 
-ThresholdRow ReadThreshold(const Reader& r, const json& j, const std::string& p) {
-  r.Object(j, p);
+ThresholdRow ReadThreshold(const JsonValue& value) {
+  const JsonFields f = Object(value);
   ThresholdRow t;
-  t.robot = r.ReqString(j, p, "robot");
-  t.policy = r.ReqString(j, p, "policy");
-  t.terrain_type = r.ReqString(j, p, "terrain_type");
-  t.command = r.OptString(j, p, "command");
-  t.threshold.level = r.ReqNumber(j, p, "level");
-  t.threshold.status = ParseThresholdStatus(r, r.ReqString(j, p, "status"), Reader::Key(p, "status"));
-  t.threshold.difficulty = r.ReqNumberOrNull(j, p, "difficulty");
-  if (const json* v = Reader::Optional(j, "lower")) t.threshold.lower = r.NumberOrNull(*v, Reader::Key(p, "lower"));
-  if (const json* v = Reader::Optional(j, "upper")) t.threshold.upper = r.NumberOrNull(*v, Reader::Key(p, "upper"));
+  t.robot = f.Required("robot").String();
+  t.policy = f.Required("policy").String();
+  t.terrain_type = f.Required("terrain_type").String();
+  t.command = OptString(f, "command");
+  t.threshold.level = f.Required("level").Number();
+  t.threshold.status = ParseThresholdStatus(f.Required("status"));
+  t.threshold.difficulty = f.Required("difficulty").NumberOrNull();
+  t.threshold.lower = OptNumberOrNull(f, "lower");
+  t.threshold.upper = OptNumberOrNull(f, "upper");
   return t;
 }
 
@@ -341,29 +276,27 @@ void WriteResultsJson(const Results& results, const std::string& path) {
 std::string EpisodeToJsonLine(const EpisodeRow& episode) { return EpisodeToJson(episode).dump(); }
 
 EpisodeRow EpisodeFromJsonLine(const std::string& line, const std::string& source) {
-  return ReadEpisode(Reader(source), ParseJson(line, source), "");
+  const json j = ParseJson(line, source);
+  return ReadEpisode(JsonValue(j, source, ""));
 }
 
 Results ResultsFromJsonString(const std::string& text, const std::string& source) {
   const json j = ParseJson(text, source);
-  const Reader r(source);
-  r.Object(j, "");
+  const JsonFields f(j, source, "");
   Results out;
-  out.schema_version = r.ReqInt(j, "", "schema_version");
+  out.schema_version = Int(f.Required("schema_version"));
   if (out.schema_version < 1 || out.schema_version > kResultsSchemaVersion) {
-    r.Fail("schema_version", "version " + std::to_string(out.schema_version) + " is not supported (this reader knows " +
+    f.Fail("schema_version", "version " + std::to_string(out.schema_version) + " is not supported (this reader knows " +
                                  std::to_string(kResultsSchemaVersion) + ")");
   }
-  out.context = ReadContext(r, r.Required(j, "", "context"), "context");
-  const json& episodes = r.Array(r.Required(j, "", "episodes"), "episodes");
-  for (size_t i = 0; i < episodes.size(); ++i) out.episodes.push_back(ReadEpisode(r, episodes[i], Reader::Index("episodes", i)));
-  if (const json* v = Reader::Optional(j, "aggregates")) {
-    r.Array(*v, "aggregates");
-    for (size_t i = 0; i < v->size(); ++i) out.aggregates.push_back(ReadAggregate(r, (*v)[i], Reader::Index("aggregates", i)));
+  out.context = ReadContext(f.Required("context"));
+  const JsonValue episodes = f.Required("episodes");
+  for (size_t i = 0; i < episodes.ArraySize(); ++i) out.episodes.push_back(ReadEpisode(episodes.Element(i)));
+  if (const auto v = f.Optional("aggregates")) {
+    for (size_t i = 0; i < v->ArraySize(); ++i) out.aggregates.push_back(ReadAggregate(v->Element(i)));
   }
-  if (const json* v = Reader::Optional(j, "thresholds")) {
-    r.Array(*v, "thresholds");
-    for (size_t i = 0; i < v->size(); ++i) out.thresholds.push_back(ReadThreshold(r, (*v)[i], Reader::Index("thresholds", i)));
+  if (const auto v = f.Optional("thresholds")) {
+    for (size_t i = 0; i < v->ArraySize(); ++i) out.thresholds.push_back(ReadThreshold(v->Element(i)));
   }
   return out;
 }

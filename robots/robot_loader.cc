@@ -39,7 +39,7 @@ RobotJson ReadRobotJson(const std::string& path) {
   const JsonFields f(doc, path, "",
                      {"schema_version", "name", "urdf", "package_dirs", "base_link", "foot_links",
                       "default_joint_angles_rad", "effort_limits_nm", "pd_gains", "nominal_base_height_m",
-                      "spawn_base_height_m", "gravity_compensation", "termination", "notes"});
+                      "spawn_base_height_m", "gravity_compensation", "termination"});
   const int version = f.Get<int>("schema_version", 1);
   if (version != 1) throw InputError(path, "schema_version", "unsupported version " + std::to_string(version));
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "terrains/discrete_obstacles.h"
 #include "terrains/flat.h"
 #include "terrains/gaps.h"
@@ -222,39 +223,26 @@ Heightfield MakeTerrain(const TerrainSpec& spec, std::uint64_t seed) {
 
 namespace {
 
-double ReadNumber(const nlohmann::json& value, const std::string& file, const std::string& field) {
-  if (!value.is_number()) throw InputError(file, field, "must be a number, got " + value.dump());
-  return value.get<double>();
-}
 
 }  // namespace
 
 TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, const std::string& field) {
   const std::string prefix = field.empty() ? "" : field + ".";
-  if (!j.is_object()) throw InputError(file, field, "must be an object, got " + j.dump());
+  // schema_version is tolerated: a terrain file of its own may carry one.
+  const JsonFields f(j, file, field, {"type", "difficulty", "length_m", "width_m", "cell_size_m", "params",
+                                      "schema_version"});
   TerrainSpec spec;
-  if (!j.contains("type") || !j.at("type").is_string())
-    throw InputError(file, prefix + "type", "required string (one of " + Join(TerrainTypeNames()) + ")");
-  for (const auto& [key, value] : j.items()) {
-    if (key == "type") {
-      spec.type = value.get<std::string>();
-    } else if (key == "difficulty") {
-      spec.difficulty = ReadNumber(value, file, prefix + key);
-    } else if (key == "length_m") {
-      spec.length_m = ReadNumber(value, file, prefix + key);
-    } else if (key == "width_m") {
-      spec.width_m = ReadNumber(value, file, prefix + key);
-    } else if (key == "cell_size_m") {
-      spec.cell_size_m = ReadNumber(value, file, prefix + key);
-    } else if (key == "params") {
-      if (!value.is_object()) throw InputError(file, prefix + key, "must be an object of name: number");
-      for (const auto& [name, number] : value.items()) spec.params[name] = ReadNumber(number, file, prefix + key + "." + name);
-    } else if (key == "schema_version" || key == "comment") {
-      // Tolerated: suites may annotate their terrains.
-    } else {
-      throw InputError(file, prefix + key,
-                       "unknown key (known: type, difficulty, params, length_m, width_m, cell_size_m)");
-    }
+  if (!f.Has("type") || !f.At("type").is_string()) {
+    f.Fail("type", "required string (one of " + Join(TerrainTypeNames()) + ")");
+  }
+  spec.type = f.At("type").get<std::string>();
+  if (const auto v = f.Optional("difficulty")) spec.difficulty = v->Number();
+  if (const auto v = f.Optional("length_m")) spec.length_m = v->Number();
+  if (const auto v = f.Optional("width_m")) spec.width_m = v->Number();
+  if (const auto v = f.Optional("cell_size_m")) spec.cell_size_m = v->Number();
+  if (const auto v = f.Optional("params")) {
+    const JsonFields params(v->json(), file, v->path());
+    for (const auto& [name, number] : params.object().items()) spec.params[name] = params.Required(name).Number();
   }
   // Check everything now, so that a suite fails when it is read rather than in the middle of a run.
   try {

@@ -18,6 +18,15 @@ namespace locobench::policies::builtin {
 std::unique_ptr<Policy> MakeBuiltinPolicy(const std::string& name, const robots::RobotModel& model,
                                           const nlohmann::json& params, double gravity_mps2 = kDefaultGravity_mps2);
 
+// Checks a policy's own parameter fields (a suite's "params" for builtin:NAME): InputError(file, path.key, ...) for
+// unknown keys, wrong types and values out of range, before anything runs.
+void CheckBuiltinParams(const std::string& name, const nlohmann::json& params, const std::string& file,
+                        const std::string& path);
+
+// The parameters builtin:NAME runs with on a robot: the robot's tuning file (LoadBuiltinParams) with `overrides` (the
+// policy's own fields, a suite's "params") merged into its section.
+nlohmann::json MergeBuiltinParams(const std::string& name, nlohmann::json tuning_file, const nlohmann::json& overrides);
+
 // policies/builtin/params/<robot>.json under data_root (the source tree or $LOCOBENCH_HOME), parsed; an empty object
 // when the robot has no tuning file.
 nlohmann::json LoadBuiltinParams(const std::string& data_root, const std::string& robot_name);

@@ -1,191 +1,103 @@
 #include "policies/builtin/trot_params.h"
 
 #include <nlohmann/json.hpp>
-#include <set>
 
-#include "common/error.h"
+#include "common/json_fields.h"
 
 namespace locobench::policies::builtin {
-namespace {
 
-// One visit function per struct drives reading and writing (like Drake's Serialize/DRAKE_NVP), so the two can never
-// disagree about a field's name.
-class Reader {
- public:
-  Reader(const nlohmann::json& j, std::string file, std::string prefix)
-      : j_(j), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (!j_.is_object()) throw InputError(file_, prefix_, "expected a JSON object");
-  }
-  ~Reader() = default;
-
-  template <typename T>
-  void operator()(const char* key, T* value) {
-    seen_.insert(key);
-    auto it = j_.find(key);
-    if (it == j_.end()) return;
-    try {
-      *value = it->template get<T>();
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(file_, prefix_ + "." + key, "wrong type");
-    }
-  }
-  template <typename S>
-  void Nested(const char* key, S* sub) {
-    seen_.insert(key);
-    auto it = j_.find(key);
-    if (it == j_.end()) return;
-    Reader r(*it, file_, prefix_ + "." + key);
-    Visit(r, sub);
-    r.CheckUnknown();
-  }
-  void CheckUnknown() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!seen_.count(it.key()) && it.key() != "comment") {
-        throw InputError(file_, prefix_ + "." + it.key(), "unknown parameter");
-      }
-    }
-  }
-
- private:
-  const nlohmann::json& j_;
-  std::string file_, prefix_;
-  std::set<std::string> seen_;
-};
-
-class Writer {
- public:
-  template <typename T>
-  void operator()(const char* key, T* value) {
-    j[key] = *value;
-  }
-  template <typename S>
-  void Nested(const char* key, S* sub) {
-    Writer w;
-    Visit(w, sub);
-    j[key] = w.j;
-  }
-  nlohmann::json j = nlohmann::json::object();
-};
-
-template <typename V>
-void Visit(V& v, BodyPdGains* p) {
-  v("kp_height", &p->kp_height);
-  v("kd_height", &p->kd_height);
-  v("kp_attitude", &p->kp_attitude);
-  v("kd_attitude", &p->kd_attitude);
-  v("kd_yaw_rate", &p->kd_yaw_rate);
-  v("kd_velocity", &p->kd_velocity);
+// One Serialize per struct drives reading and writing (common/json_fields.h), so the two can never disagree about a
+// field's name; the ranges reject values no robot could use (0 where the comment in trot_params.h says it derives one).
+template <class Archive>
+void Serialize(Archive* a, BodyPdGains* p) {
+  a->Visit("kp_height", &p->kp_height, kNonNegative);
+  a->Visit("kd_height", &p->kd_height, kNonNegative);
+  a->Visit("kp_attitude", &p->kp_attitude, kNonNegative);
+  a->Visit("kd_attitude", &p->kd_attitude, kNonNegative);
+  a->Visit("kd_yaw_rate", &p->kd_yaw_rate, kNonNegative);
+  a->Visit("kd_velocity", &p->kd_velocity, kNonNegative);
 }
 
-template <typename V>
-void Visit(V& v, StanceForceParams* p) {
-  v("friction_coefficient", &p->friction_coefficient);
-  v("regularisation", &p->regularisation);
-  v("min_weight", &p->min_weight);
-  v("moment_weight", &p->moment_weight);
+template <class Archive>
+void Serialize(Archive* a, StanceForceParams* p) {
+  a->Visit("friction_coefficient", &p->friction_coefficient, Range{0.0, 10.0});
+  a->Visit("regularisation", &p->regularisation, kNonNegative);
+  a->Visit("min_weight", &p->min_weight, Range{0.0, 1.0});
+  a->Visit("moment_weight", &p->moment_weight, kNonNegative);
 }
 
-template <typename V>
-void Visit(V& v, VelocityEstimatorParams* p) {
-  v("time_constant_s", &p->time_constant_s);
-  v("min_weight", &p->min_weight);
+template <class Archive>
+void Serialize(Archive* a, VelocityEstimatorParams* p) {
+  a->Visit("time_constant_s", &p->time_constant_s, Range{1e-4, 10.0});
+  a->Visit("min_weight", &p->min_weight, Range{0.0, 1.0});
 }
 
-template <typename V>
-void Visit(V& v, TrotParams* p) {
-  v("gait", &p->gait);
-  v("frequency_hz", &p->frequency_hz);
-  v("stance_ratio", &p->stance_ratio);
-  v("swing_height_m", &p->swing_height_m);
-  v("contact_sigma", &p->contact_sigma);
-  v("use_gait_command", &p->use_gait_command);
-  v("stand_time_s", &p->stand_time_s);
-  v("control_rate_hz", &p->control_rate_hz);
-  v("stance_width_m", &p->stance_width_m);
-  v("stance_length_m", &p->stance_length_m);
-  v("stance_x_offset_m", &p->stance_x_offset_m);
-  v("body_height_m", &p->body_height_m);
-  v("estimate_ground_slope", &p->estimate_ground_slope);
-  v("ground_slope_time_constant_s", &p->ground_slope_time_constant_s);
-  v("max_ground_slope", &p->max_ground_slope);
-  v("velocity_feedback_s", &p->velocity_feedback_s);
-  v("max_feedback_step_m", &p->max_feedback_step_m);
-  v("stance_velocity_gain", &p->stance_velocity_gain);
-  v("velocity_integral_gain", &p->velocity_integral_gain);
-  v("max_velocity_correction_mps", &p->max_velocity_correction_mps);
-  v("yaw_rate_gain", &p->yaw_rate_gain);
-  v("yaw_rate_integral_gain", &p->yaw_rate_integral_gain);
-  v("max_yaw_rate_correction_radps", &p->max_yaw_rate_correction_radps);
-  v("max_linear_accel_mps2", &p->max_linear_accel_mps2);
-  v("max_yaw_accel_radps2", &p->max_yaw_accel_radps2);
-  v("stance_kp", &p->stance_kp);
-  v("stance_kd", &p->stance_kd);
-  v("swing_kp", &p->swing_kp);
-  v("swing_kd", &p->swing_kd);
-  v("force_feed_forward", &p->force_feed_forward);
-  v("damping_feed_forward", &p->damping_feed_forward);
-  v("extension_ratio", &p->extension_ratio);
-  v("attitude_target_blend", &p->attitude_target_blend);
-  v.Nested("body", &p->body);
-  v.Nested("force", &p->force);
-  v.Nested("estimator", &p->estimator);
-  v("privileged", &p->privileged);
-}
-
-template <typename V>
-void Visit(V& v, StandParams* p) {
-  v("control_rate_hz", &p->control_rate_hz);
-  v("kp", &p->kp);
-  v("kd", &p->kd);
-  v("gravity_feed_forward", &p->gravity_feed_forward);
-}
-
-void CheckTrot(const TrotParams& p, const std::string& file) {
-  if (!(p.frequency_hz > 0.0)) throw InputError(file, "trot.frequency_hz", "must be positive");
-  if (!(p.control_rate_hz > 0.0)) throw InputError(file, "trot.control_rate_hz", "must be positive");
-  if (!(p.stance_ratio > 0.0 && p.stance_ratio < 1.0)) throw InputError(file, "trot.stance_ratio", "must be in (0, 1)");
-  if (!(p.extension_ratio > 0.0 && p.extension_ratio <= 1.0)) {
-    throw InputError(file, "trot.extension_ratio", "must be in (0, 1]");
-  }
-  if (!(p.estimator.time_constant_s > 0.0)) throw InputError(file, "trot.estimator.time_constant_s", "must be positive");
-  if (p.gait != "trot" && p.gait != "pace" && p.gait != "bound" && p.gait != "pronk") {
-    throw InputError(file, "trot.gait", "must be one of trot, pace, bound, pronk");
+template <class Archive>
+void Serialize(Archive* a, TrotParams* p) {
+  a->Visit("gait", &p->gait);
+  a->Visit("frequency_hz", &p->frequency_hz, Range{0.1, 10.0});
+  a->Visit("stance_ratio", &p->stance_ratio, Range{0.05, 0.95});
+  a->Visit("swing_height_m", &p->swing_height_m, Range{0.0, 1.0});
+  a->Visit("contact_sigma", &p->contact_sigma, Range{1e-3, 1.0});
+  a->Visit("use_gait_command", &p->use_gait_command);
+  a->Visit("stand_time_s", &p->stand_time_s, Range{0.0, 3600.0});
+  a->Visit("control_rate_hz", &p->control_rate_hz, Range{1.0, 10000.0});
+  a->Visit("stance_width_m", &p->stance_width_m, Range{0.0, 5.0});
+  a->Visit("stance_length_m", &p->stance_length_m, Range{0.0, 5.0});
+  a->Visit("stance_x_offset_m", &p->stance_x_offset_m, Range{-1.0, 1.0});
+  a->Visit("body_height_m", &p->body_height_m, Range{0.0, 5.0});
+  a->Visit("estimate_ground_slope", &p->estimate_ground_slope);
+  a->Visit("ground_slope_time_constant_s", &p->ground_slope_time_constant_s, Range{1e-3, 100.0});
+  a->Visit("max_ground_slope", &p->max_ground_slope, Range{0.0, 10.0});
+  a->Visit("velocity_feedback_s", &p->velocity_feedback_s, Range{0.0, 10.0});
+  a->Visit("max_feedback_step_m", &p->max_feedback_step_m, Range{0.0, 5.0});
+  a->Visit("stance_velocity_gain", &p->stance_velocity_gain, kNonNegative);
+  a->Visit("velocity_integral_gain", &p->velocity_integral_gain, kNonNegative);
+  a->Visit("max_velocity_correction_mps", &p->max_velocity_correction_mps, kNonNegative);
+  a->Visit("yaw_rate_gain", &p->yaw_rate_gain, kNonNegative);
+  a->Visit("yaw_rate_integral_gain", &p->yaw_rate_integral_gain, kNonNegative);
+  a->Visit("max_yaw_rate_correction_radps", &p->max_yaw_rate_correction_radps, kNonNegative);
+  a->Visit("max_linear_accel_mps2", &p->max_linear_accel_mps2, Range{1e-3, 1000.0});
+  a->Visit("max_yaw_accel_radps2", &p->max_yaw_accel_radps2, Range{1e-3, 1000.0});
+  a->Visit("stance_kp", &p->stance_kp, kNonNegative);
+  a->Visit("stance_kd", &p->stance_kd, kNonNegative);
+  a->Visit("swing_kp", &p->swing_kp, kNonNegative);
+  a->Visit("swing_kd", &p->swing_kd, kNonNegative);
+  a->Visit("force_feed_forward", &p->force_feed_forward);
+  a->Visit("damping_feed_forward", &p->damping_feed_forward);
+  a->Visit("extension_ratio", &p->extension_ratio, Range{0.1, 1.0});
+  a->Visit("attitude_target_blend", &p->attitude_target_blend, Range{0.0, 1.0});
+  a->Nested("body", &p->body);
+  a->Nested("force", &p->force);
+  a->Nested("estimator", &p->estimator);
+  a->Visit("privileged", &p->privileged);
+  if (Archive::kReading && p->gait != "trot" && p->gait != "pace" && p->gait != "bound" && p->gait != "pronk") {
+    a->Fail("gait", "must be one of trot, pace, bound, pronk, got '" + p->gait + "'");
   }
 }
 
-}  // namespace
+template <class Archive>
+void Serialize(Archive* a, StandParams* p) {
+  a->Visit("control_rate_hz", &p->control_rate_hz, Range{1.0, 10000.0});
+  a->Visit("kp", &p->kp, kNonNegative);
+  a->Visit("kd", &p->kd, kNonNegative);
+  a->Visit("gravity_feed_forward", &p->gravity_feed_forward);
+}
 
 // Both read into a copy and assign only on success: a rejected file leaves the parameters as they were.
-void FromJson(const nlohmann::json& j, TrotParams* params, const std::string& file) {
+void FromJson(const nlohmann::json& j, TrotParams* params, const std::string& file, const std::string& path) {
   TrotParams p = *params;
-  Reader r(j, file, "trot");
-  Visit(r, &p);
-  r.CheckUnknown();
-  CheckTrot(p, file);
+  ReadJsonObject(j, file, path, &p);
   *params = p;
 }
 
-void FromJson(const nlohmann::json& j, StandParams* params, const std::string& file) {
+void FromJson(const nlohmann::json& j, StandParams* params, const std::string& file, const std::string& path) {
   StandParams p = *params;
-  Reader r(j, file, "stand");
-  Visit(r, &p);
-  r.CheckUnknown();
-  if (!(p.control_rate_hz > 0.0)) throw InputError(file, "stand.control_rate_hz", "must be positive");
+  ReadJsonObject(j, file, path, &p);
   *params = p;
 }
 
-nlohmann::json ToJson(const TrotParams& params) {
-  Writer w;
-  TrotParams copy = params;
-  Visit(w, &copy);
-  return w.j;
-}
-
-nlohmann::json ToJson(const StandParams& params) {
-  Writer w;
-  StandParams copy = params;
-  Visit(w, &copy);
-  return w.j;
-}
+nlohmann::json ToJson(const TrotParams& params) { return WriteJsonObject(params); }
+nlohmann::json ToJson(const StandParams& params) { return WriteJsonObject(params); }
 
 }  // namespace locobench::policies::builtin

@@ -79,10 +79,12 @@ struct StandParams {
   bool gravity_feed_forward = true;  // the static torques that carry the weight on four feet (StandingTorques)
 };
 
-// Overrides the fields present in `j` (a JSON object). Throws InputError(file, "trot.<key>", ...) on unknown keys or
-// wrong types; `file` names the source in messages.
-void FromJson(const nlohmann::json& j, TrotParams* params, const std::string& file = "");
-void FromJson(const nlohmann::json& j, StandParams* params, const std::string& file = "");
+// Overrides the fields present in `j` (a JSON object). Throws InputError(file, "<path>.<key>", ...) on unknown keys,
+// wrong types and values out of range (common/json_fields.h); `file` and `path` name the source in messages.
+void FromJson(const nlohmann::json& j, TrotParams* params, const std::string& file = "",
+              const std::string& path = "trot");
+void FromJson(const nlohmann::json& j, StandParams* params, const std::string& file = "",
+              const std::string& path = "stand");
 nlohmann::json ToJson(const TrotParams& params);
 nlohmann::json ToJson(const StandParams& params);
 

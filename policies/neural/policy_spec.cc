@@ -16,71 +16,35 @@ using json = nlohmann::json;
 
 constexpr int kSchemaVersion = 1;
 
-// Reads JSON fields with errors naming the file and the field path.
-struct Reader {
-  const std::string& file;
+// A number (one value for every component) or an array of `size` numbers.
+Eigen::VectorXd NumberOrVector(const JsonValue& v, int size) {
+  if (v.json().is_number()) return Eigen::VectorXd::Constant(1, v.Number());
+  if (!v.json().is_array()) v.Fail("must be a number or an array of " + std::to_string(size) + " numbers");
+  const std::vector<double> values = v.Numbers(static_cast<size_t>(size));
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), size);
+}
 
-  [[noreturn]] void Fail(const std::string& field, const std::string& message) const {
-    throw InputError(file, field, message);
+// A per-joint vector: an array in the policy's joint order, or an object keyed by joint name covering every joint.
+Eigen::VectorXd JointVector(const JsonValue& v, const std::vector<std::string>& joints) {
+  const int n = static_cast<int>(joints.size());
+  if (v.json().is_array()) {
+    const std::vector<double> values = v.Numbers(joints.size());
+    return Eigen::Map<const Eigen::VectorXd>(values.data(), n);
   }
-  const json& Get(const json& obj, const std::string& key, const std::string& field) const {
-    if (!obj.is_object() || !obj.contains(key)) Fail(field, "missing");
-    return obj.at(key);
+  const JsonFields by_name(v.json(), v.file(), v.path(), std::set<std::string>(joints.begin(), joints.end()));
+  Eigen::VectorXd out(n);
+  for (int k = 0; k < n; ++k) {
+    const std::string& name = joints[static_cast<size_t>(k)];
+    if (!by_name.Has(name)) by_name.Fail(name, "missing (every joint of `joints` needs a value)");
+    out(k) = by_name.Required(name).Number();
   }
-  std::string String(const json& v, const std::string& field) const {
-    if (!v.is_string()) Fail(field, "must be a string, got " + v.dump());
-    return v.get<std::string>();
-  }
-  double Number(const json& v, const std::string& field) const {
-    if (!v.is_number()) Fail(field, "must be a number, got " + v.dump());
-    return v.get<double>();
-  }
-  int Int(const json& v, const std::string& field) const {
-    if (!v.is_number_integer()) Fail(field, "must be an integer, got " + v.dump());
-    return v.get<int>();
-  }
-  // A number (one value for every component) or an array of `size` numbers.
-  Eigen::VectorXd NumberOrVector(const json& v, int size, const std::string& field) const {
-    if (v.is_number()) return Eigen::VectorXd::Constant(1, v.get<double>());
-    if (!v.is_array()) Fail(field, "must be a number or an array of " + std::to_string(size) + " numbers");
-    if (static_cast<int>(v.size()) != size) {
-      Fail(field, "has " + std::to_string(v.size()) + " values, expected 1 or " + std::to_string(size));
-    }
-    Eigen::VectorXd out(size);
-    for (int k = 0; k < size; ++k) out(k) = Number(v[static_cast<size_t>(k)], field + "[" + std::to_string(k) + "]");
-    return out;
-  }
-  // A per-joint vector: an array in the policy's joint order, or an object keyed by joint name covering every joint.
-  Eigen::VectorXd JointVector(const json& v, const std::vector<std::string>& joints, const std::string& field) const {
-    const int n = static_cast<int>(joints.size());
-    if (v.is_array()) {
-      if (static_cast<int>(v.size()) != n) {
-        Fail(field, "has " + std::to_string(v.size()) + " values for " + std::to_string(n) + " joints");
-      }
-      Eigen::VectorXd out(n);
-      for (int k = 0; k < n; ++k) out(k) = Number(v[static_cast<size_t>(k)], field + "[" + std::to_string(k) + "]");
-      return out;
-    }
-    if (!v.is_object()) Fail(field, "must be an array in joint order or an object keyed by joint name");
-    Eigen::VectorXd out(n);
-    for (int k = 0; k < n; ++k) {
-      const std::string& name = joints[static_cast<size_t>(k)];
-      if (!v.contains(name)) Fail(field + "." + name, "missing (every joint of `joints` needs a value)");
-      out(k) = Number(v.at(name), field + "." + name);
-    }
-    for (const auto& [key, value] : v.items()) {
-      if (std::find(joints.begin(), joints.end(), key) == joints.end()) {
-        Fail(field + "." + key, "is not one of the policy's joints");
-      }
-    }
-    return out;
-  }
-};
+  return out;
+}
 
-void CheckPositive(const Reader& r, const Eigen::VectorXd& v, const std::string& field, bool allow_zero) {
+void CheckPositive(const JsonValue& field, const Eigen::VectorXd& v, bool allow_zero) {
   for (int k = 0; k < v.size(); ++k) {
-    if (!std::isfinite(v(k)) || v(k) < 0.0 || (!allow_zero && v(k) == 0.0)) {
-      r.Fail(field, "must be " + std::string(allow_zero ? "non-negative" : "positive") + " and finite");
+    if (v(k) < 0.0 || (!allow_zero && v(k) == 0.0)) {
+      field.Fail("must be " + std::string(allow_zero ? "non-negative" : "positive"));
     }
   }
 }
@@ -107,122 +71,109 @@ PolicySpec LoadPolicySpec(const std::string& path) {
 }
 
 PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::string& dir) {
-  const Reader r{file};
-  if (!j.is_object()) r.Fail("", "the policy file must hold a JSON object");
+  const JsonFields f(j, file, "",
+                     {"schema_version", "name", "robot", "description", "joints", "default_joint_positions",
+                      "height_scan_size", "observation", "action", "control_dt_s", "model", "provenance"});
   PolicySpec spec;
   spec.source = file;
-  spec.schema_version = r.Int(r.Get(j, "schema_version", "schema_version"), "schema_version");
+  spec.schema_version = static_cast<int>(f.Required("schema_version").Integer());
   if (spec.schema_version < 1 || spec.schema_version > kSchemaVersion) {
-    r.Fail("schema_version", "is " + std::to_string(spec.schema_version) + "; this build reads version " +
+    f.Fail("schema_version", "is " + std::to_string(spec.schema_version) + "; this build reads version " +
                                  std::to_string(kSchemaVersion));
   }
-  spec.name = j.contains("name") ? r.String(j.at("name"), "name") : fs::path(dir).filename().string();
-  spec.robot = r.String(r.Get(j, "robot", "robot"), "robot");
-  if (j.contains("description")) spec.description = r.String(j.at("description"), "description");
+  spec.name = f.Has("name") ? f.Required("name").String() : fs::path(dir).filename().string();
+  spec.robot = f.Required("robot").String();
+  if (const auto v = f.Optional("description")) spec.description = v->String();
 
-  const json& joints = r.Get(j, "joints", "joints");
-  if (!joints.is_array() || joints.empty()) r.Fail("joints", "must be a non-empty array of joint names");
+  const JsonValue joints = f.Required("joints");
+  if (joints.ArraySize() == 0) joints.Fail("must be a non-empty array of joint names");
   std::set<std::string> seen;
-  for (size_t k = 0; k < joints.size(); ++k) {
-    const std::string field = "joints[" + std::to_string(k) + "]";
-    spec.joints.push_back(r.String(joints[k], field));
-    if (!seen.insert(spec.joints.back()).second) r.Fail(field, "'" + spec.joints.back() + "' is listed twice");
+  for (size_t k = 0; k < joints.json().size(); ++k) {
+    spec.joints.push_back(joints.Element(k).String());
+    if (!seen.insert(spec.joints.back()).second) joints.Element(k).Fail("'" + spec.joints.back() + "' is listed twice");
   }
   const int nj = spec.num_joints();
-  if (j.contains("default_joint_positions")) {
-    spec.default_joint_positions = r.JointVector(j.at("default_joint_positions"), spec.joints,
-                                                 "default_joint_positions");
-  }
-  if (j.contains("height_scan_size")) {
-    spec.height_scan_size = r.Int(j.at("height_scan_size"), "height_scan_size");
-    if (spec.height_scan_size <= 0) r.Fail("height_scan_size", "must be positive");
-  }
+  if (const auto v = f.Optional("default_joint_positions")) spec.default_joint_positions = JointVector(*v, spec.joints);
+  if (const auto v = f.Optional("height_scan_size")) spec.height_scan_size = static_cast<int>(v->Integer(Range{1, 1e5}));
 
-  const json& obs = r.Get(j, "observation", "observation");
-  if (!obs.is_array() || obs.empty()) r.Fail("observation", "must be a non-empty array of terms");
-  for (size_t k = 0; k < obs.size(); ++k) {
-    const std::string base = "observation[" + std::to_string(k) + "]";
-    const json& t = obs[k];
-    if (!t.is_object()) r.Fail(base, "must be an object with a `term`");
+  const JsonValue obs = f.Required("observation");
+  if (obs.ArraySize() == 0) obs.Fail("must be a non-empty array of terms");
+  for (size_t k = 0; k < obs.json().size(); ++k) {
+    const JsonValue element = obs.Element(k);
+    const JsonFields t(element.json(), file, element.path(), {"term", "scale", "offset", "noise", "clip", "history"});
     ObsTermSpec term;
-    const std::string name = r.String(r.Get(t, "term", base + ".term"), base + ".term");
+    const std::string name = t.Required("term").String();
     const auto kind = ObsTermFromName(name);
     if (!kind) {
       std::string known;
       for (const std::string& n : ObsTermNames()) known += (known.empty() ? "" : ", ") + n;
-      r.Fail(base + ".term", "unknown term '" + name + "'; the catalogue has " + known);
+      t.Fail("term", "unknown term '" + name + "'; the catalogue has " + known);
     }
     term.term = *kind;
     term.size = ObsTermSize(term.term, nj, spec.height_scan_size);
-    if (t.contains("scale")) term.scale = r.NumberOrVector(t.at("scale"), term.size, base + ".scale");
-    if (t.contains("offset")) term.offset = r.NumberOrVector(t.at("offset"), term.size, base + ".offset");
-    if (t.contains("noise")) {
-      term.noise = r.NumberOrVector(t.at("noise"), term.size, base + ".noise");
-      CheckPositive(r, term.noise, base + ".noise", /*allow_zero=*/true);
+    if (const auto v = t.Optional("scale")) term.scale = NumberOrVector(*v, term.size);
+    if (const auto v = t.Optional("offset")) term.offset = NumberOrVector(*v, term.size);
+    if (const auto v = t.Optional("noise")) {
+      term.noise = NumberOrVector(*v, term.size);
+      CheckPositive(*v, term.noise, /*allow_zero=*/true);
     }
-    if (t.contains("clip") && !t.at("clip").is_null()) {
-      const json& c = t.at("clip");
-      if (c.is_number()) {
-        term.clip_hi = r.Number(c, base + ".clip");
+    if (const auto c = t.Optional("clip"); c && !c->IsNull()) {
+      if (c->json().is_number()) {
+        term.clip_hi = c->Number();
         term.clip_lo = -term.clip_hi;
-      } else if (c.is_array() && c.size() == 2) {
-        term.clip_lo = r.Number(c[0], base + ".clip[0]");
-        term.clip_hi = r.Number(c[1], base + ".clip[1]");
+      } else if (c->json().is_array() && c->json().size() == 2) {
+        term.clip_lo = c->Element(0).Number();
+        term.clip_hi = c->Element(1).Number();
       } else {
-        r.Fail(base + ".clip", "must be a number (symmetric), [lo, hi] or null");
+        c->Fail("must be a number (symmetric), [lo, hi] or null");
       }
-      if (!(term.clip_lo < term.clip_hi)) r.Fail(base + ".clip", "needs lo < hi");
+      if (!(term.clip_lo < term.clip_hi)) c->Fail("needs lo < hi");
     }
-    if (t.contains("history")) {
-      term.history = r.Int(t.at("history"), base + ".history");
-      if (term.history < 1) r.Fail(base + ".history", "must be at least 1");
-    }
+    if (const auto v = t.Optional("history")) term.history = static_cast<int>(v->Integer(Range{1, 1000}));
     spec.observation.push_back(term);
   }
 
-  const json& action = r.Get(j, "action", "action");
-  if (!action.is_object()) r.Fail("action", "must be an object");
-  if (action.contains("offset")) {
-    const json& o = action.at("offset");
-    if (o.is_string()) {
-      if (o.get<std::string>() != "default") r.Fail("action.offset", "must be \"default\" or per-joint values");
+  const JsonValue action_value = f.Required("action");
+  const JsonFields action(action_value.json(), file, "action", {"offset", "scale", "clip", "kp", "kd"});
+  if (const auto o = action.Optional("offset")) {
+    if (o->json().is_string()) {
+      if (o->String() != "default") o->Fail("must be \"default\" or per-joint values");
     } else {
-      spec.action.offset = r.JointVector(o, spec.joints, "action.offset");
+      spec.action.offset = JointVector(*o, spec.joints);
     }
   }
-  if (action.contains("scale")) spec.action.scale = r.NumberOrVector(action.at("scale"), nj, "action.scale");
-  if (action.contains("clip") && !action.at("clip").is_null()) {
-    spec.action.clip = r.Number(action.at("clip"), "action.clip");
-    if (!(spec.action.clip > 0.0)) r.Fail("action.clip", "must be positive");
+  if (const auto v = action.Optional("scale")) spec.action.scale = NumberOrVector(*v, nj);
+  if (const auto c = action.Optional("clip"); c && !c->IsNull()) {
+    spec.action.clip = c->Number();
+    if (!(spec.action.clip > 0.0)) c->Fail("must be positive");
   }
   for (const char* gain : {"kp", "kd"}) {
-    const std::string field = std::string("action.") + gain;
-    if (!action.contains(gain)) continue;
-    const json& g = action.at(gain);
-    if (g.is_string()) {
-      if (g.get<std::string>() != "robot") r.Fail(field, "must be \"robot\", a number or per-joint values");
+    const auto g = action.Optional(gain);
+    if (!g) continue;
+    if (g->json().is_string()) {
+      if (g->String() != "robot") g->Fail("must be \"robot\", a number or per-joint values");
       continue;
     }
-    Eigen::VectorXd v = g.is_object() ? r.JointVector(g, spec.joints, field) : r.NumberOrVector(g, nj, field);
-    CheckPositive(r, v, field, /*allow_zero=*/true);
+    Eigen::VectorXd v = g->json().is_object() ? JointVector(*g, spec.joints) : NumberOrVector(*g, nj);
+    CheckPositive(*g, v, /*allow_zero=*/true);
     (std::string(gain) == "kp" ? spec.action.kp : spec.action.kd) = v;
   }
 
-  spec.control_dt_s = r.Number(r.Get(j, "control_dt_s", "control_dt_s"), "control_dt_s");
-  if (!(spec.control_dt_s > 0.0) || !std::isfinite(spec.control_dt_s)) r.Fail("control_dt_s", "must be positive");
+  spec.control_dt_s = f.Required("control_dt_s").Number(Range{1e-4, 10.0});
 
-  const json& model = r.Get(j, "model", "model");
-  const std::string onnx = r.String(r.Get(model, "onnx", "model.onnx"), "model.onnx");
+  const JsonValue model_value = f.Required("model");
+  const JsonFields model(model_value.json(), file, "model", {"onnx", "input", "output"});
+  const std::string onnx = model.Required("onnx").String();
   fs::path onnx_path = onnx;
   if (onnx_path.is_relative()) onnx_path = fs::path(dir) / onnx_path;
-  if (!fs::exists(onnx_path)) r.Fail("model.onnx", "'" + onnx_path.string() + "' does not exist");
+  if (!fs::exists(onnx_path)) model.Fail("onnx", "'" + onnx_path.string() + "' does not exist");
   spec.model.onnx_path = fs::weakly_canonical(onnx_path).string();
-  if (model.contains("input")) spec.model.input = r.String(model.at("input"), "model.input");
-  if (model.contains("output")) spec.model.output = r.String(model.at("output"), "model.output");
+  if (const auto v = model.Optional("input")) spec.model.input = v->String();
+  if (const auto v = model.Optional("output")) spec.model.output = v->String();
 
-  if (j.contains("provenance")) {
-    if (!j.at("provenance").is_object()) r.Fail("provenance", "must be an object");
-    spec.provenance = j.at("provenance");
+  if (const auto v = f.Optional("provenance")) {
+    if (!v->json().is_object()) v->Fail("must be an object");
+    spec.provenance = v->json();  // free-form: how the policy was made
   }
   return spec;
 }

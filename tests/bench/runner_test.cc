@@ -1,4 +1,4 @@
-// locobench run end to end: suite checks, determinism across worker counts and runs, failures kept per episode,
+// locobench run end to end: determinism across worker counts and runs, failures kept per episode,
 // and the results directory checked against the shipped schema.
 #include "bench/runner.h"
 
@@ -15,6 +15,7 @@
 #include "common/error.h"
 #include "policies/neural/onnx_writer.h"
 #include "reports/results_json.h"
+#include "small_suite.h"
 #include "tests/temp_dir.h"
 
 namespace locobench::bench {
@@ -22,100 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::SmallSuite;
 
 fs::path TempDir(const std::string& name) {
   return locobench::testing::UniqueTempDir("runner-" + name);
 }
 
-json SmallSuite() {
-  return json::parse(R"({
-    "schema_version": 1,
-    "name": "small",
-    "robots": ["go1"],
-    "policies": ["builtin:stand", "builtin:trot"],
-    "terrains": [{"type": "flat"}, {"type": "random_uniform", "difficulties": [0.1, 0.5]}],
-    "commands": [{"name": "forward", "vx_mps": 0.4}],
-    "seeds": [3, 4],
-    "episode_length_s": 2,
-    "initial": {"joint_noise_rad": 0.02},
-    "randomisation": {"friction": [0.6, 1.0], "push": {"interval_s": 1.0, "max_velocity_mps": 0.3}}
-  })");
-}
-
-std::string SuiteError(const json& doc) {
-  try {
-    ParseSuite(doc, "suite.json");
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
-
-TEST(SuiteTest, ErrorsNameTheFieldPath) {
-  json bad = SmallSuite();
-  bad["terrains"][1]["difficulties"][1] = 1.5;
-  EXPECT_EQ(SuiteError(bad), "suite.json: terrains[1].difficulties[1]: must be in [0, 1], got 1.5");
-
-  bad = SmallSuite();
-  bad["episode_lenght_s"] = 3;
-  EXPECT_EQ(SuiteError(bad), "suite.json: episode_lenght_s: unknown field");
-
-  bad = SmallSuite();
-  bad.erase("robots");
-  EXPECT_EQ(SuiteError(bad), "suite.json: robots: is required");
-
-  bad = SmallSuite();
-  bad["policies"][0] = "builtin:gallop";
-  EXPECT_NE(SuiteError(bad).find("policies[0]: unknown built-in policy 'builtin:gallop'"), std::string::npos);
-
-  bad = SmallSuite();
-  bad["terrains"][0] = {{"type", "stairz"}};
-  EXPECT_NE(SuiteError(bad).find("terrains[0].type: unknown terrain type 'stairz'"), std::string::npos);
-
-  bad = SmallSuite();
-  bad["commands"][0] = {{"name", "s"}, {"segments", {{{"start_s", 0}}, {{"start_s", 0}, {"vx_mps", 1}}}}};
-  EXPECT_EQ(SuiteError(bad), "suite.json: commands[0].segments[1].start_s: must be later than the segment before");
-
-  bad = SmallSuite();
-  bad["randomisation"]["friction"] = {1.2, 0.5};
-  EXPECT_NE(SuiteError(bad).find("randomisation.friction: must satisfy"), std::string::npos);
-}
-
-// A command that can carry the base past a tile's edge is warned about (not an error: a policy that does not walk
-// that far is fine); flat ground, directional tiles and large enough tiles are not.
-TEST(SuiteTest, WarnsAboutTilesACommandCanWalkOff) {
-  json doc = SmallSuite();  // 2 s at 0.4 m/s: 0.8 m, well inside the default 24 × 8 m tile
-  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
-
-  doc["episode_length_s"] = 10;
-  doc["commands"].push_back({{"name", "schedule"},
-                             {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
-  doc["terrains"].push_back({{"type", "stairs_straight"}});
-  const std::vector<std::string> warnings = TileReachWarnings(ParseSuite(doc, "suite.json"));
-  ASSERT_EQ(warnings.size(), 1u);  // random_uniform only: flat is a plane, stairs_straight runs along its goal
-  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 + 0.5) = 14 m would do.
-  EXPECT_NE(warnings[0].find("terrains[1] (random_uniform): its 24 × 8 m tile ends 4 m from the spawn, and command "
-                             "'schedule' can carry the base 6.5 m in 10 s"),
-            std::string::npos)
-      << warnings[0];
-  EXPECT_NE(warnings[0].find("at least 14."), std::string::npos) << warnings[0];
-
-  doc["terrains"][1]["length_m"] = 14;
-  doc["terrains"][1]["width_m"] = 14;
-  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
-}
-
-TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
-  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
-  const auto episodes = ExpandSuite(suite);
-  ASSERT_EQ(episodes.size(), 1u * 2u * 3u * 1u * 2u);
-  EXPECT_EQ(episodes[0].id, "go1/builtin:stand/flat@0/forward/seed3");
-  // The same terrain, difficulty, command and seed give both policies the same episode seed.
-  EXPECT_EQ(episodes[0].episode_seed, episodes[6].episode_seed);
-  EXPECT_NE(episodes[0].episode_seed, episodes[1].episode_seed);
-  EXPECT_TRUE(episodes[0].keep_trace);
-  EXPECT_FALSE(episodes[1].keep_trace);
-}
 
 std::string EpisodesJson(const std::vector<reports::EpisodeRow>& rows) {
   reports::Results results;
@@ -257,20 +170,6 @@ TEST(RunnerTest, ResumeRefusesTheJournalOfAnotherSuite) {
     EXPECT_NE(std::string(error.what()).find("journal_of: was written by another suite"), std::string::npos)
         << error.what();
   }
-}
-
-TEST(SuiteTest, RepeatedNamesAndSeedsAreErrors) {
-  json bad = SmallSuite();
-  bad["seeds"] = {1, 2, 1};
-  EXPECT_EQ(SuiteError(bad), "suite.json: seeds[2]: repeats seed 1");
-  bad = SmallSuite();
-  bad["policies"] = {"builtin:trot", {{"name", "builtin:trot"}, {"params", {{"swing_height_m", 0.12}}}}};
-  EXPECT_NE(SuiteError(bad).find("policies[1]: 'builtin:trot' is listed twice"), std::string::npos);
-  bad["policies"][1]["label"] = "trot_high_swing";
-  EXPECT_EQ(SuiteError(bad), "(no error)");
-  bad = SmallSuite();
-  bad["robots"] = {"go1", "go1"};
-  EXPECT_EQ(SuiteError(bad), "suite.json: robots[1]: is listed twice");
 }
 
 }  // namespace

@@ -215,7 +215,7 @@ TEST(RobotLoaderTest, RobotJsonRejectsUnknownKeysAndWrongTypes) {
   const std::string typed = WriteTemp("typed.json", R"({"urdf": "tiny.urdf", "termination": {"max_tilt_rad": "1"}})");
   EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: has the wrong type (string)"), std::string::npos)
       << LoadError(typed);
-  const std::string good = WriteTemp("good.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kp": 30, "kd": 1}, "notes": ["free-form"]})");
+  const std::string good = WriteTemp("good.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kp": 30, "kd": 1}, "comment": ["free-form"]})");
   EXPECT_EQ(LoadError(good), "(no error)");
 }
 

@@ -115,11 +115,11 @@ TEST(TerrainRegistry, ParsesJsonAndReportsFileAndField) {
   };
   EXPECT_EQ(message(R"({"type": "flat", "difficulty": 1.5})"),
             "suite.json: terrains[0].difficulty: must be in [0, 1], got 1.5");
-  EXPECT_EQ(message(R"({"type": "flat", "dificulty": 0.5})").rfind("suite.json: terrains[0].dificulty: unknown key", 0),
+  EXPECT_EQ(message(R"({"type": "flat", "dificulty": 0.5})").rfind("suite.json: terrains[0].dificulty: unknown field (known: cell_size_m, difficulty,", 0),
             0u);
   EXPECT_EQ(message(R"({"difficulty": 0.5})").rfind("suite.json: terrains[0].type: required", 0), 0u);
   EXPECT_EQ(message(R"({"type": "gaps", "params": {"gap_width_m": "wide"}})"),
-            "suite.json: terrains[0].params.gap_width_m: must be a number, got \"wide\"");
+            "suite.json: terrains[0].params.gap_width_m: must be a number, got string");
   EXPECT_EQ(message(R"({"type": "gaps", "params": {"gap_width_m": -1}})"),
             "suite.json: terrains[0].params.gap_width_m: must be in [0, 1000], got -1");
 }

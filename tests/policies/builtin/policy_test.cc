@@ -28,7 +28,9 @@ TEST(TrotParams, JsonOverridesAndRejectsUnknownKeys) {
   try {
     FromJson(nlohmann::json::parse(R"({"body": {"kp": 1}})"), &p, "go1.json");
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "go1.json: trot.body.kp: unknown parameter");
+    EXPECT_EQ(std::string(e.what()),
+              "go1.json: trot.body.kp: unknown field (known: kd_attitude, kd_height, kd_velocity, kd_yaw_rate, "
+              "kp_attitude, kp_height)");
   }
   // Round trip.
   TrotParams q;

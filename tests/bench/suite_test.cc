@@ -1,0 +1,172 @@
+// A suite file: ParseSuite's checks (every error names the file and the field), the tile-reach warning, and the
+// expansion into episodes with stable ids and paired seeds.
+#include "bench/suite.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "common/json_fields.h"
+#include "small_suite.h"
+
+namespace locobench::bench {
+namespace {
+
+using nlohmann::json;
+using testing::SmallSuite;
+
+std::string SuiteError(const json& doc) {
+  try {
+    ParseSuite(doc, "suite.json");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(SuiteTest, ErrorsNameTheFieldPath) {
+  json bad = SmallSuite();
+  bad["terrains"][1]["difficulties"][1] = 1.5;
+  EXPECT_EQ(SuiteError(bad), "suite.json: terrains[1].difficulties[1]: must be in [0, 1], got 1.5");
+
+  bad = SmallSuite();
+  bad["episode_lenght_s"] = 3;
+  EXPECT_EQ(SuiteError(bad).rfind("suite.json: episode_lenght_s: unknown field (known: commands, description,", 0), 0u);
+
+  bad = SmallSuite();
+  bad.erase("robots");
+  EXPECT_EQ(SuiteError(bad), "suite.json: robots: is required");
+
+  bad = SmallSuite();
+  bad["policies"][0] = "builtin:gallop";
+  EXPECT_NE(SuiteError(bad).find("policies[0]: unknown built-in policy 'builtin:gallop'"), std::string::npos);
+
+  bad = SmallSuite();
+  bad["terrains"][0] = {{"type", "stairz"}};
+  EXPECT_NE(SuiteError(bad).find("terrains[0].type: unknown terrain type 'stairz'"), std::string::npos);
+
+  bad = SmallSuite();
+  bad["commands"][0] = {{"name", "s"}, {"segments", {{{"start_s", 0}}, {{"start_s", 0}, {"vx_mps", 1}}}}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: commands[0].segments[1].start_s: must be later than the segment before");
+
+  bad = SmallSuite();
+  bad["randomisation"]["friction"] = {1.2, 0.5};
+  EXPECT_EQ(SuiteError(bad), "suite.json: randomisation.friction: must be [min, max] with min ≤ max");
+}
+
+// A command that can carry the base past a tile's edge is warned about (not an error: a policy that does not walk
+// that far is fine); flat ground, directional tiles and large enough tiles are not.
+TEST(SuiteTest, WarnsAboutTilesACommandCanWalkOff) {
+  json doc = SmallSuite();  // 2 s at 0.4 m/s: 0.8 m, well inside the default 24 × 8 m tile
+  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+
+  doc["episode_length_s"] = 10;
+  doc["commands"].push_back({{"name", "schedule"},
+                             {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
+  doc["terrains"].push_back({{"type", "stairs_straight"}});
+  const std::vector<std::string> warnings = TileReachWarnings(ParseSuite(doc, "suite.json"));
+  ASSERT_EQ(warnings.size(), 1u);  // random_uniform only: flat is a plane, stairs_straight runs along its goal
+  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 + 0.5) = 14 m would do.
+  EXPECT_NE(warnings[0].find("terrains[1] (random_uniform): its 24 × 8 m tile ends 4 m from the spawn, and command "
+                             "'schedule' can carry the base 6.5 m in 10 s"),
+            std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("at least 14."), std::string::npos) << warnings[0];
+
+  doc["terrains"][1]["length_m"] = 14;
+  doc["terrains"][1]["width_m"] = 14;
+  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+}
+
+TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  const auto episodes = ExpandSuite(suite);
+  ASSERT_EQ(episodes.size(), 1u * 2u * 3u * 1u * 2u);
+  EXPECT_EQ(episodes[0].id, "go1/builtin:stand/flat@0/forward/seed3");
+  // The same terrain, difficulty, command and seed give both policies the same episode seed.
+  EXPECT_EQ(episodes[0].episode_seed, episodes[6].episode_seed);
+  EXPECT_NE(episodes[0].episode_seed, episodes[1].episode_seed);
+  EXPECT_TRUE(episodes[0].keep_trace);
+  EXPECT_FALSE(episodes[1].keep_trace);
+}
+
+TEST(SuiteTest, RepeatedNamesAndSeedsAreErrors) {
+  json bad = SmallSuite();
+  bad["seeds"] = {1, 2, 1};
+  EXPECT_EQ(SuiteError(bad), "suite.json: seeds[2]: repeats seed 1");
+  bad = SmallSuite();
+  bad["policies"] = {"builtin:trot", {{"name", "builtin:trot"}, {"params", {{"swing_height_m", 0.12}}}}};
+  EXPECT_NE(SuiteError(bad).find("policies[1]: 'builtin:trot' is listed twice"), std::string::npos);
+  bad["policies"][1]["label"] = "trot_high_swing";
+  EXPECT_EQ(SuiteError(bad), "(no error)");
+  bad = SmallSuite();
+  bad["robots"] = {"go1", "go1"};
+  EXPECT_EQ(SuiteError(bad), "suite.json: robots[1]: is listed twice");
+}
+
+// Wrong types anywhere are input errors naming the field, never a raw JSON exception (exit 3).
+TEST(SuiteTest, WrongTypesAreInputErrors) {
+  json bad = SmallSuite();
+  bad["gait"] = {{"phase_offsets", {"a", 0, 0}}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: gait.phase_offsets[0]: must be a number, got string");
+  bad = SmallSuite();
+  bad["gait"] = {{"phase_offsets", {0.5, 0}}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: gait.phase_offsets: must have 3 elements, got 2");
+  bad = SmallSuite();
+  bad["physics"] = {{"decimation", 4.5}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: physics.decimation: must be an integer, got 4.5");
+  bad = SmallSuite();
+  bad["initial"] = {{"random_yaw", "yes"}};
+  EXPECT_EQ(SuiteError(bad), "suite.json: initial.random_yaw: must be true or false, got string");
+  bad = SmallSuite();
+  bad["randomisation"]["push"] = {{"interval", 3}};
+  EXPECT_EQ(SuiteError(bad).rfind("suite.json: randomisation.push.interval: unknown field (known: interval_s,", 0), 0u);
+  // Numbers beyond a double are refused by the parser, with the file named.
+  try {
+    ParseJson(R"({"episode_length_s": 1e400})", "suite.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("suite.json: not valid JSON", 0), 0u) << e.what();
+  }
+}
+
+// A built-in policy's params are its own fields, checked when the suite is read.
+TEST(SuiteTest, BuiltinParamsAreCheckedWhenTheSuiteIsRead) {
+  json doc = SmallSuite();
+  doc["policies"] = {{{"name", "builtin:trot"}, {"params", {{"control_rate_hz", 50}}}}};
+  EXPECT_EQ(SuiteError(doc), "(no error)");
+  doc["policies"][0]["params"] = {{"control_rate", 50}};
+  EXPECT_EQ(SuiteError(doc).rfind("suite.json: policies[0].params.control_rate: unknown field (known: ", 0), 0u);
+  doc["policies"][0]["params"] = {{"stance_ratio", 1.5}};
+  EXPECT_EQ(SuiteError(doc), "suite.json: policies[0].params.stance_ratio: must be in [0.05, 0.95], got 1.5");
+  doc["policies"][0] = {{"name", "playground-go1"}, {"params", {{"x", 1}}}};
+  EXPECT_EQ(SuiteError(doc).rfind("suite.json: policies[0].params: only built-in policies take params", 0), 0u);
+}
+
+TEST(SuiteTest, SeedsMayBeACount) {
+  json doc = SmallSuite();
+  doc["seeds"] = 3;
+  EXPECT_EQ(ParseSuite(doc, "suite.json").seeds, (std::vector<std::uint64_t>{0, 1, 2}));
+  doc["seeds"] = 0;
+  EXPECT_EQ(SuiteError(doc), "suite.json: seeds: must be an integer in [1, 1e+06], got 0");
+}
+
+// The resolved suite in results.json has every section with its defaults filled in.
+TEST(SuiteTest, TheResolvedSuiteHasEverySection) {
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  EXPECT_EQ(suite.resolved["physics"]["decimation"], 4);
+  EXPECT_EQ(suite.resolved["gait"]["frequency_hz"], 2.0);
+  EXPECT_EQ(suite.resolved["randomisation"]["friction"], json({0.6, 1.0}));
+  EXPECT_EQ(suite.resolved["randomisation"]["push"]["interval_s"], 1.0);
+  EXPECT_EQ(suite.resolved["randomisation"]["motor_strength"], json({1.0, 1.0}));
+  EXPECT_FALSE(ParseSuite([] {
+                 json doc = SmallSuite();
+                 doc.erase("randomisation");
+                 return doc;
+               }(),
+                          "suite.json")
+                   .resolved["randomisation"]
+                   .contains("push"));
+}
+
+}  // namespace
+}  // namespace locobench::bench
