@@ -3,6 +3,13 @@ locobench_room_needs(episodes reports)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 add_library(locobench_bench ${bench_sources})
+# The commit the binary is built from, for results.json and --version (refreshed at every build).
+add_custom_target(locobench_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.h)
+add_dependencies(locobench_bench locobench_build_commit)
+target_include_directories(locobench_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(locobench_bench PUBLIC locobench_episodes locobench_neural locobench_reports CLI11::CLI11
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(locobench_bench PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "bench/command.h"
+#include "build_commit.h"
 
 #ifndef LOCOBENCH_VERSION
 #define LOCOBENCH_VERSION "0"
@@ -22,31 +23,16 @@
 #endif
 
 namespace locobench::bench {
-namespace {
-
-std::string Run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 256> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out += buffer.data();
-  if (pclose(pipe) != 0) return "";
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  return out;
-}
-
-}  // namespace
 
 std::string Version() { return LOCOBENCH_VERSION; }
 std::string BuildType() { return LOCOBENCH_BUILD_TYPE; }
 std::string BulletVersion() { return LOCOBENCH_BULLET_VERSION; }
 
-std::string GitCommit() {
-  const std::string git = "git -C '" + DataRoot() + "' ";
-  const std::string commit = Run(git + "rev-parse HEAD 2>/dev/null");
-  if (commit.empty()) return "";
-  const std::string status = Run(git + "status --porcelain --untracked-files=no 2>/dev/null");
-  return status.empty() ? commit : commit + "+dirty";
+std::string GitCommit() { return LOCOBENCH_GIT_COMMIT; }
+
+std::string VersionLine() {
+  const std::string commit = GitCommit().empty() ? "unknown" : GitCommit();
+  return "locobench " + Version() + " (commit " + commit + ", " + BuildType() + " build, Bullet " + BulletVersion() + ")";
 }
 
 std::string HostName() {

@@ -7,15 +7,12 @@
 #include "bench/robot_command.h"
 #include "bench/run_command.h"
 #include "bench/terrain_command.h"
+#include "bench/build_info.h"
 #include "common/error.h"
-
-#ifndef LOCOBENCH_VERSION
-#define LOCOBENCH_VERSION "0"
-#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"locobench: a benchmark for legged-robot locomotion policies in Bullet"};
-  app.set_version_flag("--version", LOCOBENCH_VERSION);
+  app.set_version_flag("--version", locobench::bench::VersionLine());
   app.require_subcommand(1);
   locobench::bench::AddRunCommand(app);
   locobench::bench::AddRobotCommand(app);

@@ -74,7 +74,7 @@ class TerrainCache {
     std::mutex mutex;
     bool made = false;
     std::shared_ptr<const terrains::Heightfield> terrain;  // nullptr: the flat plane
-    size_t remaining = 0;                                   // episodes still to walk on it
+    size_t remaining = 0;                                  // episodes still to walk on it
   };
   const Suite& suite_;
   std::mutex mutex_;

@@ -13,7 +13,8 @@ bool StandReport::stood() const {
   constexpr double kMaxTiltRad = 5.0 * M_PI / 180.0;
   const bool height_ok = std::abs(base_height_mean_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m &&
                          std::abs(base_height_min_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m;
-  const bool feet_ok = std::all_of(final_foot_force_N.begin(), final_foot_force_N.end(), [](double f) { return f > 0.0; });
+  const bool feet_ok =
+      std::all_of(final_foot_force_N.begin(), final_foot_force_N.end(), [](double f) { return f > 0.0; });
   return !non_finite && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
          other_links_in_contact.empty();
 }

@@ -16,7 +16,7 @@ namespace locobench::bench {
 
 struct StandOptions {
   double seconds = 10.0;
-  double settle_s = 1.0;                // statistics start after this (the drop from spawn height)
+  double settle_s = 1.0;  // statistics start after this (the drop from spawn height)
   sim::WorldConfig world;
   const terrains::Heightfield* terrain = nullptr;  // nullptr: flat ground
   Eigen::Vector2d spawn_xy_m = Eigen::Vector2d::Zero();
@@ -26,17 +26,17 @@ struct StandReport {
   double seconds = 0.0;
   double settle_s = 0.0;
   double nominal_base_height_m = 0.0;
-  double ground_height_m = 0.0;         // terrain height under the spawn point
-  double base_height_min_m = 0.0;       // over t ≥ settle_s, above ground_height_m
+  double ground_height_m = 0.0;    // terrain height under the spawn point
+  double base_height_min_m = 0.0;  // over t ≥ settle_s, above ground_height_m
   double base_height_mean_m = 0.0;
   double base_height_final_m = 0.0;
-  double max_tilt_rad = 0.0;            // over t ≥ settle_s
+  double max_tilt_rad = 0.0;                                // over t ≥ settle_s
   std::array<double, 4> foot_contact_fraction{0, 0, 0, 0};  // share of steps after settle with contact force > 0
   std::array<double, 4> final_foot_force_N{0, 0, 0, 0};
-  std::vector<std::string> other_links_in_contact;          // any time after settle
-  bool non_finite = false;              // any state value went NaN or infinite
-  std::string ended_early;              // why the run ended before `seconds` (robot.json's terminations), or empty
-  double simulated_s = 0.0;             // how long it ran
+  std::vector<std::string> other_links_in_contact;  // any time after settle
+  bool non_finite = false;                          // any state value went NaN or infinite
+  std::string ended_early;   // why the run ended before `seconds` (robot.json's terminations), or empty
+  double simulated_s = 0.0;  // how long it ran
   bool gravity_compensation = false;
 
   // The standing criteria: the whole time without a termination, tilt < 5°, base height within 15 % of nominal, all

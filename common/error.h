@@ -30,7 +30,7 @@ class InternalError : public std::logic_error {
 
 }  // namespace locobench
 
-#define LOCO_DEMAND(condition, message)                                                \
-  do {                                                                                 \
+#define LOCO_DEMAND(condition, message)                                                           \
+  do {                                                                                            \
     if (!(condition)) ::locobench::ThrowInternalError(#condition, __FILE__, __LINE__, (message)); \
   } while (false)

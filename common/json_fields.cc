@@ -66,7 +66,8 @@ bool JsonValue::Bool() const {
 double JsonValue::Number(Range range) const {
   if (!value_->is_number()) Fail("must be a number, got " + TypeOf(*value_));
   const double value = value_->get<double>();
-  if (!std::isfinite(value) || !range.Contains(value)) Fail("must be " + range.Describe() + ", got " + FormatNumber(value));
+  if (!std::isfinite(value) || !range.Contains(value))
+    Fail("must be " + range.Describe() + ", got " + FormatNumber(value));
   return value;
 }
 
@@ -82,7 +83,8 @@ std::int64_t JsonValue::Integer(Range range) const {
     return value;
   }
   const double value = Number();
-  if (value != std::floor(value) || std::abs(value) > 9.007199254740992e15) Fail("must be an integer, got " + FormatNumber(value));
+  if (value != std::floor(value) || std::abs(value) > 9.007199254740992e15)
+    Fail("must be an integer, got " + FormatNumber(value));
   if (!range.Contains(value)) Fail("must be an integer " + range.Describe() + ", got " + FormatNumber(value));
   return static_cast<std::int64_t>(value);
 }
@@ -177,7 +179,8 @@ void JsonReader::Visit(const char* key, double* value, Range range) {
 }
 
 void JsonReader::Visit(const char* key, int* value, Range range) {
-  const Range bounded{std::max(range.lo, static_cast<double>(INT32_MIN)), std::min(range.hi, static_cast<double>(INT32_MAX))};
+  const Range bounded{std::max(range.lo, static_cast<double>(INT32_MIN)),
+                      std::min(range.hi, static_cast<double>(INT32_MAX))};
   if (const auto v = Take(key)) *value = static_cast<int>(v->Integer(bounded));
 }
 

@@ -98,8 +98,8 @@ const robots::RobotState& Episode::state() const { return world_->state(); }
 void Episode::PrepareObservation() {
   Observe(world_->state(), terms_, setup_.terrain, &obs_);
   command_segment_ = SegmentAt(setup_.commands, obs_.time_s);
-  obs_.command = setup_.commands.empty() ? VelocityCommand{}
-                                         : setup_.commands[static_cast<size_t>(command_segment_)].command;
+  obs_.command =
+      setup_.commands.empty() ? VelocityCommand{} : setup_.commands[static_cast<size_t>(command_segment_)].command;
   obs_.gait = setup_.gait;
 }
 
@@ -169,8 +169,8 @@ void Episode::Fail(const std::string& what) {
 metrics::EpisodeRecord RunEpisode(const EpisodeSetup& setup, policies::Policy& policy) {
   std::unique_ptr<Episode> episode;
   try {
-    episode = std::make_unique<Episode>(
-        setup, ControlDecimation(policy, setup.world.dt_s, setup.fallback_decimation), policy.required_terms());
+    episode = std::make_unique<Episode>(setup, ControlDecimation(policy, setup.world.dt_s, setup.fallback_decimation),
+                                        policy.required_terms());
     policy.Reset(MixSeed(setup.seed, HashName("episode.policy")));
     while (!episode->done()) episode->Step(policy.Act(episode->observation()));
   } catch (const std::exception& error) {

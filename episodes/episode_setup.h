@@ -61,7 +61,7 @@ struct EpisodeSetup {
   Randomisation randomisation;
   std::optional<double> goal_yaw_rad;  // directional tiles (terrains::ResolvedTerrain), recorded for success
   double goal_distance_m = 0.0;
-  std::uint64_t seed = 0;     // seeds the episode's generators and the policy
+  std::uint64_t seed = 0;      // seeds the episode's generators and the policy
   bool record_samples = true;  // false: keep no per-step samples (training reads the state as it goes)
 };
 

@@ -1,4 +1,4 @@
-// Mechanical power and cost of transport (WTW go1_gym_learn/eval_metrics/metrics.py; reference-facts §6).
+// Mechanical power and cost of transport (walk-these-ways go1_gym_learn/eval_metrics/metrics.py).
 // Sums over the N steady samples (settle_window.h), joints j in q order:
 //   mech_power_w      = (1/N) Σ_i Σ_j |τ_j,i · q̇_j,i|                       [W]
 //     Absolute value per joint: negative (braking) work is not recovered by the motors.

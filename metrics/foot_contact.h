@@ -1,5 +1,5 @@
 // Foot contact metrics. Foot f is "in contact" at a sample when state.foot_normal_force_N[f] > 1 N (Isaac Lab
-// feet_slide's threshold; reference-facts §6). Feet are indexed 0 FL, 1 FR, 2 RL, 3 RR; foot = kAllFeet pools them.
+// feet_slide's threshold, isaaclab envs/mdp/rewards.py). Feet are indexed 0 FL, 1 FR, 2 RL, 3 RR; foot = kAllFeet pools them.
 // All sums run over the steady samples (settle_window.h).
 //
 //   duty_factor (foot f) = (steady samples with f in contact) / (steady samples)   [-]
@@ -9,7 +9,7 @@
 //     many feet are down, so gaits compare. No foot ever in contact: missing, "no foot contact".
 //   contact_schedule_agreement = mean over (steady sample i, foot f with finite desired_contact C_f,i) of
 //     1 − |C_f,i − contact_f,i|   [-], contact ∈ {0, 1}; 1 = the feet follow the commanded gait (WTW's C(t),
-//     reference-facts §5). Missing, "no gait commanded", when desired_contact is never finite.
+//     policies/gait_clock.h, scored by the episode engine with the one gait clock). Missing, "no gait commanded", when desired_contact is never finite.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Swing-phase foot heights (the seed's Fig. 7 foot-end height; MuJoCo Playground's swing peak, reference-facts §6).
+// Swing-phase foot heights (the seed's Fig. 7 foot-end height; MuJoCo Playground's swing peak, locomotion/go1/joystick.py).
 //
 // h_f,i = p_WF,z − terrain_height_under_foot_m[f] at sample i: height of foot f's frame origin over the terrain
 // directly under it [m] (the foot frame of robot.json, e.g. the Go1's foot-sphere centre, so a foot resting on the

@@ -1,4 +1,4 @@
-// Velocity-tracking errors (Isaac Lab envs/mdp/commands/velocity_command.py metrics; reference-facts §6).
+// Velocity-tracking errors (Isaac Lab envs/mdp/commands/velocity_command.py metrics).
 //
 // Per steady sample i (settle_window.h), with the command c_i (EpisodeRecord VelocityCommand, yaw-aligned frame Y) and
 // the measured base velocity v_i in Y (base_frames.h):

@@ -1,6 +1,6 @@
 // The gait clock: one clock g ∈ [0, 1) advanced by the gait frequency, four foot phases offset from it by (p, o, b), a
 // stance/swing remapping by the stance ratio (duty factor) d, and the smooth desired-contact signal C(t) built from
-// normal CDFs (σ = 0.07), as walk-these-ways defines them (reference-facts §5).
+// normal CDFs (σ = 0.07), as walk-these-ways defines them (go1_gym/envs/base/legged_robot.py, _step_contact_targets).
 //
 // One clock for everyone who needs the gait's timing: builtin:trot drives its feet by it, a neural policy's gait_clock
 // input is read from it, and the episode engine scores contact_schedule_agreement against it. They all follow the

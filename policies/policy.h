@@ -16,7 +16,7 @@
 
 namespace locobench::policies {
 
-// Commanded gait (walk-these-ways parameters, reference-facts §5). Policies that have no gait input ignore it.
+// Commanded gait (walk-these-ways' gait parameters, go1_gym/envs/base/legged_robot.py). Policies that have no gait input ignore it.
 struct GaitCommand {
   double frequency_hz = 2.0;
   std::array<double, 3> phase_offsets{0.5, 0.0, 0.0};  // (p, o, b): trot (0.5,0,0), bound (0,0.5,0), pace (0,0,0.5)

@@ -384,7 +384,7 @@ def joint_xml(name, kind, parent, child, xyz, axis=None, limit=None):
 LEGS = [("FR", 1.0, -1.0), ("FL", 1.0, 1.0), ("RR", -1.0, -1.0), ("RL", -1.0, 1.0)]  # Unitree order: name, sx, sy
 HALF_PI = "1.5707963267949"
 
-# Joint ranges [rad]: Go1's (reference-facts §1) except the knee's fold limit, reduced for Ask1's thicker links.
+# Joint ranges [rad]: Go1's (Unitree go1_description) except the knee's fold limit, reduced for Ask1's thicker links.
 ASK1_HIP_RANGE = (-0.863, 0.863)
 ASK1_THIGH_RANGE = (-0.686, 4.501)
 ASK1_CALF_RANGE = (-2.70, -0.888)
@@ -437,11 +437,11 @@ def write_ask1_urdf(path):
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# Go1 (robots/go1/go1.urdf) from the numbers of Unitree's go1_description as listed in the project's reference facts
+# Go1 (robots/go1/go1.urdf) from the numbers of Unitree's go1_description 
 # (unitreerobotics/unitree_ros robots/go1_description/urdf/go1.urdf). The FR leg is given; the rotors (0.089 kg each,
 # fixed links in Unitree's file) are folded into their carrier links as small discs: Unitree's rotor inertia, 1.11842e-4
 # kg m^2 about the rotor axis and 5.9647e-5 kg m^2 about the two transverse axes (Unitree's go1.urdf rotor links, read
-# in the example-robot-data copy under /work/shared/urdf-corpus), plus the parallel-axis term of the offset.
+# in Gepetto/example-robot-data's copy of it), plus the parallel-axis term of the offset.
 
 GO1_ROTOR_KG = 0.089
 GO1_ROTOR_AXIAL_KGM2 = 1.11842e-4

@@ -25,7 +25,7 @@ std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightf
   const double cell = hf.cell_size_m();
   const double lo = hf.min_height_m();
   const double hi = hf.max_height_m();
-  // Bullet centres the heightfield shape on its AABB (pitfall 9): x, y about the middle of the grid, z about the
+  // Bullet centres the heightfield shape on its AABB (docs/bullet.md §9): x, y about the middle of the grid, z about the
   // middle of [min, max]. Placing the object at that centre puts sample (ix, iy) at origin + (ix, iy)·cell, z = h.
   const Eigen::Vector2d centre = hf.origin_m() + 0.5 * hf.size_m();
   const double z_mid = 0.5 * (lo + hi);

@@ -127,7 +127,7 @@ MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, 
     }
   }
   body->finalizeMultiDof();
-  // Bullet's defaults (bullet-multibody.md pitfalls 1 and 2): damping 0.04 on every link, velocities clamped at 100.
+  // Bullet's defaults (docs/bullet.md §1, §2): damping 0.04 on every link, velocities clamped at 100.
   body->setLinearDamping(0.0);
   body->setAngularDamping(0.0);
   body->setMaxCoordinateVelocity(1e6);
@@ -164,7 +164,7 @@ MultiBodyParts BuildMultiBody(const robots::RobotModel& model, double friction, 
     parts.colliders[i] = std::move(collider);
   }
 
-  // Joint damping, friction and limits of a btMultibodyLink are not used by the solver (pitfall 4): limits need
+  // Joint damping, friction and limits of a btMultibodyLink are not used by the solver (docs/bullet.md §4): limits need
   // constraints.
   for (const robots::Joint& joint : model.joints()) {
     if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper)) continue;

@@ -76,7 +76,7 @@ struct World::Impl {
       heightfield_ground = MakeHeightfieldGround(*terrain);
       ground = GroundCollisionObject(*heightfield_ground);
     }
-    // Bullet multiplies the friction of the two bodies in contact (pitfall 10): the robot's is 1, the ground's
+    // Bullet multiplies the friction of the two bodies in contact (docs/bullet.md §10): the robot's is 1, the ground's
     // is the configured coefficient.
     ground->setFriction(config.friction);
     ground->setRestitution(0.0);
@@ -111,7 +111,7 @@ struct World::Impl {
     const Eigen::VectorXd& limit = model.config().effort_limit;
     state.tau = tau_requested.cwiseMax(-limit).cwiseMin(limit);
     btMultiBody* body = parts.body.get();
-    // addJointTorque is cleared after every internal step (pitfall 3): apply, then take exactly one step.
+    // addJointTorque is cleared after every internal step (docs/bullet.md §3): apply, then take exactly one step.
     for (const robots::Joint& joint : model.joints()) body->addJointTorque(joint.child_link - 1, state.tau[joint.q_index]);
     world->stepSimulation(config.dt_s, 0, config.dt_s);
     state.time_s += config.dt_s;

@@ -1,4 +1,4 @@
-// legged_gym's height scan (reference-facts §3): 17 × 11 = 187 points on a 0.1 m grid, x −0.8..0.8 and y −0.5..0.5
+// legged_gym's height scan (legged_robot_config.py measured_points_x/y, legged_robot.py _get_heights): 17 × 11 = 187 points on a 0.1 m grid, x −0.8..0.8 and y −0.5..0.5
 // about the base, rotated by the base yaw only. Point k = ix·11 + iy (x outer, y inner: torch.meshgrid 'ij' order of
 // legged_gym's _init_height_points). The observation value is clip(base_z − 0.5 − h, −1, 1) · 5.
 //

@@ -1,7 +1,7 @@
 // builtin:stand — holds the default pose with the joint PD and adds the static joint torques that carry the robot's
 // weight on its four feet: τ = ∂V/∂q − Σ_feet J_footᵀ f_foot, V the potential energy of every link, f_foot vertical
 // forces that carry m·g with no moment about the centre of mass (the minimum-norm solution). Without it a Go1-sized
-// robot sags from 0.33 m to about 0.24 m at Kp 20 (bullet-multibody note 14). It works from the robot's kinematic
+// robot sags from 0.33 m to about 0.24 m at Kp 20 (docs/bullet.md §14). It works from the robot's kinematic
 // tree, so any robot with four feet (robot.json foot_links) stands, whatever its leg layout.
 // Observes: joint positions, projected gravity (IMU attitude). Nothing privileged.
 #pragma once

@@ -39,10 +39,18 @@ void ObservationBuilder::Reset(std::uint64_t seed) {
 void ObservationBuilder::RawTerm(const ObsTermSpec& term, const Observation& obs, Eigen::VectorXd* out) const {
   const int nj = static_cast<int>(q_index_.size());
   switch (term.term) {
-    case ObsTerm::kBaseLinearVelocity: *out = obs.v_B; break;
-    case ObsTerm::kBaseAngularVelocity: *out = obs.w_B; break;
-    case ObsTerm::kProjectedGravity: *out = obs.projected_gravity_B; break;
-    case ObsTerm::kBaseOrientation: *out = obs.R_WB_wxyz; break;
+    case ObsTerm::kBaseLinearVelocity:
+      *out = obs.v_B;
+      break;
+    case ObsTerm::kBaseAngularVelocity:
+      *out = obs.w_B;
+      break;
+    case ObsTerm::kProjectedGravity:
+      *out = obs.projected_gravity_B;
+      break;
+    case ObsTerm::kBaseOrientation:
+      *out = obs.R_WB_wxyz;
+      break;
     case ObsTerm::kVelocityCommand:
       *out = Eigen::Vector3d(obs.command.vx_mps, obs.command.vy_mps, obs.command.yaw_rate_radps);
       break;
@@ -54,7 +62,9 @@ void ObservationBuilder::RawTerm(const ObsTermSpec& term, const Observation& obs
       LOCO_DEMAND(obs.qd.size() == nq_, "Observation::qd is not in the robot's q size");
       for (int k = 0; k < nj; ++k) (*out)(k) = obs.qd(q_index_[static_cast<size_t>(k)]);
       break;
-    case ObsTerm::kLastAction: *out = last_action_; break;
+    case ObsTerm::kLastAction:
+      *out = last_action_;
+      break;
     case ObsTerm::kHeightScan:
       LOCO_DEMAND(obs.height_scan.size() == term.size, "Observation::height_scan has " +
                                                            std::to_string(obs.height_scan.size()) +

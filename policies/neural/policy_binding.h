@@ -1,6 +1,6 @@
 // A policy package's spec bound to one robot: joint names resolved to the robot's q indices, the pose actions are
-// offsets from, and the mapping of a network output back to joint targets and gains. Shared by NeuralPolicy (evaluation)
-// and the trainer, so that a trained network drives the robot exactly as its exported package will.
+// offsets from, and the mapping of a network output back to joint targets and gains. Shared by NeuralPolicy
+// (evaluation) and the trainer, so that a trained network drives the robot exactly as its exported package will.
 #pragma once
 
 #include <Eigen/Core>

@@ -70,6 +70,15 @@ TEST(CliTest, BadTerrainArgumentsExitTwoNamingTheParameter) {
   EXPECT_NE(r.output.find("difficulty"), std::string::npos) << r.output;
 }
 
+// --version names the commit the binary was built from, as results.json's context does (bench/build_info.h).
+TEST(CliTest, VersionNamesTheBuild) {
+  const Result r = Locobench("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output.rfind("locobench ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("(commit "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" build, Bullet "), std::string::npos) << r.output;
+}
+
 TEST(CliTest, BadSuiteExitsTwoNamingTheField) {
   const auto dir = locobench::testing::UniqueTempDir("cli-bad-suite");
   const auto path = dir / "bad_suite.json";

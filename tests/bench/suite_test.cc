@@ -60,12 +60,14 @@ TEST(SuiteTest, WarnsAboutTilesACommandCanWalkOff) {
   EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
 
   doc["episode_length_s"] = 10;
-  doc["commands"].push_back({{"name", "schedule"},
-                             {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
+  doc["commands"].push_back(
+      {{"name", "schedule"},
+       {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
   doc["terrains"].push_back({{"type", "stairs_straight"}});
   const std::vector<std::string> warnings = TileReachWarnings(ParseSuite(doc, "suite.json"));
   ASSERT_EQ(warnings.size(), 1u);  // random_uniform only: flat is a plane, stairs_straight runs along its goal
-  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 + 0.5) = 14 m would do.
+  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 +
+  // 0.5) = 14 m would do.
   EXPECT_NE(warnings[0].find("terrains[1] (random_uniform): its 24 × 8 m tile ends 4 m from the spawn, and command "
                              "'schedule' can carry the base 6.5 m in 10 s"),
             std::string::npos)
@@ -158,12 +160,13 @@ TEST(SuiteTest, TheResolvedSuiteHasEverySection) {
   EXPECT_EQ(suite.resolved["randomisation"]["friction"], json({0.6, 1.0}));
   EXPECT_EQ(suite.resolved["randomisation"]["push"]["interval_s"], 1.0);
   EXPECT_EQ(suite.resolved["randomisation"]["motor_strength"], json({1.0, 1.0}));
-  EXPECT_FALSE(ParseSuite([] {
-                 json doc = SmallSuite();
-                 doc.erase("randomisation");
-                 return doc;
-               }(),
-                          "suite.json")
+  EXPECT_FALSE(ParseSuite(
+                   [] {
+                     json doc = SmallSuite();
+                     doc.erase("randomisation");
+                     return doc;
+                   }(),
+                   "suite.json")
                    .resolved["randomisation"]
                    .contains("push"));
 }

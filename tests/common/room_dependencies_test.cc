@@ -1,5 +1,6 @@
-// design.md's one-way dependencies, checked on the sources (as MuJoCo checks its engine with a grep): Bullet only in
-// sim/, metrics/ and reports/ never see Bullet or policies, robots/ and terrains/ never see sim/.
+// docs/architecture.md's one-way dependencies, checked on the sources (as MuJoCo checks its engine with a grep): Bullet
+// only in sim/, metrics/ and reports/ never see Bullet or policies, robots/ and terrains/ never see sim/, the episode
+// engine never sees reports/ or bench/, and the trainer never sees bench/.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -44,7 +45,7 @@ void ExpectNoInclude(const std::string& room, const std::function<bool(const std
 }
 
 TEST(RoomDependenciesTest, BulletStaysInSim) {
-  for (const std::string room : {"common", "robots", "terrains", "policies", "metrics", "reports", "bench"}) {
+  for (const std::string room : {"common", "robots", "terrains", "policies", "metrics", "episodes", "reports", "bench"}) {
     ExpectNoInclude(room, IsBullet, "Bullet belongs to sim/ only");
   }
 }
@@ -77,6 +78,27 @@ TEST(RoomDependenciesTest, LowerRoomsDoNotReachUp) {
   ExpectNoInclude("terrains", upper, "terrains/ is below every other room");
   ExpectNoInclude("policies", [](const std::string& h) { return h.rfind("sim/", 0) == 0 || h.rfind("bench/", 0) == 0; },
                   "policies never use the simulator");
+}
+
+TEST(RoomDependenciesTest, TheEpisodeEngineServesBenchAndTrainButUsesNeither) {
+  auto above = [](const std::string& h) {
+    return h.rfind("reports/", 0) == 0 || h.rfind("bench/", 0) == 0 || h.rfind("train/", 0) == 0;
+  };
+  ExpectNoInclude("episodes", above, "episodes/ is below bench/ and train/, and reports read what it records");
+  if (fs::exists(fs::path(LOCOBENCH_SOURCE_DIR) / "train")) {
+    ExpectNoInclude("train", [](const std::string& h) { return h.rfind("bench/", 0) == 0; },
+                    "the trainer steps the episode engine, never the command line");
+  }
+}
+
+TEST(RoomDependenciesTest, CommonUsesNoOtherRoom) {
+  auto room = [](const std::string& h) {
+    for (const char* r : {"robots/", "terrains/", "sim/", "policies/", "metrics/", "episodes/", "reports/", "bench/"}) {
+      if (h.rfind(r, 0) == 0) return true;
+    }
+    return false;
+  };
+  ExpectNoInclude("common", room, "common/ is below every room");
 }
 
 }  // namespace

@@ -60,8 +60,7 @@ void ExpectSameStates(const metrics::EpisodeRecord& a, const metrics::EpisodeRec
     const robots::RobotState& x = a.samples[i].state;
     const robots::RobotState& y = b.samples[i].state;
     ASSERT_EQ(x.time_s, y.time_s) << "sample " << i;
-    ASSERT_TRUE(x.p_WB == y.p_WB && x.R_WB.coeffs() == y.R_WB.coeffs() && x.q == y.q && x.qd == y.qd &&
-                x.tau == y.tau)
+    ASSERT_TRUE(x.p_WB == y.p_WB && x.R_WB.coeffs() == y.R_WB.coeffs() && x.q == y.q && x.qd == y.qd && x.tau == y.tau)
         << "sample " << i;
   }
 }

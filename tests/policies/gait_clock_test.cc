@@ -1,4 +1,4 @@
-// Gait clock and phases against the walk-these-ways formulas (reference-facts §5).
+// Gait clock and phases against the walk-these-ways formulas (go1_gym/envs/base/legged_robot.py).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -158,7 +158,7 @@ TEST(HeightfieldGround, FastTouchdownIsPushedOutNotThrough) {
 }
 
 TEST(HeightfieldGround, ObjectIsPlacedWithBulletsRecentring) {
-  // An off-centre origin and a height range away from zero: pitfall 9's offset and scaling.
+  // An off-centre origin and a height range away from zero: docs/bullet.md §9's offset and scaling.
   std::vector<double> heights(5 * 4);
   for (int i = 0; i < 20; ++i) heights[i] = 3.0 + 0.01 * i;
   const Heightfield hf(5, 4, 0.25, {10.0, -7.0}, heights);
