@@ -1,7 +1,7 @@
 // Error tiers shared by every room (design.md "Conventions"):
 //  - InputError: bad user input (a file, a field, a flag). The command line prints what() and exits 2.
 //  - LOCO_DEMAND: an internal invariant. Always checked, also in Release builds; throws InternalError.
-// A diverging simulation is neither: it becomes an episode status (see sim/ and bench/).
+// A diverging simulation is neither: it becomes an episode status (see episodes/episode.h).
 #pragma once
 
 #include <stdexcept>

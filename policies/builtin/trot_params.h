@@ -21,7 +21,7 @@ struct TrotParams {
   double contact_sigma = 0.07;    // σ of the desired-contact smoothing
   bool use_gait_command = false;  // take f, offsets, d, swing and body height from Observation::gait instead
   double stand_time_s = 0.5;      // all feet in stance at the start of an episode, to settle [s]
-  double control_rate_hz = 50.0;  // the policy's control rate; bench/ runs it at this rate (a multiple of physics)
+  double control_rate_hz = 50.0;  // the policy's control rate; the episode engine runs it at this rate (whole physics steps)
 
   // Stance shape and height (0: derived from the model's default pose and nominal base height).
   double stance_width_m = 0.0;    // W [m]
