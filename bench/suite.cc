@@ -342,6 +342,9 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["randomisation"] = WriteJsonObject(randomisation);
   r["gait"] = WriteJsonObject(suite.gait);
   r["traces"] = traces;
+  // Which ground each terrain had (stepped types: exact unless the suite asked for the heightfield).
+  for (size_t i = 0; i < suite.terrains.size(); ++i)
+    r["terrains"][i]["ground"] = terrains::ResolveTerrain(suite.terrains[i].spec).ground;
   return suite;
 }
 

@@ -27,6 +27,7 @@ struct TerrainArgs {
   double length_m = 0.0;
   double width_m = 0.0;
   double cell_size_m = 0.0;
+  std::string ground;               // "", "exact", "heightfield"
   std::vector<std::string> params;  // NAME=VALUE
   std::string png_path;
   std::string json_path;            // "-": stdout
@@ -40,6 +41,7 @@ std::string FlagOf(const std::string& field) {
   if (field == "length_m") return "--length";
   if (field == "width_m") return "--width";
   if (field == "cell_size_m") return "--cell";
+  if (field == "ground") return "--ground";
   if (field.rfind("params.", 0) == 0) return "--param " + field.substr(7);
   return field;
 }
@@ -51,6 +53,7 @@ terrains::TerrainSpec SpecFromArgs(const TerrainArgs& args) {
   spec.length_m = args.length_m;
   spec.width_m = args.width_m;
   spec.cell_size_m = args.cell_size_m;
+  spec.ground = args.ground;
   for (const std::string& item : args.params) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
@@ -69,8 +72,9 @@ terrains::TerrainSpec SpecFromArgs(const TerrainArgs& args) {
 void PrintTypes() {
   for (const auto& info : terrains::TerrainTypes()) {
     const auto& g = info.default_geometry;
-    std::printf("%-20s %s\n%20s default tile %g x %g m, cell %g m%s\n", info.name.c_str(), info.summary.c_str(), "",
-                g.length_m, g.width_m, g.cell_size_m, info.directional ? ", directional (+x)" : "");
+    std::printf("%-20s %s\n%20s default tile %g x %g m, cell %g m%s%s\n", info.name.c_str(), info.summary.c_str(), "",
+                g.length_m, g.width_m, g.cell_size_m, info.directional ? ", directional (+x)" : "",
+                info.stepped ? ", exact ground" : "");
     for (std::size_t i = 0; i < info.param_names.size(); ++i)
       std::printf("%20s   %-20s %s\n", "", info.param_names[i].c_str(), info.param_docs[i].c_str());
   }
@@ -133,6 +137,12 @@ void Run(const TerrainArgs& args) {
   std::printf("  size %.3f x %.3f m, %d x %d samples, cell %g m, vertical quantum %g m\n", hf->size_m().x(),
               hf->size_m().y(), hf->nx(), hf->ny(), g.cell_size_m, g.vertical_quantum_m);
   std::printf("  height min %.4f m, max %.4f m\n", hf->min_height_m(), hf->max_height_m());
+  if (hf->steps() != nullptr) {
+    std::printf("  ground exact: %d x %d flat cells (vertical risers), HeightAt reads them\n", hf->steps()->nx(),
+                hf->steps()->ny());
+  } else {
+    std::printf("  ground heightfield: the samples, linear between them\n");
+  }
   std::printf("  spawn (%.3f, %.3f, %.4f) m, goal %s\n", spawn.x(), spawn.y(), spawn.z(),
               resolved.goal_yaw_rad ? "+x (yaw 0)" : "none (radial)");
   std::printf("  parameters:\n");
@@ -158,6 +168,8 @@ void AddTerrainCommand(CLI::App& root) {
   command->add_option("--length", args->length_m, "tile length along x [m] (default: the type's, 8; stairs_straight 24)");
   command->add_option("--width", args->width_m, "tile width along y [m] (default 8)");
   command->add_option("--cell", args->cell_size_m, "cell size [m] (default 0.1; stairs 0.02)");
+  command->add_option("--ground", args->ground,
+                      "stepped types: 'exact' (default: flat cells and vertical risers) or 'heightfield' (the samples)");
   command->add_option("--param", args->params,
                       "set a physical parameter directly, NAME=VALUE (repeatable), e.g. --param step_height_m=0.18");
   command->add_option("--png", args->png_path, "write a PNG picture (colour map, height and length scale bars)");

@@ -8,12 +8,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "benchmarks/benchmark_robots.h"
 #include "common/random.h"
 #include "episodes/episode.h"
 #include "episodes/spawn.h"
 #include "metrics/metric_registry.h"
 #include "policies/builtin/builtin_policy.h"
-#include "robots/robot_loader.h"
 #include "sim/world.h"
 #include "terrains/terrain_registry.h"
 
@@ -21,11 +21,7 @@ namespace {
 
 using namespace locobench;
 
-const robots::RobotModel& Robot(int index) {
-  static const robots::RobotModel go1 = robots::LoadRobot("go1");
-  static const robots::RobotModel ask1 = robots::LoadRobot("ask1");
-  return index == 0 ? go1 : ask1;
-}
+using benchmarks::Robot;
 
 // 0 flat (plane), 1 random_uniform d = 0.3, 2 stairs_straight 8 cm: the smoke suite's terrains.
 std::unique_ptr<terrains::Heightfield> Scene(int index) {

@@ -11,13 +11,42 @@
 #include "common/gravity.h"
 #include "sim/heightfield_ground_bullet.h"
 #include "sim/one_sided_ground_contact.h"
+#include "sim/step_ground.h"
 
 namespace locobench::sim {
 
 btCollisionObject* GroundCollisionObject(HeightfieldGround& ground) { return ground.object.get(); }
 
+namespace {
+
+// Exact geometry, in world coordinates: the object sits at the origin.
+std::unique_ptr<HeightfieldGround> MakeStepGround(const terrains::StepGeometry& steps, GroundShape kind,
+                                                  bool one_sided_contacts) {
+  auto ground = std::make_unique<HeightfieldGround>();
+  ground->kind = kind;
+  if (kind == GroundShape::kStepMesh) {
+    BuildStepMesh(steps, ground.get());
+  } else {
+    BuildStepBoxes(steps, ground.get());
+  }
+  ground->object = std::make_unique<btCollisionObject>();
+  ground->object->setCollisionShape(ground->shape.get());
+  // Boxes are solid (Bullet pushes a sphere out of a box by its nearest face): only the mesh needs the correction.
+  if (one_sided_contacts && kind == GroundShape::kStepMesh)
+    MakeGroundContactsOneSided(ground->object.get(), TriangleSides::kWoundOutward);
+  return ground;
+}
+
+}  // namespace
+
 std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightfield& hf, GroundShape kind,
                                                          bool one_sided_contacts) {
+  if (kind == GroundShape::kAuto) kind = hf.steps() != nullptr ? kExactGroundShape : GroundShape::kHeightfield;
+  const bool exact = kind == GroundShape::kStepMesh || kind == GroundShape::kStepBoxes;
+  LOCO_DEMAND(exact == (hf.steps() != nullptr),
+              exact ? "exact ground needs a terrain with exact geometry"
+                    : "sampled ground of a terrain with exact geometry: pass Heightfield::WithoutSteps()");
+  if (exact) return MakeStepGround(*hf.steps(), kind, one_sided_contacts);
   auto ground = std::make_unique<HeightfieldGround>();
   ground->kind = kind;
   const int nx = hf.nx();
@@ -69,7 +98,7 @@ std::unique_ptr<HeightfieldGround> MakeHeightfieldGround(const terrains::Heightf
   ground->object = std::make_unique<btCollisionObject>();
   ground->object->setCollisionShape(ground->shape.get());
   ground->object->setWorldTransform(X_WG);
-  if (one_sided_contacts) MakeGroundContactsOneSided(ground->object.get());
+  if (one_sided_contacts) MakeGroundContactsOneSided(ground->object.get(), TriangleSides::kUpIsOut);
   return ground;
 }
 
@@ -106,18 +135,22 @@ SphereDropResult DropSpheres(const terrains::Heightfield& hf, const std::vector<
     info.m_startWorldTransform = X;
     info.m_restitution = 0.0;
     auto body = std::make_unique<btRigidBody>(info);
-    // Vertical motion only: a sphere on a slope would otherwise roll away from the point under test.
-    body->setLinearFactor(btVector3(0, 0, 1));
+    // Vertical motion only: a sphere on a slope would otherwise roll away from the point under test. Free spheres
+    // slide without rolling: a rolling sphere that hits a riser climbs it on its spin and rolls back.
+    if (options.vertical_only) body->setLinearFactor(btVector3(0, 0, 1));
     body->setAngularFactor(btVector3(0, 0, 0));
     body->setActivationState(DISABLE_DEACTIVATION);
-    body->setLinearVelocity(btVector3(0, 0, -options.initial_down_speed_mps));
+    const Eigen::Vector3d& v0 = options.initial_velocity_mps;
+    body->setLinearVelocity(btVector3(v0.x(), v0.y(), v0.z() - options.initial_down_speed_mps));
     world.addRigidBody(body.get(), kSphere, kGround);
     bodies.push_back(std::move(body));
   }
   for (int step = 0; step < options.settle_steps; ++step) world.stepSimulation(options.dt_s, 0);
   result.z_rest_m.reserve(bodies.size());
   for (const auto& body : bodies) {
-    result.z_rest_m.push_back(body->getWorldTransform().getOrigin().z());
+    const btVector3& p = body->getWorldTransform().getOrigin();
+    result.z_rest_m.push_back(p.z());
+    result.p_rest_m.emplace_back(p.x(), p.y(), p.z());
     result.max_speed_mps = std::max(result.max_speed_mps, std::abs(body->getLinearVelocity().z()));
   }
   // CPU time, not wall time: on a shared machine wall time mostly measures the neighbours.

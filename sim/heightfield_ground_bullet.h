@@ -17,6 +17,7 @@ struct HeightfieldGround {
   std::vector<btScalar> vertices_m;     // mesh: xyz per sample, relative to the object origin
   std::vector<int> indices;             // mesh: 3 per triangle
   std::unique_ptr<btTriangleIndexVertexArray> mesh;
+  std::vector<std::unique_ptr<btCollisionShape>> children;  // boxes: the compound's children
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btCollisionObject> object;
 };

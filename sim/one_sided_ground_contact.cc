@@ -11,6 +11,15 @@
 namespace locobench::sim {
 namespace {
 
+// Stored in the ground object's user index 2 (nothing else in locobench uses it).
+constexpr int kWoundOutwardTag = 17;
+
+// Whether p, in the triangle's plane, lies inside the triangle a b c with normal n (not normalised).
+bool InsideTriangle(const btVector3& p, const btVector3& a, const btVector3& b, const btVector3& c,
+                    const btVector3& n) {
+  return (b - a).cross(p - a).dot(n) >= 0 && (c - b).cross(p - b).dot(n) >= 0 && (a - c).cross(p - c).dot(n) >= 0;
+}
+
 bool IsMarkedGroundTriangle(const btCollisionObjectWrapper* w) {
   return (w->getCollisionObject()->getCollisionFlags() & btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK) != 0 &&
          w->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE;
@@ -30,10 +39,13 @@ bool OneSidedGroundContact(btManifoldPoint& cp, const btCollisionObjectWrapper* 
   const auto* triangle = static_cast<const btTriangleShape*>(ground->getCollisionShape());
   const btTransform& X_WG = ground->getWorldTransform();
   const btVector3 v0 = X_WG * triangle->m_vertices1[0];
-  btVector3 n_up = (X_WG * triangle->m_vertices1[1] - v0).cross(X_WG * triangle->m_vertices1[2] - v0);
+  const btVector3 v1 = X_WG * triangle->m_vertices1[1];
+  const btVector3 v2 = X_WG * triangle->m_vertices1[2];
+  btVector3 n_up = (v1 - v0).cross(v2 - v0);
   if (n_up.length2() <= SIMD_EPSILON) return false;
   n_up.normalize();
-  if (n_up.z() < 0) n_up = -n_up;
+  const bool wound_outward = ground->getCollisionObject()->getUserIndex2() == kWoundOutwardTag;
+  if (!wound_outward && n_up.z() < 0) n_up = -n_up;
 
   // Normal from the ground to the sphere, as Bullet stored it.
   const btVector3 n_ground_to_sphere = ground_is_b ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
@@ -42,6 +54,7 @@ bool OneSidedGroundContact(btManifoldPoint& cp, const btCollisionObjectWrapper* 
   const btVector3 p_centre = other->getWorldTransform().getOrigin();
   const btScalar depth_of_centre = (v0 - p_centre).dot(n_up);  // > 0: the centre is under the surface
   if (depth_of_centre <= 0) return false;
+  if (wound_outward && !InsideTriangle(p_centre + n_up * depth_of_centre, v0, v1, v2, n_up)) return false;
   const btScalar radius = static_cast<const btSphereShape*>(other->getCollisionShape())->getRadius();
   const btVector3 p_surface = p_centre + n_up * depth_of_centre;
   const btVector3 p_sphere_lowest = p_centre - n_up * radius;
@@ -58,10 +71,11 @@ bool OneSidedGroundContact(btManifoldPoint& cp, const btCollisionObjectWrapper* 
 
 }  // namespace
 
-void MakeGroundContactsOneSided(btCollisionObject* ground) {
+void MakeGroundContactsOneSided(btCollisionObject* ground, TriangleSides sides) {
   static std::once_flag installed;
   std::call_once(installed, [] { gContactAddedCallback = OneSidedGroundContact; });
   ground->setCollisionFlags(ground->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  if (sides == TriangleSides::kWoundOutward) ground->setUserIndex2(kWoundOutwardTag);
 }
 
 }  // namespace locobench::sim

@@ -31,6 +31,7 @@ struct World::Impl {
   MultiBodyParts parts;
 
   robots::RobotState state;
+  int ground_contact_points = 0;
   std::vector<Eigen::Isometry3d> X_WL;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
@@ -73,7 +74,7 @@ struct World::Impl {
       plane_object->setCollisionShape(plane_shape.get());
       ground = plane_object.get();
     } else {
-      heightfield_ground = MakeHeightfieldGround(*terrain);
+      heightfield_ground = MakeHeightfieldGround(*terrain, config.ground_shape);
       ground = GroundCollisionObject(*heightfield_ground);
     }
     // Bullet multiplies the friction of the two bodies in contact (pitfall 10): the robot's is 1, the ground's
@@ -158,6 +159,7 @@ struct World::Impl {
   void ReadContacts() {
     state.foot_normal_force_N = {0.0, 0.0, 0.0, 0.0};
     state.links_in_ground_contact.clear();
+    ground_contact_points = 0;
     btDispatcher* contacts = world->getDispatcher();
     for (int m = 0; m < contacts->getNumManifolds(); ++m) {
       const btPersistentManifold* manifold = contacts->getManifoldByIndexInternal(m);
@@ -173,6 +175,7 @@ struct World::Impl {
         const double force_N = point.getAppliedImpulse() / config.dt_s;
         // A point is a contact when the solver pushed on it or the shapes touch.
         if (force_N <= 0.0 && point.getDistance() > 1e-4) continue;
+        ++ground_contact_points;
         const int child = robot_is_0 ? point.m_index0 : point.m_index1;
         const int foot = (child >= 0 && static_cast<size_t>(child) < child_foot.size())
                              ? child_foot[static_cast<size_t>(child)]
@@ -237,6 +240,7 @@ void World::SetBaseVelocity(const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d
 
 const robots::RobotState& World::state() const { return impl_->state; }
 const std::vector<Eigen::Isometry3d>& World::link_poses() const { return impl_->X_WL; }
+int World::ground_contact_points() const { return impl_->ground_contact_points; }
 const robots::RobotModel& World::model() const { return impl_->model; }
 const WorldConfig& World::config() const { return impl_->config; }
 

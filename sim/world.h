@@ -13,6 +13,7 @@
 #include "common/gravity.h"
 #include "robots/robot_model.h"
 #include "robots/robot_state.h"
+#include "sim/heightfield_ground.h"
 
 namespace locobench::terrains {
 class Heightfield;
@@ -26,6 +27,7 @@ struct WorldConfig {
   int solver_iterations = 10;        // PGS iterations
   double gravity_mps2 = kDefaultGravity_mps2;  // [m/s²] along −z
   double added_base_mass_kg = 0.0;   // domain randomisation: added to the base body, its inertia unchanged (legged_gym)
+  GroundShape ground_shape = GroundShape::kAuto;  // the Bullet shape of a terrain (heightfield_ground.h)
 };
 
 struct InitialState {
@@ -66,6 +68,8 @@ class World {
   const robots::RobotState& state() const;
   // X_WL of every model link as Bullet has them after the last step (for checks against robots::ComputeLinkPoses).
   const std::vector<Eigen::Isometry3d>& link_poses() const;
+  // Robot–ground contact points of the last step (what the solver works on; for benchmarks).
+  int ground_contact_points() const;
   const robots::RobotModel& model() const;
   const WorldConfig& config() const;
 

@@ -36,6 +36,7 @@ Heightfield MakeDiscreteObstacles(const DiscreteObstaclesParams& p, const TileGe
   const double half_m = quantum_m > 0 ? std::floor(0.5 * p.obstacle_height_m / quantum_m + 1e-9) * quantum_m
                                       : 0.5 * p.obstacle_height_m;
   const double heights_m[4] = {-p.obstacle_height_m, -half_m, half_m, p.obstacle_height_m};
+  StepPainter painter = b.Painter(0.0);
   for (int k = 0; k < count; ++k) {
     const double size_x_m = p.min_size_m + p.size_step_m * static_cast<double>(rng.UniformInt(0, size_choices - 1));
     const double size_y_m = p.min_size_m + p.size_step_m * static_cast<double>(rng.UniformInt(0, size_choices - 1));
@@ -45,20 +46,11 @@ Heightfield MakeDiscreteObstacles(const DiscreteObstaclesParams& p, const TileGe
     const double x0_m = -0.5 * length_m + p.size_step_m * static_cast<double>(rng.UniformInt(0, slots_x - 1));
     const double y0_m = -0.5 * width_m + p.size_step_m * static_cast<double>(rng.UniformInt(0, slots_y - 1));
     const double height_m = heights_m[rng.UniformInt(0, 3)];
-    for (int iy = 0; iy < b.ny(); ++iy) {
-      const double y = b.y(iy);
-      if (y < y0_m - 1e-9 || y >= y0_m + size_y_m - 1e-9) continue;
-      for (int ix = 0; ix < b.nx(); ++ix) {
-        const double x = b.x(ix);
-        if (x >= x0_m - 1e-9 && x < x0_m + size_x_m - 1e-9) b.h(ix, iy) = height_m;
-      }
-    }
+    painter.Paint(x0_m, x0_m + size_x_m, y0_m, y0_m + size_y_m, height_m);
   }
   // The platform where robots spawn.
-  for (int iy = 0; iy < b.ny(); ++iy)
-    for (int ix = 0; ix < b.nx(); ++ix)
-      if (std::max(std::abs(b.x(ix)), std::abs(b.y(iy))) < 0.5 * p.platform_m - 1e-9) b.h(ix, iy) = 0.0;
-  return b.Build();
+  painter.Paint(-0.5 * p.platform_m, 0.5 * p.platform_m, -0.5 * p.platform_m, 0.5 * p.platform_m, 0.0);
+  return b.Build(painter);
 }
 
 }  // namespace locobench::terrains

@@ -17,11 +17,11 @@ Heightfield MakeGap(const GapParams& p, const TileGeometry& geometry) {
   TileGridBuilder b(geometry);
   const double inner_m = 0.5 * p.platform_m;
   const double outer_m = inner_m + p.gap_width_m;
-  b.Fill([&](double x, double y) {
-    const double r = std::max(std::abs(x), std::abs(y));  // square rings, as the tile
-    return (r >= inner_m - 1e-9 && r < outer_m - 1e-9) ? -p.gap_depth_m : 0.0;
-  });
-  return b.Build();
+  // Square rings, as the tile: the gap's outer square, then the platform inside it.
+  StepPainter painter = b.Painter(0.0);
+  painter.Paint(-outer_m, outer_m, -outer_m, outer_m, -p.gap_depth_m);
+  painter.Paint(-inner_m, inner_m, -inner_m, inner_m, 0.0);
+  return b.Build(painter);
 }
 
 }  // namespace locobench::terrains

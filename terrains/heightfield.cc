@@ -10,8 +10,13 @@
 namespace locobench::terrains {
 
 Heightfield::Heightfield(int nx, int ny, double cell_size_m, Eigen::Vector2d p_W_origin_m,
-                         std::vector<double> heights_m)
-    : nx_(nx), ny_(ny), cell_size_m_(cell_size_m), p_W_origin_m_(p_W_origin_m), heights_m_(std::move(heights_m)) {
+                         std::vector<double> heights_m, std::shared_ptr<const StepGeometry> steps)
+    : nx_(nx),
+      ny_(ny),
+      cell_size_m_(cell_size_m),
+      p_W_origin_m_(p_W_origin_m),
+      heights_m_(std::move(heights_m)),
+      steps_(std::move(steps)) {
   LOCO_DEMAND(nx_ >= 2 && ny_ >= 2, "a heightfield needs at least 2 x 2 samples, got " + std::to_string(nx_) + " x " +
                                         std::to_string(ny_));
   LOCO_DEMAND(cell_size_m_ > 0.0 && std::isfinite(cell_size_m_), "cell size must be positive");
@@ -35,7 +40,10 @@ Eigen::Vector2d Heightfield::SamplePosition(int ix, int iy) const {
 
 Eigen::Vector2d Heightfield::size_m() const { return cell_size_m_ * Eigen::Vector2d(nx_ - 1, ny_ - 1); }
 
+Heightfield Heightfield::WithoutSteps() const { return Heightfield(nx_, ny_, cell_size_m_, p_W_origin_m_, heights_m_); }
+
 double Heightfield::HeightAt(double x_m, double y_m) const {
+  if (steps_) return steps_->HeightAt(x_m, y_m);
   // Continuous grid coordinates, clamped so that the border cell extends outward.
   const double gx = std::clamp((x_m - p_W_origin_m_.x()) / cell_size_m_, 0.0, static_cast<double>(nx_ - 1));
   const double gy = std::clamp((y_m - p_W_origin_m_.y()) / cell_size_m_, 0.0, static_cast<double>(ny_ - 1));
@@ -57,7 +65,8 @@ bool Heightfield::operator==(const Heightfield& other) const {
   return nx_ == other.nx_ && ny_ == other.ny_ &&
          std::memcmp(&cell_size_m_, &other.cell_size_m_, sizeof(double)) == 0 &&
          std::memcmp(p_W_origin_m_.data(), other.p_W_origin_m_.data(), 2 * sizeof(double)) == 0 &&
-         std::memcmp(heights_m_.data(), other.heights_m_.data(), heights_m_.size() * sizeof(double)) == 0;
+         std::memcmp(heights_m_.data(), other.heights_m_.data(), heights_m_.size() * sizeof(double)) == 0 &&
+         (steps_ == nullptr) == (other.steps_ == nullptr) && (steps_ == nullptr || *steps_ == *other.steps_);
 }
 
 }  // namespace locobench::terrains

@@ -14,10 +14,9 @@ std::vector<ParamField> PitParams::Fields() {
 
 Heightfield MakePit(const PitParams& p, const TileGeometry& geometry) {
   TileGridBuilder b(geometry);
-  b.Fill([&](double x, double y) {
-    return std::max(std::abs(x), std::abs(y)) < 0.5 * p.platform_m - 1e-9 ? -p.pit_depth_m : 0.0;
-  });
-  return b.Build();
+  StepPainter painter = b.Painter(0.0);
+  painter.Paint(-0.5 * p.platform_m, 0.5 * p.platform_m, -0.5 * p.platform_m, 0.5 * p.platform_m, -p.pit_depth_m);
+  return b.Build(painter);
 }
 
 }  // namespace locobench::terrains

@@ -26,17 +26,6 @@ std::vector<ParamField> StraightStairsParams::Fields() {
   };
 }
 
-namespace {
-
-// Number of risers at or before a distance s along a flight whose risers sit at k·tread, k = 0..count−1: the riser
-// at k·tread belongs to the first sample at or after it. Tolerance: s and k·tread are both sums of a few doubles.
-int RisersPassed(double s_m, double tread_m, int count) {
-  if (s_m < -1e-9) return 0;
-  return std::min(count, static_cast<int>(std::floor(s_m / tread_m + 1e-9)) + 1);
-}
-
-}  // namespace
-
 Heightfield MakePyramidStairs(const StairsParams& p, Climb climb, const TileGeometry& geometry) {
   TileGridBuilder b(geometry);
   const double cap_m = PlatformBorderDistance(b, p.platform_m);
@@ -44,14 +33,15 @@ Heightfield MakePyramidStairs(const StairsParams& p, Climb climb, const TileGeom
   const double sign = climb == Climb::kUp ? -1.0 : 1.0;
   // Round the riser, not the accumulated height, so that every riser is the same (legged_gym rounds it too).
   const double step_m = Quantize(p.step_height_m, geometry.vertical_quantum_m);
-  for (int iy = 0; iy < b.ny(); ++iy) {
-    for (int ix = 0; ix < b.nx(); ++ix) {
-      // Ring k covers border distances [k·tread, (k+1)·tread); the border ring is at z = 0.
-      const int ring = std::min(rings, static_cast<int>(std::floor(b.BorderDistance(ix, iy) / p.tread_m + 1e-9)));
-      b.h(ix, iy) = sign * step_m * ring;
-    }
+  // Ring k covers border distances [k·tread, (k+1)·tread); the border ring is at z = 0. Each ring's square is
+  // painted over the outer ones.
+  StepPainter painter = b.Painter(0.0);
+  for (int ring = 1; ring <= rings; ++ring) {
+    const double inset_m = ring * p.tread_m;
+    painter.Paint(-b.half_length_m() + inset_m, b.half_length_m() - inset_m, -b.half_width_m() + inset_m,
+                  b.half_width_m() - inset_m, sign * step_m * ring);
   }
-  return b.Build();
+  return b.Build(painter);
 }
 
 Heightfield MakeStraightStairs(const StraightStairsParams& p, const TileGeometry& geometry) {
@@ -70,14 +60,13 @@ Heightfield MakeStraightStairs(const StraightStairsParams& p, const TileGeometry
                          " m for these params, got " + std::to_string(2.0 * b.half_length_m()));
   }
   const double step_m = Quantize(p.step_height_m, geometry.vertical_quantum_m);  // equal risers, as above
-  for (int ix = 0; ix < b.nx(); ++ix) {
-    const double x = b.x(ix);
-    const int up = RisersPassed(x - up_begin_m, p.tread_m, n);
-    const int down = RisersPassed(x - down_begin_m, p.tread_m, n);
-    const double height_m = step_m * (up - down);
-    for (int iy = 0; iy < b.ny(); ++iy) b.h(ix, iy) = height_m;
+  // Nested slabs: slab k spans from up riser k to down riser n−1−k at height (k + 1)·step.
+  StepPainter painter = b.Painter(0.0);
+  for (int k = 0; k < n; ++k) {
+    painter.Paint(up_begin_m + k * p.tread_m, down_begin_m + (n - 1 - k) * p.tread_m, -b.half_width_m(),
+                  b.half_width_m(), step_m * (k + 1));
   }
-  return b.Build();
+  return b.Build(painter);
 }
 
 }  // namespace locobench::terrains

@@ -2,11 +2,11 @@
 // inverse) and a straight staircase along +x (a flight up, a landing, a flight down) for directional tests such as
 // the seed paper's 18 cm stairs.
 //
-// A heightfield cannot hold a vertical face: each riser becomes a ramp one cell wide between the last sample of the
-// lower tread and the first sample of the upper one. That is why stairs default to 0.02 m cells (a 0.23 m riser is
-// then a ramp 0.02 m wide, and a tread keeps 0.29 m of its 0.31 m flat). Riser positions are computed from the exact
-// tread and rounded to the nearest sample, so every tread is within one cell of the nominal one and errors never
-// accumulate along a flight.
+// Both are drawn as rectangles (StepPainter): the terrain carries its exact geometry, risers vertical at k·tread
+// exactly, and that is the ground by default. Its samples (the statistics, the PNG, the sampled heightfield ground on
+// request) cannot hold a vertical face: there each riser is a ramp one cell wide, which is why stairs default to
+// 0.02 m cells (a 0.23 m riser is then a ramp 0.02 m wide, and a tread keeps 0.29 m of its 0.31 m flat). Every
+// sampled tread is within one cell of the nominal one, and errors never accumulate along a flight.
 #pragma once
 
 #include "terrains/heightfield.h"
@@ -52,7 +52,7 @@ struct StraightStairsParams {
 // Uniform along y; throws InputError naming length_m when the flights do not fit in the tile.
 Heightfield MakeStraightStairs(const StraightStairsParams& params, const TileGeometry& geometry);
 
-// Default geometry of the stairs types: 0.02 m cells (see above).
+// Default cell of the stairs types' samples: 0.02 m (see above).
 constexpr double kStairsCellSize_m = 0.02;
 
 }  // namespace locobench::terrains

@@ -22,20 +22,14 @@ Heightfield MakeSteppingStones(const SteppingStonesParams& p, const TileGeometry
   Rng rng(MixSeed(seed, HashName("stepping_stones")));
   const double length_m = 2.0 * b.half_length_m();
   const double width_m = 2.0 * b.half_width_m();
-  b.Fill([&](double, double) { return -p.hole_depth_m; });
+  StepPainter painter = b.Painter(-p.hole_depth_m);
   const double pitch_m = p.stone_size_m + p.stone_gap_m;
+  // Stone coordinates are from the tile corner.
   auto fill_rect = [&](double x0, double x1, double y0, double y1, double height_m) {
-    for (int iy = 0; iy < b.ny(); ++iy) {
-      const double y = b.y(iy) + 0.5 * width_m;
-      if (y < y0 - 1e-9 || y >= y1 - 1e-9) continue;
-      for (int ix = 0; ix < b.nx(); ++ix) {
-        const double x = b.x(ix) + 0.5 * length_m;
-        if (x >= x0 - 1e-9 && x < x1 - 1e-9) b.h(ix, iy) = height_m;
-      }
-    }
+    painter.Paint(x0 - 0.5 * length_m, x1 - 0.5 * length_m, y0 - 0.5 * width_m, y1 - 0.5 * width_m, height_m);
   };
   auto draw_height = [&] { return p.stone_height_m > 0.0 ? rng.Uniform(-p.stone_height_m, p.stone_height_m) : 0.0; };
-  // Coordinates from the tile corner; the last row and stone may be cut by the border.
+  // The last row and stone may be cut by the border.
   for (double y0 = 0.0; y0 < width_m + 1e-9; y0 += pitch_m) {
     const double y1 = y0 + p.stone_size_m;
     const double offset_m = rng.Uniform(0.0, p.stone_size_m);
@@ -43,10 +37,8 @@ Heightfield MakeSteppingStones(const SteppingStonesParams& p, const TileGeometry
     if (offset_m - p.stone_gap_m > 0.0) fill_rect(0.0, offset_m - p.stone_gap_m, y0, y1, draw_height());
     for (double x0 = offset_m; x0 < length_m + 1e-9; x0 += pitch_m) fill_rect(x0, x0 + p.stone_size_m, y0, y1, draw_height());
   }
-  for (int iy = 0; iy < b.ny(); ++iy)
-    for (int ix = 0; ix < b.nx(); ++ix)
-      if (std::max(std::abs(b.x(ix)), std::abs(b.y(iy))) < 0.5 * p.platform_m - 1e-9) b.h(ix, iy) = 0.0;
-  return b.Build();
+  painter.Paint(-0.5 * p.platform_m, 0.5 * p.platform_m, -0.5 * p.platform_m, 0.5 * p.platform_m, 0.0);
+  return b.Build(painter);
 }
 
 }  // namespace locobench::terrains

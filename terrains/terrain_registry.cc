@@ -57,22 +57,40 @@ TileGeometry ResolveGeometry(const TerrainSpec& spec, TileGeometry g) {
   return g;
 }
 
+// The ground a spec asks for, checked against the type.
+std::string ResolveGround(const TerrainSpec& spec, bool stepped) {
+  if (spec.ground.empty()) return stepped ? "exact" : "heightfield";
+  if (spec.ground != "exact" && spec.ground != "heightfield")
+    throw InputError("", "ground", "must be \"exact\" or \"heightfield\", got \"" + spec.ground + "\"");
+  if (spec.ground == "exact" && !stepped)
+    throw InputError("", "ground",
+                     "terrain type '" + spec.type + "' has no exact geometry (only stepped types have: stairs, " +
+                         "obstacles, stepping stones, gaps, pits); use \"heightfield\"");
+  return spec.ground;
+}
+
+enum Kind { kRadial = 0, kDirectional = 1, kStepped = 2 };
+
 template <class Params, class Make>
-Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geometry, bool directional, Make make) {
+Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geometry, int kind, Make make) {
+  const bool directional = (kind & kDirectional) != 0;
+  const bool stepped = (kind & kStepped) != 0;
   Entry entry;
   entry.info.name = name;
   entry.info.summary = std::move(summary);
   entry.info.default_geometry = default_geometry;
   entry.info.directional = directional;
+  entry.info.stepped = stepped;
   Params defaults = Params::FromDifficulty(0.0);
   for (const ParamField& field : defaults.Fields()) {
     entry.info.param_names.push_back(field.name);
     entry.info.param_docs.push_back(field.doc);
   }
-  entry.run = [name, default_geometry, directional, make](const TerrainSpec& spec, std::uint64_t seed,
-                                                          bool generate, ResolvedTerrain* out) {
+  entry.run = [name, default_geometry, directional, stepped, make](const TerrainSpec& spec, std::uint64_t seed,
+                                                                   bool generate, ResolvedTerrain* out) {
     if (!std::isfinite(spec.difficulty) || spec.difficulty < 0.0 || spec.difficulty > 1.0)
       throw InputError("", "difficulty", "must be in [0, 1], got " + FormatNumber(spec.difficulty));
+    const std::string ground = ResolveGround(spec, stepped);
     Params params = Params::FromDifficulty(spec.difficulty);
     TileGeometry geometry = ResolveGeometry(spec, default_geometry);
     std::vector<ParamField> fields = params.Fields();
@@ -97,6 +115,7 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       out->type = name;
       out->difficulty = spec.difficulty;
       out->geometry = geometry;
+      out->ground = ground;
       out->params.clear();
       for (const ParamField& field : fields) out->params.emplace_back(field.name, *field.value);
       out->goal_yaw_rad = directional ? std::optional<double>(0.0) : std::nullopt;
@@ -112,7 +131,9 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       }
     }
     if (!generate) return std::optional<Heightfield>();
-    return std::optional<Heightfield>(make(params, geometry, seed));
+    Heightfield terrain = make(params, geometry, seed);
+    if (ground == "heightfield" && terrain.steps() != nullptr) return std::optional<Heightfield>(terrain.WithoutSteps());
+    return std::optional<Heightfield>(std::move(terrain));
   };
   return entry;
 }
@@ -129,55 +150,55 @@ const std::vector<Entry>& Entries() {
     TileGeometry straight = stairs;
     straight.length_m = 24.0;
     std::vector<Entry> e;
-    e.push_back(MakeEntry<FlatParams>("flat", "flat ground at z = 0", runway, false,
+    e.push_back(MakeEntry<FlatParams>("flat", "flat ground at z = 0", runway, kRadial,
                                       [](const FlatParams& p, const TileGeometry& g, std::uint64_t) {
                                         return MakeFlat(p, g);
                                       }));
     e.push_back(MakeEntry<RandomUniformParams>(
-        "random_uniform", "uniform random heights on a 0.2 m grid, interpolated", runway, false,
+        "random_uniform", "uniform random heights on a 0.2 m grid, interpolated", runway, kRadial,
         [](const RandomUniformParams& p, const TileGeometry& g, std::uint64_t s) { return MakeRandomUniform(p, g, s); }));
     e.push_back(MakeEntry<SlopeParams>("pyramid_slope_up", "pyramid slope, centre at the bottom: walking out climbs",
-                                       standard, false, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
+                                       standard, kRadial, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
                                          return MakePyramidSlope(p, Climb::kUp, g);
                                        }));
     e.push_back(MakeEntry<SlopeParams>("pyramid_slope_down", "pyramid slope, centre on top: walking out descends",
-                                       standard, false, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
+                                       standard, kRadial, [](const SlopeParams& p, const TileGeometry& g, std::uint64_t) {
                                          return MakePyramidSlope(p, Climb::kDown, g);
                                        }));
     e.push_back(MakeEntry<RoughSlopeParams>(
-        "rough_slope", "pyramid slope (centre on top) plus ±0.05 m uniform noise", standard, false,
+        "rough_slope", "pyramid slope (centre on top) plus ±0.05 m uniform noise", standard, kRadial,
         [](const RoughSlopeParams& p, const TileGeometry& g, std::uint64_t s) { return MakeRoughSlope(p, g, s); }));
     e.push_back(MakeEntry<StairsParams>("pyramid_stairs_up", "pyramid stairs, centre at the bottom: walking out climbs",
-                                        stairs, false, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
+                                        stairs, kStepped, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
                                           return MakePyramidStairs(p, Climb::kUp, g);
                                         }));
     e.push_back(MakeEntry<StairsParams>("pyramid_stairs_down", "pyramid stairs, centre on top: walking out descends",
-                                        stairs, false, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
+                                        stairs, kStepped, [](const StairsParams& p, const TileGeometry& g, std::uint64_t) {
                                           return MakePyramidStairs(p, Climb::kDown, g);
                                         }));
     e.push_back(MakeEntry<StraightStairsParams>(
         "stairs_straight", "a flight up, a landing and a flight down along +x, starting 1 m ahead of the spawn",
-        straight, true,
+        straight, kDirectional | kStepped,
         [](const StraightStairsParams& p, const TileGeometry& g, std::uint64_t) { return MakeStraightStairs(p, g); }));
     e.push_back(MakeEntry<DiscreteObstaclesParams>(
-        "discrete_obstacles", "20 raised or lowered rectangles of 1-2 m around a 3 m platform", standard, false,
+        "discrete_obstacles", "20 raised or lowered rectangles of 1-2 m around a 3 m platform", standard, kStepped,
         [](const DiscreteObstaclesParams& p, const TileGeometry& g, std::uint64_t s) {
           return MakeDiscreteObstacles(p, g, s);
         }));
     e.push_back(MakeEntry<SteppingStonesParams>(
-        "stepping_stones", "rows of square stones over 10 m holes around a 4 m platform", standard, false,
+        "stepping_stones", "rows of square stones over 10 m holes around a 4 m platform", standard, kStepped,
         [](const SteppingStonesParams& p, const TileGeometry& g, std::uint64_t s) {
           return MakeSteppingStones(p, g, s);
         }));
-    e.push_back(MakeEntry<GapParams>("gaps", "a square ring 5 m deep around a 3 m platform", standard, false,
+    e.push_back(MakeEntry<GapParams>("gaps", "a square ring 5 m deep around a 3 m platform", standard, kStepped,
                                      [](const GapParams& p, const TileGeometry& g, std::uint64_t) {
                                        return MakeGap(p, g);
                                      }));
-    e.push_back(MakeEntry<PitParams>("pits", "the central 4 m square lowered", standard, false,
+    e.push_back(MakeEntry<PitParams>("pits", "the central 4 m square lowered", standard, kStepped,
                                      [](const PitParams& p, const TileGeometry& g, std::uint64_t) {
                                        return MakePit(p, g);
                                      }));
-    e.push_back(MakeEntry<WavesParams>("waves", "two crossed cosine waves, crest at the centre", standard, false,
+    e.push_back(MakeEntry<WavesParams>("waves", "two crossed cosine waves, crest at the centre", standard, kRadial,
                                        [](const WavesParams& p, const TileGeometry& g, std::uint64_t) {
                                          return MakeWaves(p, g);
                                        }));
@@ -230,7 +251,7 @@ TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, c
   const std::string prefix = field.empty() ? "" : field + ".";
   // schema_version is tolerated: a terrain file of its own may carry one.
   const JsonFields f(j, file, field, {"type", "difficulty", "length_m", "width_m", "cell_size_m", "params",
-                                      "schema_version"});
+                                      "ground", "schema_version"});
   TerrainSpec spec;
   if (!f.Has("type") || !f.At("type").is_string()) {
     f.Fail("type", "required string (one of " + Join(TerrainTypeNames()) + ")");
@@ -244,6 +265,8 @@ TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, c
     const JsonFields params(v->json(), file, v->path());
     for (const auto& [name, number] : params.object().items()) spec.params[name] = params.Required(name).Number();
   }
+  // Checked against the type by ResolveTerrain below.
+  if (const auto v = f.Optional("ground")) spec.ground = v->String();
   // Check everything now, so that a suite fails when it is read rather than in the middle of a run.
   try {
     ResolveTerrain(spec);
@@ -262,6 +285,7 @@ nlohmann::json TerrainSpecToJson(const TerrainSpec& spec) {
   if (spec.length_m > 0) j["length_m"] = spec.length_m;
   if (spec.width_m > 0) j["width_m"] = spec.width_m;
   if (spec.cell_size_m > 0) j["cell_size_m"] = spec.cell_size_m;
+  if (!spec.ground.empty()) j["ground"] = spec.ground;
   return j;
 }
 
@@ -274,6 +298,7 @@ nlohmann::json ResolvedTerrainToJson(const ResolvedTerrain& r) {
                       {"width_m", r.geometry.width_m},
                       {"cell_size_m", r.geometry.cell_size_m},
                       {"vertical_quantum_m", r.geometry.vertical_quantum_m},
+                      {"ground", r.ground},
                       {"params", params}};
   if (r.goal_yaw_rad) j["goal_yaw_rad"] = *r.goal_yaw_rad;
   if (r.goal_distance_m) j["goal_distance_m"] = *r.goal_distance_m;

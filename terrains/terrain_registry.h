@@ -28,6 +28,9 @@ struct TerrainSpec {
   double length_m = 0.0;
   double width_m = 0.0;
   double cell_size_m = 0.0;
+  // The ground of a stepped type: "exact" (its StepGeometry: vertical risers, flat treads) or "heightfield" (the
+  // sampled grid, risers as one-cell ramps). Empty: exact where the type has it, else heightfield.
+  std::string ground;
 };
 
 struct TerrainTypeInfo {
@@ -35,6 +38,7 @@ struct TerrainTypeInfo {
   std::string summary;
   TileGeometry default_geometry;
   bool directional = false;  // has a goal direction (+x); the others are radially symmetric about the spawn
+  bool stepped = false;      // piecewise flat: has exact geometry (Heightfield::steps)
   // Names of the type's own parameters (geometry fields come on top: length_m, width_m, cell_size_m,
   // vertical_quantum_m).
   std::vector<std::string> param_names;
@@ -52,6 +56,7 @@ struct ResolvedTerrain {
   std::string type;
   double difficulty = 0.0;
   TileGeometry geometry;
+  std::string ground;                                  // "exact" or "heightfield"
   std::vector<std::pair<std::string, double>> params;  // the type's parameters, in declaration order
   std::optional<double> goal_yaw_rad;                  // set for directional types
   // Directional types: how far along the goal heading the base must get for the episode to count as having crossed
@@ -63,11 +68,12 @@ struct ResolvedTerrain {
 ResolvedTerrain ResolveTerrain(const TerrainSpec& spec);
 
 // Generates the terrain: a tile centred on the world origin, where robots spawn. Pure: the same (spec, seed) gives a
-// byte-identical heightfield. Throws InputError for bad specs.
+// byte-identical heightfield (and exact geometry, for stepped types with ground "exact"). Throws InputError for bad
+// specs.
 Heightfield MakeTerrain(const TerrainSpec& spec, std::uint64_t seed);
 
 // JSON form: {"type": "pyramid_stairs_up", "difficulty": 0.5, "params": {"step_height_m": 0.18},
-//             "length_m": 8, "width_m": 8, "cell_size_m": 0.02}; only "type" is required. Unknown keys are errors
+//             "length_m": 8, "width_m": 8, "cell_size_m": 0.02, "ground": "exact"}; only "type" is required. Unknown keys are errors
 // (a misspelt "dificulty" would otherwise silently give difficulty 0). Errors read `file: field.sub: message`
 // with field the given prefix (e.g. "terrains[2]").
 TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, const std::string& field);

@@ -44,6 +44,20 @@ Heightfield TileGridBuilder::Build() const {
   return Heightfield(nx_, ny_, cell_m_, Eigen::Vector2d(-half_length_m(), -half_width_m()), std::move(heights));
 }
 
+StepPainter TileGridBuilder::Painter(double base_height_m) const {
+  return StepPainter(-half_length_m(), half_length_m(), -half_width_m(), half_width_m(), base_height_m);
+}
+
+Heightfield TileGridBuilder::Build(const StepPainter& painter) const {
+  auto steps = std::make_shared<const StepGeometry>(painter.Build(quantum_m_));
+  std::vector<double> xs(static_cast<std::size_t>(nx_)), ys(static_cast<std::size_t>(ny_));
+  for (int ix = 0; ix < nx_; ++ix) xs[static_cast<std::size_t>(ix)] = x(ix);
+  for (int iy = 0; iy < ny_; ++iy) ys[static_cast<std::size_t>(iy)] = y(iy);
+  std::vector<double> heights = steps->Sample(xs, ys);
+  return Heightfield(nx_, ny_, cell_m_, Eigen::Vector2d(-half_length_m(), -half_width_m()), std::move(heights),
+                     std::move(steps));
+}
+
 double Quantize(double value_m, double quantum_m) {
   if (quantum_m <= 0.0) return value_m;
   // +0.0 turns a rounded −0 into +0 so that byte comparisons of equal terrains agree.

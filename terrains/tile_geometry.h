@@ -60,6 +60,12 @@ class TileGridBuilder {
   // The finished tile, centred on the origin, heights rounded to the vertical quantum.
   Heightfield Build() const;
 
+  // A painter over this tile's extent, for stepped terrains drawn as rectangles.
+  StepPainter Painter(double base_height_m) const;
+  // The painted geometry (heights rounded to the vertical quantum) sampled at this tile's grid points, carrying the
+  // geometry itself (Heightfield::steps).
+  Heightfield Build(const StepPainter& painter) const;
+
  private:
   int nx_;
   int ny_;

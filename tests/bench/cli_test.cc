@@ -61,6 +61,18 @@ TEST(CliTest, TerrainCommandPrintsStairStatistics) {
   EXPECT_NE(r.output.find("0.14"), std::string::npos) << r.output;
 }
 
+TEST(CliTest, TerrainCommandNamesItsGround) {
+  Result r = Locobench("terrain --type stairs_straight --seed 1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ground exact: 17 x 1 flat cells"), std::string::npos) << r.output;
+  r = Locobench("terrain --type stairs_straight --seed 1 --ground heightfield");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ground heightfield"), std::string::npos) << r.output;
+  r = Locobench("terrain --type waves --seed 1 --ground exact");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--ground: terrain type 'waves' has no exact geometry"), std::string::npos) << r.output;
+}
+
 TEST(CliTest, BadTerrainArgumentsExitTwoNamingTheParameter) {
   Result r = Locobench("terrain --type stairz --difficulty 0.5 --seed 1");
   EXPECT_EQ(r.exit_code, 2);

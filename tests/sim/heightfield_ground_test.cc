@@ -1,5 +1,6 @@
-// Bullet agrees with the heightfield: spheres dropped on every terrain type rest at the geometric rest height of the
-// sampled surface, and downward ray casts hit HeightAt. Also measures heightfield shape vs triangle mesh (the figures
+// Bullet agrees with the heightfield: spheres dropped on every terrain type, as its sampled heightfield
+// (Heightfield::WithoutSteps for stepped types), rest at the geometric rest height of the sampled surface, and
+// downward ray casts hit HeightAt. Exact stepped ground is checked in step_ground_test.cc. Also measures heightfield shape vs triangle mesh (the figures
 // in docs/terrains.md come from this test's output; no timing is asserted).
 #include "sim/heightfield_ground.h"
 
@@ -11,6 +12,7 @@
 #include "common/error.h"
 #include "common/random.h"
 #include "terrains/terrain_registry.h"
+#include "touchdown_options.h"
 
 namespace locobench::sim {
 namespace {
@@ -109,7 +111,7 @@ TEST(HeightfieldGround, BulletAgreesWithTheHeightfieldOnEveryType) {
   for (const std::string& type : terrains::TerrainTypeNames()) {
     SCOPED_TRACE(type);
     const double d = 0.6;
-    const Heightfield hf = terrains::MakeTerrain({type, d, {}, 0, 0, 0}, 5);
+    const Heightfield hf = terrains::MakeTerrain({type, d, {}, 0, 0, 0}, 5).WithoutSteps();
     const Agreement a = Check(hf, GroundShape::kHeightfield);
     std::printf("%-20s %5.2f %9d %13.4f %12.6f %10.1f\n", type.c_str(), d, a.rejected, 1e3 * a.max_drop_error_m,
                 1e3 * a.max_ray_error_m, a.step_cpu_us);
@@ -131,13 +133,7 @@ TEST(HeightfieldGround, FastTouchdownIsPushedOutNotThrough) {
   }
   for (const GroundShape shape : {GroundShape::kHeightfield, GroundShape::kTriangleMesh}) {
     for (const bool one_sided : {false, true}) {
-      SphereDropOptions options;
-      options.radius_m = kRadius_m;
-      options.shape = shape;
-      options.initial_down_speed_mps = 6.0;
-      options.one_sided_contacts = one_sided;
-      options.timed_steps = 0;
-      const SphereDropResult drop = DropSpheres(hf, points, start, options);
+      const SphereDropResult drop = DropSpheres(hf, points, start, testing::FastTouchdown(shape, one_sided));
       int under = 0;
       double worst_m = 0.0;
       for (std::size_t i = 0; i < points.size(); ++i) {
@@ -174,7 +170,7 @@ TEST(HeightfieldGround, ObjectIsPlacedWithBulletsRecentring) {
 
 TEST(HeightfieldGround, PointsNextToRisersAreMeasuredNotAsserted) {
   // The points the agreement test skips: a sphere touching a one-cell riser ramp. Printed for docs/terrains.md.
-  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 1.0, {}, 0, 0, 0}, 5);
+  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 1.0, {}, 0, 0, 0}, 5).WithoutSteps();
   Rng rng(29);
   std::vector<Eigen::Vector2d> points;
   std::vector<double> expected, start;
@@ -197,7 +193,7 @@ TEST(HeightfieldGround, TriangleMeshAgreesAndCostIsReported) {
   std::printf("%-20s %-9s %13s %12s %10s %10s\n", "type", "shape", "drop_max_mm", "ray_max_mm", "step_cpu_us", "build_s");
   for (const std::string& type : {std::string("flat"), std::string("random_uniform"), std::string("pyramid_stairs_up")}) {
     SCOPED_TRACE(type);
-    const Heightfield hf = terrains::MakeTerrain({type, 0.6, {}, 0, 0, 0}, 5);
+    const Heightfield hf = terrains::MakeTerrain({type, 0.6, {}, 0, 0, 0}, 5).WithoutSteps();
     for (const GroundShape shape : {GroundShape::kHeightfield, GroundShape::kTriangleMesh}) {
       const Agreement a = Check(hf, shape);
       std::printf("%-20s %-9s %13.4f %12.6f %10.1f %10.3f\n", type.c_str(),
