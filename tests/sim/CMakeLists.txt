@@ -1,2 +1,3 @@
 locobench_test(heightfield_ground_test.cc LIBS locobench_sim)
+locobench_test(step_ground_test.cc LIBS locobench_sim)
 locobench_test(world_kinematics_test.cc LIBS locobench_sim)
