@@ -14,7 +14,7 @@ find_library(MUJOCO_LIBRARY mujoco)
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   add_executable(mujoco_benchmark mujoco_benchmark.cc)
   target_include_directories(mujoco_benchmark SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(mujoco_benchmark PRIVATE locobench_robots locobench_terrains ${MUJOCO_LIBRARY}
+  target_link_libraries(mujoco_benchmark PRIVATE locobench_policies locobench_terrains ${MUJOCO_LIBRARY}
                         benchmark::benchmark)
   list(APPEND benchmark_targets mujoco_benchmark)
 else()

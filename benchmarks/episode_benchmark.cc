@@ -48,10 +48,7 @@ episodes::EpisodeSetup SmokeSetup(const robots::RobotModel& robot, const terrain
   return setup;
 }
 
-std::unique_ptr<policies::Policy> Trot(const robots::RobotModel& robot) {
-  return policies::builtin::MakeBuiltinPolicy("trot", robot,
-                                              policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, robot.name()));
-}
+using benchmarks::Trot;
 
 // One 10 s smoke episode through the engine, then its metrics. Counters: physics steps per second of wall time, the
 // real-time factor, and the metrics' share.

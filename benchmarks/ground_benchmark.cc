@@ -80,10 +80,7 @@ episodes::EpisodeSetup TrotSetup(const robots::RobotModel& robot, const Setup& s
   return setup;
 }
 
-std::unique_ptr<policies::Policy> Trot(const robots::RobotModel& robot) {
-  return policies::builtin::MakeBuiltinPolicy("trot", robot,
-                                              policies::builtin::LoadBuiltinParams(LOCOBENCH_SOURCE_DIR, robot.name()));
-}
+using benchmarks::Trot;
 
 // The same gait on every scene: builtin:trot at 0.4 m/s along +x for 10 s from the spawn (stairs_straight climbs its
 // first flight in that time), through the whole engine (episodes::RunEpisode: world, observation, policy, PD,
