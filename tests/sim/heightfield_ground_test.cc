@@ -111,7 +111,7 @@ TEST(HeightfieldGround, BulletAgreesWithTheHeightfieldOnEveryType) {
   for (const std::string& type : terrains::TerrainTypeNames()) {
     SCOPED_TRACE(type);
     const double d = 0.6;
-    const Heightfield hf = terrains::MakeTerrain({type, d, {}, 0, 0, 0}, 5).WithoutSteps();
+    const Heightfield hf = terrains::MakeTerrain({type, d, {}, 0, 0, 0, ""}, 5).WithoutSteps();
     const Agreement a = Check(hf, GroundShape::kHeightfield);
     std::printf("%-20s %5.2f %9d %13.4f %12.6f %10.1f\n", type.c_str(), d, a.rejected, 1e3 * a.max_drop_error_m,
                 1e3 * a.max_ray_error_m, a.step_cpu_us);
@@ -124,7 +124,7 @@ TEST(HeightfieldGround, BulletAgreesWithTheHeightfieldOnEveryType) {
 // Bullet's two-sided triangles then push it further down and it ends up under the ground (shown with the fix off);
 // with one-sided contacts it is pushed back out and rests on the surface. On rough ground, on both ground shapes.
 TEST(HeightfieldGround, FastTouchdownIsPushedOutNotThrough) {
-  const Heightfield hf = terrains::MakeTerrain({"random_uniform", 0.3, {}, 0, 0, 0}, 3);
+  const Heightfield hf = terrains::MakeTerrain({"random_uniform", 0.3, {}, 0, 0, 0, ""}, 3);
   const auto points = SamplePoints(hf, 100, 31, true);
   std::vector<double> expected, start;
   for (const auto& p : points) {
@@ -170,7 +170,7 @@ TEST(HeightfieldGround, ObjectIsPlacedWithBulletsRecentring) {
 
 TEST(HeightfieldGround, PointsNextToRisersAreMeasuredNotAsserted) {
   // The points the agreement test skips: a sphere touching a one-cell riser ramp. Printed for docs/terrains.md.
-  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 1.0, {}, 0, 0, 0}, 5).WithoutSteps();
+  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 1.0, {}, 0, 0, 0, ""}, 5).WithoutSteps();
   Rng rng(29);
   std::vector<Eigen::Vector2d> points;
   std::vector<double> expected, start;
@@ -193,7 +193,7 @@ TEST(HeightfieldGround, TriangleMeshAgreesAndCostIsReported) {
   std::printf("%-20s %-9s %13s %12s %10s %10s\n", "type", "shape", "drop_max_mm", "ray_max_mm", "step_cpu_us", "build_s");
   for (const std::string& type : {std::string("flat"), std::string("random_uniform"), std::string("pyramid_stairs_up")}) {
     SCOPED_TRACE(type);
-    const Heightfield hf = terrains::MakeTerrain({type, 0.6, {}, 0, 0, 0}, 5).WithoutSteps();
+    const Heightfield hf = terrains::MakeTerrain({type, 0.6, {}, 0, 0, 0, ""}, 5).WithoutSteps();
     for (const GroundShape shape : {GroundShape::kHeightfield, GroundShape::kTriangleMesh}) {
       const Agreement a = Check(hf, shape);
       std::printf("%-20s %-9s %13.4f %12.6f %10.1f %10.3f\n", type.c_str(),

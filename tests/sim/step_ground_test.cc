@@ -30,7 +30,7 @@ const char* Name(GroundShape shape) {
 }
 
 // stairs_straight, 0.10 m risers (taller than a foot's radius: a sphere cannot roll over them).
-Heightfield Stairs() { return terrains::MakeTerrain({"stairs_straight", 0.0, {{"step_height_m", 0.10}}, 0, 0, 0}, 0); }
+Heightfield Stairs() { return terrains::MakeTerrain({"stairs_straight", 0.0, {{"step_height_m", 0.10}}, 0, 0, 0, ""}, 0); }
 constexpr double kFirstRiser_m = 1.0;
 
 // Spheres on the tread before the first riser, 5 mm from it, sent at it along +x (sliding: friction 0.25 takes
@@ -174,7 +174,7 @@ TEST(StepGround, FastTouchdownIsPushedOutNotThrough) {
 }
 
 TEST(StepGround, SameInputsSameRestingPlaces) {
-  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0}, 0);
+  const Heightfield hf = terrains::MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0, ""}, 0);
   Rng rng(5);
   std::vector<Eigen::Vector2d> points;
   std::vector<double> start;

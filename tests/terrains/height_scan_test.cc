@@ -29,7 +29,7 @@ TEST(HeightScan, RotatesWithYawOnly) {
 
 TEST(HeightScan, ReadsTheSlopeAndScalesLikeLeggedGym) {
   // On pyramid_slope_down at d = 1 the west face rises 0.4 m per m towards the centre.
-  const Heightfield hf = MakeTerrain({"pyramid_slope_down", 1.0, {}, 0, 0, 0}, 0);
+  const Heightfield hf = MakeTerrain({"pyramid_slope_down", 1.0, {}, 0, 0, 0, ""}, 0);
   const auto h = ScanHeights(hf, {-3.0, 0.0}, 0.0);
   EXPECT_NEAR(h[93], 0.4, 1e-9);                 // 1 m from the border
   EXPECT_NEAR(h[186 - 5] - h[5], 0.4 * 1.6, 1e-9);  // x from −0.8 to 0.8 at y = 0

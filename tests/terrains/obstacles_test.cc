@@ -42,7 +42,7 @@ TEST(SteppingStones, StoneSizeAndGapMatchFormula) {
 
 TEST(SteppingStones, HardestNeedsFinerCells) {
   // 7.5 cm stones at d = 1: on 0.025 m cells they are three samples wide.
-  TerrainSpec spec{"stepping_stones", 1.0, {}, 0, 0, 0.025};
+  TerrainSpec spec{"stepping_stones", 1.0, {}, 0, 0, 0.025, ""};
   const Heightfield hf = MakeTerrain(spec, 2);
   const auto stats = MeasureTerrain(hf, ResolveTerrain(spec));
   EXPECT_NEAR(*FindStatistic(stats, "stone_size_m"), 0.075, 0.025 + 1e-9);

@@ -14,7 +14,7 @@ namespace {
 
 TEST(PngExport, WritesAPng) {
   const auto path = locobench::testing::UniqueTempDir("png-export") / "stairs.png";
-  WriteHeightfieldPng(MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0}, 0), path.string(), {"stairs d=0.5"});
+  WriteHeightfieldPng(MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0, ""}, 0), path.string(), {"stairs d=0.5"});
   ASSERT_TRUE(std::filesystem::exists(path));
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {};
@@ -27,7 +27,7 @@ TEST(PngExport, WritesAPng) {
 TEST(PngExport, UnwritablePathIsAnInputErrorNamingTheFile) {
   const std::string path = "/nonexistent-dir/x.png";
   try {
-    WriteHeightfieldPng(MakeTerrain({"flat", 0, {}, 0, 0, 0}, 0), path);
+    WriteHeightfieldPng(MakeTerrain({"flat", 0, {}, 0, 0, 0, ""}, 0), path);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);

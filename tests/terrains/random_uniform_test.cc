@@ -34,7 +34,7 @@ TEST(RandomUniform, HeightsAreOnTheVerticalQuantum) {
 
 TEST(RandomUniform, RandomGridIsIndependentOfTheCellSize) {
   // The random grid is anchored at the tile corner: its nodes (every 0.2 m) agree on 0.1 m and 0.05 m cells.
-  TerrainSpec coarse{"random_uniform", 0.5, {{"vertical_quantum_m", 0.0}}, 0, 0, 0.1};
+  TerrainSpec coarse{"random_uniform", 0.5, {{"vertical_quantum_m", 0.0}}, 0, 0, 0.1, ""};
   TerrainSpec fine = coarse;
   fine.cell_size_m = 0.05;
   const Heightfield a = MakeTerrain(coarse, 11);

@@ -71,7 +71,7 @@ TEST(Stairs, MeanTreadIsExactOverAFlight) {
 }
 
 TEST(Stairs, StraightStartsAheadOfTheSpawnAndIsDirectional) {
-  TerrainSpec spec{"stairs_straight", 0.5, {}, 0, 0, 0};
+  TerrainSpec spec{"stairs_straight", 0.5, {}, 0, 0, 0, ""};
   const Heightfield hf = MakeTerrain(spec, 0);
   EXPECT_NEAR(hf.size_m().x(), 24.0, 1e-9);
   EXPECT_DOUBLE_EQ(hf.HeightAt(0.0, 0.0), 0.0);
@@ -84,7 +84,7 @@ TEST(Stairs, StraightStartsAheadOfTheSpawnAndIsDirectional) {
 }
 
 TEST(Stairs, StraightThatDoesNotFitNamesTheLength) {
-  TerrainSpec spec{"stairs_straight", 0.5, {}, 8.0, 8.0, 0};
+  TerrainSpec spec{"stairs_straight", 0.5, {}, 8.0, 8.0, 0, ""};
   try {
     MakeTerrain(spec, 0);
     FAIL() << "expected InputError";
@@ -102,7 +102,7 @@ TEST(Stairs, DirectStepHeightOverridesDifficulty) {
 }
 
 TEST(Stairs, CoarseCellsStillKeepTreadsWithinOneCell) {
-  TerrainSpec spec{"pyramid_stairs_down", 1.0, {}, 0, 0, 0.1};
+  TerrainSpec spec{"pyramid_stairs_down", 1.0, {}, 0, 0, 0.1, ""};
   const Heightfield hf = MakeTerrain(spec, 0);
   const auto stats = MeasureTerrain(hf, ResolveTerrain(spec));
   EXPECT_NEAR(*FindStatistic(stats, "tread_min_m"), 0.31, 0.1 + 1e-9);

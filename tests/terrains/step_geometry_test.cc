@@ -56,7 +56,7 @@ TEST(StepGeometry, EveryStepperTypeHasItAndItsSamplesAreOnIt) {
   for (const std::string& type : kSteppedTypes) {
     SCOPED_TRACE(type);
     EXPECT_TRUE(FindTerrainType(type).stepped);
-    const Heightfield hf = MakeTerrain({type, 0.6, {}, 0, 0, 0}, 5);
+    const Heightfield hf = MakeTerrain({type, 0.6, {}, 0, 0, 0, ""}, 5);
     ASSERT_NE(hf.steps(), nullptr);
     for (int iy = 0; iy < hf.ny(); iy += 7)
       for (int ix = 0; ix < hf.nx(); ix += 7) {
@@ -74,13 +74,13 @@ TEST(StepGeometry, EveryStepperTypeHasItAndItsSamplesAreOnIt) {
   }
   for (const std::string& type : {"flat", "random_uniform", "pyramid_slope_up", "rough_slope", "waves"}) {
     EXPECT_FALSE(FindTerrainType(type).stepped);
-    EXPECT_EQ(MakeTerrain({type, 0.6, {}, 0, 0, 0}, 5).steps(), nullptr);
+    EXPECT_EQ(MakeTerrain({type, 0.6, {}, 0, 0, 0, ""}, 5).steps(), nullptr);
   }
 }
 
 TEST(StepGeometry, RisersSitAtTheirExactPositionNotOnTheGrid) {
   // stairs_straight: risers at start + k·tread (1.31, 1.62, ...: between the 0.02 m samples), exactly vertical.
-  const Heightfield hf = MakeTerrain({"stairs_straight", 0.5, {}, 0, 0, 0}, 0);
+  const Heightfield hf = MakeTerrain({"stairs_straight", 0.5, {}, 0, 0, 0, ""}, 0);
   const double step = 0.14, tread = 0.31;
   for (int k = 0; k < 8; ++k) {
     const double x = 1.0 + k * tread;
@@ -94,13 +94,13 @@ TEST(StepGeometry, RisersSitAtTheirExactPositionNotOnTheGrid) {
   EXPECT_NEAR(hf.HeightAt(down + 1e-6, -0.2), 7 * step, 1e-12);
   EXPECT_NEAR(hf.HeightAt(down, -0.2), 8 * step, 1e-12);
   // A pyramid: ring k from border distance k·tread.
-  const Heightfield pyramid = MakeTerrain({"pyramid_stairs_down", 0.5, {}, 0, 0, 0}, 0);
+  const Heightfield pyramid = MakeTerrain({"pyramid_stairs_down", 0.5, {}, 0, 0, 0, ""}, 0);
   EXPECT_NEAR(pyramid.HeightAt(-4.0 + 3 * tread + 1e-6, 0.0), 3 * step, 1e-12);
   EXPECT_NEAR(pyramid.HeightAt(-4.0 + 3 * tread - 1e-6, 0.0), 2 * step, 1e-12);
 }
 
 TEST(StepGeometry, HeightScanReadsTheExactGeometry) {
-  const Heightfield hf = MakeTerrain({"stairs_straight", 0.72, {}, 0, 0, 0}, 0);
+  const Heightfield hf = MakeTerrain({"stairs_straight", 0.72, {}, 0, 0, 0, ""}, 0);
   Rng rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector2d p(rng.Uniform(0.0, 4.0), rng.Uniform(-1.0, 1.0));
@@ -122,19 +122,19 @@ TEST(StepGeometry, HeightScanReadsTheExactGeometry) {
 TEST(StepGeometry, SameSeedSameGeometryOtherSeedsDiffer) {
   for (const std::string& type : kSteppedTypes) {
     SCOPED_TRACE(type);
-    const Heightfield a = MakeTerrain({type, 0.4, {}, 0, 0, 0}, 42);
-    const Heightfield b = MakeTerrain({type, 0.4, {}, 0, 0, 0}, 42);
+    const Heightfield a = MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 42);
+    const Heightfield b = MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 42);
     ASSERT_TRUE(*a.steps() == *b.steps());
     EXPECT_TRUE(a == b);
   }
   for (const std::string& type : {"discrete_obstacles", "stepping_stones"}) {
-    EXPECT_FALSE(*MakeTerrain({type, 0.4, {}, 0, 0, 0}, 1).steps() == *MakeTerrain({type, 0.4, {}, 0, 0, 0}, 2).steps());
+    EXPECT_FALSE(*MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 1).steps() == *MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 2).steps());
   }
 }
 
 TEST(StepGeometry, GroundOptionIsChecked) {
-  EXPECT_EQ(ResolveTerrain({"pits", 0.5, {}, 0, 0, 0}).ground, "exact");
-  EXPECT_EQ(ResolveTerrain({"waves", 0.5, {}, 0, 0, 0}).ground, "heightfield");
+  EXPECT_EQ(ResolveTerrain({"pits", 0.5, {}, 0, 0, 0, ""}).ground, "exact");
+  EXPECT_EQ(ResolveTerrain({"waves", 0.5, {}, 0, 0, 0, ""}).ground, "heightfield");
   EXPECT_EQ(ResolveTerrain({"pits", 0.5, {}, 0, 0, 0, "heightfield"}).ground, "heightfield");
   try {
     ResolveTerrain({"random_uniform", 0.5, {}, 0, 0, 0, "exact"});
@@ -156,7 +156,7 @@ TEST(StepGeometry, GroundOptionIsChecked) {
 }
 
 TEST(StepFaces, TopsCoverTheTileAndRisersAreTheHeightChanges) {
-  const Heightfield hf = MakeTerrain({"stairs_straight", 0.5, {}, 0, 0, 0}, 0);
+  const Heightfield hf = MakeTerrain({"stairs_straight", 0.5, {}, 0, 0, 0, ""}, 0);
   const StepGeometry& s = *hf.steps();
   const auto tops = StepTops(s);
   const auto risers = StepRisers(s);
@@ -173,7 +173,7 @@ TEST(StepFaces, TopsCoverTheTileAndRisersAreTheHeightChanges) {
     EXPECT_EQ(r.lower_before, r.at_m < 5.0);  // the up flight faces −x, the down flight +x
   }
   // A pyramid: each ring's riser is four faces.
-  const Heightfield pyramid = MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0}, 0);
+  const Heightfield pyramid = MakeTerrain({"pyramid_stairs_up", 0.5, {}, 0, 0, 0, ""}, 0);
   EXPECT_EQ(StepRisers(*pyramid.steps()).size(), 8u * 4u);
   double pyramid_area = 0.0;
   for (const StepTop& t : StepTops(*pyramid.steps())) pyramid_area += (t.x1_m - t.x0_m) * (t.y1_m - t.y0_m);

@@ -21,7 +21,7 @@ TEST(TerrainRegistry, HasEveryTypeOfTheIssueInOrder) { EXPECT_EQ(TerrainTypeName
 TEST(TerrainRegistry, SameSpecAndSeedGiveByteIdenticalHeightfields) {
   for (const auto& type : kAllTypes) {
     SCOPED_TRACE(type);
-    const TerrainSpec spec{type, 0.6, {}, 0, 0, 0};
+    const TerrainSpec spec{type, 0.6, {}, 0, 0, 0, ""};
     const Heightfield a = MakeTerrain(spec, 42);
     const Heightfield b = MakeTerrain(spec, 42);
     EXPECT_TRUE(a == b);
@@ -31,7 +31,7 @@ TEST(TerrainRegistry, SameSpecAndSeedGiveByteIdenticalHeightfields) {
 TEST(TerrainRegistry, DifferentSeedsDifferForRandomTypes) {
   for (const auto& type : kRandomTypes) {
     SCOPED_TRACE(type);
-    const TerrainSpec spec{type, 0.6, {}, 0, 0, 0};
+    const TerrainSpec spec{type, 0.6, {}, 0, 0, 0, ""};
     EXPECT_FALSE(MakeTerrain(spec, 1) == MakeTerrain(spec, 2));
   }
 }
@@ -39,10 +39,10 @@ TEST(TerrainRegistry, DifferentSeedsDifferForRandomTypes) {
 TEST(TerrainRegistry, KnownValuesPinTheGeneratorAcrossPlatforms) {
   // Portable draws (raw mt19937_64 output, own mappings): a few fixed samples guard against a silent change of the
   // random stream. If a generator changes on purpose, update these and say so in the change.
-  const Heightfield hf = MakeTerrain({"random_uniform", 0.5, {}, 0, 0, 0}, 1);
+  const Heightfield hf = MakeTerrain({"random_uniform", 0.5, {}, 0, 0, 0, ""}, 1);
   double checksum = 0.0;
   for (std::size_t i = 0; i < hf.heights_m().size(); i += 97) checksum += hf.heights_m()[i];
-  const Heightfield again = MakeTerrain({"random_uniform", 0.5, {}, 0, 0, 0}, 1);
+  const Heightfield again = MakeTerrain({"random_uniform", 0.5, {}, 0, 0, 0, ""}, 1);
   double checksum_again = 0.0;
   for (std::size_t i = 0; i < again.heights_m().size(); i += 97) checksum_again += again.heights_m()[i];
   EXPECT_EQ(checksum, checksum_again);
@@ -51,14 +51,14 @@ TEST(TerrainRegistry, KnownValuesPinTheGeneratorAcrossPlatforms) {
 
 TEST(TerrainRegistry, DefaultTileSizes) {
   // Runways for straight walking: 24 × 8 m; legged_gym's 8 × 8 m tiles for the others.
-  EXPECT_NEAR(MakeTerrain({"flat", 0, {}, 0, 0, 0}, 0).size_m().x(), 24.0, 1e-12);
-  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0}, 0).size_m().x(), 24.0, 1e-12);
-  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0}, 0).size_m().y(), 8.0, 1e-12);
-  EXPECT_NEAR(MakeTerrain({"waves", 0, {}, 0, 0, 0}, 0).size_m().x(), 8.0, 1e-12);
-  const Heightfield stairs = MakeTerrain({"pyramid_stairs_up", 0, {}, 0, 0, 0}, 0);
+  EXPECT_NEAR(MakeTerrain({"flat", 0, {}, 0, 0, 0, ""}, 0).size_m().x(), 24.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0, ""}, 0).size_m().x(), 24.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"random_uniform", 0, {}, 0, 0, 0, ""}, 0).size_m().y(), 8.0, 1e-12);
+  EXPECT_NEAR(MakeTerrain({"waves", 0, {}, 0, 0, 0, ""}, 0).size_m().x(), 8.0, 1e-12);
+  const Heightfield stairs = MakeTerrain({"pyramid_stairs_up", 0, {}, 0, 0, 0, ""}, 0);
   EXPECT_EQ(stairs.cell_size_m(), 0.02);
   EXPECT_EQ(stairs.nx(), 401);
-  const Heightfield longer = MakeTerrain({"pyramid_slope_up", 0.2, {}, 24.0, 8.0, 0}, 0);
+  const Heightfield longer = MakeTerrain({"pyramid_slope_up", 0.2, {}, 24.0, 8.0, 0, ""}, 0);
   EXPECT_NEAR(longer.size_m().x(), 24.0, 1e-12);
   EXPECT_TRUE(longer.centre_m().isZero(1e-12));  // robots spawn at the centre
 }
@@ -74,25 +74,25 @@ std::pair<std::string, std::string> ErrorOf(const TerrainSpec& spec) {
 }
 
 TEST(TerrainRegistry, BadParametersNameTheParameter) {
-  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 1.5, {}, 0, 0, 0}),
+  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 1.5, {}, 0, 0, 0, ""}),
             std::make_pair(std::string("difficulty"), std::string("difficulty: must be in [0, 1], got 1.5")));
-  EXPECT_EQ(ErrorOf({"flat", -0.1, {}, 0, 0, 0}).first, "difficulty");
-  EXPECT_EQ(ErrorOf({"stairz", 0.5, {}, 0, 0, 0}).first, "type");
-  EXPECT_NE(ErrorOf({"stairz", 0.5, {}, 0, 0, 0}).second.find("pyramid_stairs_up"), std::string::npos);
-  EXPECT_EQ(ErrorOf({"flat", 0, {}, -8.0, 0, 0}).first, "length_m");
-  EXPECT_EQ(ErrorOf({"flat", 0, {}, 0, -1.0, 0}).first, "width_m");
-  EXPECT_EQ(ErrorOf({"flat", 0, {}, 0, 0, -0.1}).first, "cell_size_m");
-  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"step_height_m", -0.1}}, 0, 0, 0}),
+  EXPECT_EQ(ErrorOf({"flat", -0.1, {}, 0, 0, 0, ""}).first, "difficulty");
+  EXPECT_EQ(ErrorOf({"stairz", 0.5, {}, 0, 0, 0, ""}).first, "type");
+  EXPECT_NE(ErrorOf({"stairz", 0.5, {}, 0, 0, 0, ""}).second.find("pyramid_stairs_up"), std::string::npos);
+  EXPECT_EQ(ErrorOf({"flat", 0, {}, -8.0, 0, 0, ""}).first, "length_m");
+  EXPECT_EQ(ErrorOf({"flat", 0, {}, 0, -1.0, 0, ""}).first, "width_m");
+  EXPECT_EQ(ErrorOf({"flat", 0, {}, 0, 0, -0.1, ""}).first, "cell_size_m");
+  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"step_height_m", -0.1}}, 0, 0, 0, ""}),
             std::make_pair(std::string("params.step_height_m"),
                            std::string("params.step_height_m: must be in [0, 10], got -0.1")));
-  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"tread_m", 0.0}}, 0, 0, 0}).first, "params.tread_m");
-  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"slope", 0.1}}, 0, 0, 0}).first, "params.slope");
-  EXPECT_EQ(ErrorOf({"flat", 0, {{"length_m", -3}}, 0, 0, 0}).first, "params.length_m");
-  EXPECT_EQ(ErrorOf({"discrete_obstacles", 0, {{"num_obstacles", 2.5}}, 0, 0, 0}).first, "params.num_obstacles");
+  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"tread_m", 0.0}}, 0, 0, 0, ""}).first, "params.tread_m");
+  EXPECT_EQ(ErrorOf({"pyramid_stairs_up", 0, {{"slope", 0.1}}, 0, 0, 0, ""}).first, "params.slope");
+  EXPECT_EQ(ErrorOf({"flat", 0, {{"length_m", -3}}, 0, 0, 0, ""}).first, "params.length_m");
+  EXPECT_EQ(ErrorOf({"discrete_obstacles", 0, {{"num_obstacles", 2.5}}, 0, 0, 0, ""}).first, "params.num_obstacles");
 }
 
 TEST(TerrainRegistry, GeometryCanBeSetAsParams) {
-  const Heightfield hf = MakeTerrain({"flat", 0, {{"length_m", 30.0}, {"cell_size_m", 0.05}}, 0, 0, 0}, 0);
+  const Heightfield hf = MakeTerrain({"flat", 0, {{"length_m", 30.0}, {"cell_size_m", 0.05}}, 0, 0, 0, ""}, 0);
   EXPECT_EQ(hf.nx(), 601);
 }
 
@@ -125,7 +125,7 @@ TEST(TerrainRegistry, ParsesJsonAndReportsFileAndField) {
 }
 
 TEST(TerrainRegistry, ResolvedTerrainListsEveryParameter) {
-  const ResolvedTerrain r = ResolveTerrain({"pyramid_stairs_down", 0.5, {{"tread_m", 0.3}}, 0, 0, 0});
+  const ResolvedTerrain r = ResolveTerrain({"pyramid_stairs_down", 0.5, {{"tread_m", 0.3}}, 0, 0, 0, ""});
   ASSERT_EQ(r.params.size(), 3u);
   EXPECT_EQ(r.params[0].first, "step_height_m");
   EXPECT_NEAR(r.params[0].second, 0.14, 1e-12);

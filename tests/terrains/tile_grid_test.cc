@@ -10,9 +10,9 @@ namespace {
 TileGridSpec Curriculum() {
   TileGridSpec spec;
   spec.num_levels = 4;
-  spec.columns = {{"pyramid_slope_up", 0, {}, 0, 0, 0},
-                  {"pyramid_stairs_down", 0, {}, 0, 0, 0},
-                  {"stairs_straight", 0, {{"num_steps", 3}, {"landing_m", 0.5}}, 0, 0, 0}};
+  spec.columns = {{"pyramid_slope_up", 0, {}, 0, 0, 0, ""},
+                  {"pyramid_stairs_down", 0, {}, 0, 0, 0, ""},
+                  {"stairs_straight", 0, {{"num_steps", 3}, {"landing_m", 0.5}}, 0, 0, 0, ""}};
   spec.cell_size_m = 0.05;
   spec.border_m = 1.0;
   return spec;
