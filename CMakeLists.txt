@@ -32,7 +32,7 @@ set(LOCOBENCH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 # The rooms to build, in dependency order (docs/architecture.md). A developer working on one room may configure with a
 # subset closed under dependencies (-DLOCOBENCH_ROOMS="common;robots;terrains") so that another room's work in progress
 # does not block them; a room whose dependency is left out stops the configuration with a message naming it.
-set(LOCOBENCH_ALL_ROOMS common robots terrains sim policies metrics episodes reports bench)
+set(LOCOBENCH_ALL_ROOMS common robots terrains sim policies metrics episodes reports train bench)
 set(LOCOBENCH_ROOMS "" CACHE STRING "Rooms to build (empty: all of them)")
 if(NOT LOCOBENCH_ROOMS)
   set(LOCOBENCH_ROOMS ${LOCOBENCH_ALL_ROOMS})

@@ -1,5 +1,9 @@
 #include "common/random.h"
 
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
 #include "common/error.h"
 
 namespace locobench {
@@ -13,6 +17,26 @@ std::int64_t Rng::UniformInt(std::int64_t lo, std::int64_t hi) {
   std::uint64_t draw = Next();
   while (draw > limit) draw = Next();
   return lo + static_cast<std::int64_t>(draw % span);
+}
+
+double Rng::Normal() {
+  const double u1 = 1.0 - Uniform01();  // (0, 1]: log is finite
+  const double u2 = Uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+std::string Rng::State() const {
+  std::ostringstream out;
+  out << engine_;
+  return out.str();
+}
+
+void Rng::SetState(const std::string& state) {
+  std::istringstream in(state);
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) throw InputError("", "", "not a random generator state");
+  engine_ = engine;
 }
 
 std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t stream) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <string_view>
 
 namespace locobench {
@@ -20,6 +21,14 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform01(); }
   // Uniform integer in [lo, hi] (inclusive), unbiased by rejection.
   std::int64_t UniformInt(std::int64_t lo, std::int64_t hi);
+  // Standard normal by Box–Muller from two Uniform01 draws (one normal per call; the second is not cached, so the
+  // generator's state alone determines every later draw).
+  double Normal();
+
+  // The engine's state as the standard's text form (312 numbers), and back: checkpoints resume mid-stream with it.
+  std::string State() const;
+  // Throws InputError("", "", ...) when `state` is not such a text.
+  void SetState(const std::string& state);
 
  private:
   std::mt19937_64 engine_;

@@ -45,7 +45,8 @@ void ExpectNoInclude(const std::string& room, const std::function<bool(const std
 }
 
 TEST(RoomDependenciesTest, BulletStaysInSim) {
-  for (const std::string room : {"common", "robots", "terrains", "policies", "metrics", "episodes", "reports", "bench"}) {
+  for (const std::string room : {"common", "robots", "terrains", "policies", "metrics", "episodes", "reports", "train",
+                                 "bench"}) {
     ExpectNoInclude(room, IsBullet, "Bullet belongs to sim/ only");
   }
 }

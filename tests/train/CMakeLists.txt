@@ -1,0 +1,3 @@
+foreach(test mlp_test ppo_test reward_test command_sampler_test export_checkpoint_test point_mass_training_test)
+  locobench_test(${test}.cc LIBS locobench_train)
+endforeach()

@@ -1,0 +1,55 @@
+#include "train/command_sampler.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+
+namespace locobench::train {
+namespace {
+
+TEST(CommandSamplerTest, DrawsStayInTheirRangesAndCoverThem) {
+  CommandRanges r;
+  r.gaits = {policies::builtin::Gait::kTrot, policies::builtin::Gait::kPace};
+  terrains::Rng rng(1);
+  double vx_min = 1, vx_max = -1;
+  int pace = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const LocomotionCommand c = SampleCommand(r, &rng);
+    EXPECT_GE(c.velocity.vy_mps, -0.6);
+    EXPECT_LE(c.velocity.vy_mps, 0.6);
+    EXPECT_GE(c.gait.frequency_hz, 2.0);
+    EXPECT_LE(c.gait.frequency_hz, 4.0);
+    EXPECT_EQ(c.gait.stance_ratio, 0.5);
+    EXPECT_GE(c.gait.body_height_m, 0.30 - 0.25);
+    EXPECT_LE(c.gait.body_height_m, 0.30 + 0.15);
+    EXPECT_GE(c.gait.swing_height_m, 0.03);
+    EXPECT_LE(c.gait.swing_height_m, 0.35);
+    vx_min = std::min(vx_min, c.velocity.vx_mps);
+    vx_max = std::max(vx_max, c.velocity.vx_mps);
+    if (c.gait.phase_offsets == policies::builtin::GaitPhaseOffsets(policies::builtin::Gait::kPace)) ++pace;
+  }
+  EXPECT_LT(vx_min, -0.99);
+  EXPECT_GT(vx_max, 0.99);
+  EXPECT_GT(pace, 900);
+  EXPECT_LT(pace, 1100);
+}
+
+TEST(CommandSamplerTest, SameSeedSameCommands) {
+  terrains::Rng a(9), b(9);
+  for (int i = 0; i < 5; ++i) {
+    const LocomotionCommand x = SampleCommand(CommandRanges{}, &a), y = SampleCommand(CommandRanges{}, &b);
+    EXPECT_EQ(x.velocity.vx_mps, y.velocity.vx_mps);
+    EXPECT_EQ(x.gait.swing_height_m, y.gait.swing_height_m);
+  }
+}
+
+TEST(CommandSamplerTest, ResamplesEveryIntervalWithinTheEpisode) {
+  EXPECT_FALSE(IsResampleStep(0, 0.02, 10.0));  // the reset draws the first command
+  EXPECT_FALSE(IsResampleStep(499, 0.02, 10.0));
+  EXPECT_TRUE(IsResampleStep(500, 0.02, 10.0));
+  EXPECT_TRUE(IsResampleStep(1000, 0.02, 10.0));
+  EXPECT_THROW(SampleCommand(CommandRanges{.vx_mps = {1.0, -1.0}}, nullptr), InternalError);
+}
+
+}  // namespace
+}  // namespace locobench::train

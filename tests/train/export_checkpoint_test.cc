@@ -1,0 +1,230 @@
+// The trained actor exported through the ONNX writer equals the in-memory actor; checkpoints read back bit-exactly
+// and reject foreign, truncated and newer files; distillation's label clipping and losses.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "common/error.h"
+#include "gradient_check.h"
+#include "policies/neural/ask1_actor.h"
+#include "policies/neural/onnx_model.h"
+#include "reports/atomic_file.h"
+#include "train/checkpoint.h"
+#include "train/distillation.h"
+
+namespace locobench::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TestDir() {
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("train_" + std::to_string(::getpid()) + "_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::create_directories(dir);
+  return dir;
+}
+
+Eigen::MatrixXf Random(int rows, int cols, terrains::Rng* rng, double scale) {
+  Eigen::MatrixXf m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
+  return m;
+}
+
+TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
+  const ActorCritic model{ActorCriticConfig{}};  // Table II sizes
+  terrains::Rng rng(3);
+  Eigen::VectorXf theta = model.Initialize(&rng);
+  // Move the weights away from the initialisation, as training would.
+  theta += Random(static_cast<int>(theta.size()), 1, &rng, 0.02);
+  const std::string bytes =
+      policies::neural::WriteAsk1ActorOnnx(model.config().actor, model.ToAsk1ActorWeights(theta), {{"k", "v"}});
+  const auto onnx = policies::neural::OnnxModel::FromBytes(bytes, "trained actor");
+  policies::neural::OnnxSession session(onnx);
+  const int actions = onnx->FindOutput("actions"), velocity = onnx->FindOutput("estimated_base_velocity");
+  const Eigen::MatrixXf obs = Random(model.actor_input_size(), 8, &rng, 2.0);
+  ActorPass pass;
+  model.ActorForward(theta, obs, &pass);
+  for (int c = 0; c < obs.cols(); ++c) {
+    const Eigen::VectorXf x = obs.col(c);
+    session.SetInput(0, x.data(), x.size());
+    session.Run();
+    for (int i = 0; i < model.action_size(); ++i) {
+      EXPECT_NEAR(session.output(actions).f[static_cast<size_t>(i)], pass.mean()(i, c), 1e-6) << c << "," << i;
+    }
+    for (int i = 0; i < model.velocity_size(); ++i) {
+      EXPECT_NEAR(session.output(velocity).f[static_cast<size_t>(i)], pass.estimated_velocity()(i, c), 1e-6);
+    }
+  }
+}
+
+TEST(CheckpointTest, ReadsBackBitExactly) {
+  const fs::path dir = TestDir();
+  ActorCriticConfig small;
+  small.actor.encoder_hidden = {16};
+  small.actor.estimator_hidden = {16};
+  small.actor.actor_hidden = {16};
+  small.critic_hidden = {16};
+  const ActorCritic model(small);
+  Checkpoint c{MakeTrainingState(model, 5, 3e-4), {terrains::Rng(1), terrains::Rng(2)}, std::string("\0curr\xff", 6)};
+  terrains::Rng noise(9);
+  c.state.adam.m = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-3);
+  c.state.adam.v = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-6).cwiseAbs();
+  c.state.adam.steps = 123;
+  c.state.iteration = 7;
+  c.state.samples = 7 * 4096;
+  c.state.rng.Next();
+  c.generators[1].Normal();
+  const std::string path = (dir / "ckpt.bin").string();
+  WriteCheckpoint(path, c);
+  EXPECT_FALSE(fs::exists(path + ".tmp-" + std::to_string(::getpid())));
+  // float32 throughout: three parameter-sized arrays, three generator states (about 6.5 kB of text each), little else.
+  EXPECT_LT(fs::file_size(path), 3 * 4 * static_cast<std::uintmax_t>(c.state.theta.size()) + 24 * 1024);
+  const Checkpoint r = ReadCheckpoint(path);
+  EXPECT_EQ(r.state.theta, c.state.theta);
+  EXPECT_EQ(r.state.adam.m, c.state.adam.m);
+  EXPECT_EQ(r.state.adam.v, c.state.adam.v);
+  EXPECT_EQ(r.state.adam.steps, 123);
+  EXPECT_EQ(r.state.learning_rate, 3e-4);
+  EXPECT_EQ(r.state.iteration, 7);
+  EXPECT_EQ(r.state.samples, 7 * 4096);
+  EXPECT_EQ(r.caller_state, c.caller_state);
+  ASSERT_EQ(r.generators.size(), 2u);
+  // The generators continue where they were.
+  terrains::Rng a = r.state.rng, b = c.state.rng;
+  EXPECT_EQ(a.Next(), b.Next());
+  terrains::Rng g1 = r.generators[1], g2 = c.generators[1];
+  EXPECT_EQ(g1.Normal(), g2.Normal());
+  fs::remove_all(dir);
+}
+
+void ExpectReadError(const std::string& path, const std::string& contents, const std::string& message) {
+  reports::WriteFileAtomically(path, contents);
+  try {
+    ReadCheckpoint(path);
+    ADD_FAILURE() << "no error for " << message;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    EXPECT_EQ(e.file(), path);
+  }
+}
+
+TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
+  const fs::path dir = TestDir();
+  const ActorCriticConfig tiny = [] {
+    ActorCriticConfig c;
+    c.actor.encoder_hidden = {4};
+    c.actor.estimator_hidden = {4};
+    c.actor.actor_hidden = {4};
+    c.critic_hidden = {4};
+    return c;
+  }();
+  const ActorCritic model(tiny);
+  const std::string good_path = (dir / "good.bin").string();
+  WriteCheckpoint(good_path, Checkpoint{MakeTrainingState(model, 1, 1e-3), {}, ""});
+  const std::string good = reports::ReadFileToString(good_path);
+  const std::string path = (dir / "bad.bin").string();
+  ExpectReadError(path, "{\"json\": true}", "not a locobench training checkpoint");
+  ExpectReadError(path, good.substr(0, good.size() / 2), "truncated");
+  std::string newer = good;
+  newer[8] = 2;  // schema version 2
+  ExpectReadError(path, newer, "version 2, this build reads 1");
+  ExpectReadError(path, good + "x", "data after the last section");
+  EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(DistillationTest, LabelsOutsideTheTanhRangeAreClippedAndCounted) {
+  Eigen::MatrixXf labels(2, 3);
+  labels << 0.5f, 1.5f, -1.0f, -3.0f, 0.99f, 1.0f;
+  EXPECT_EQ(ClipToActionRange(&labels), 2);
+  EXPECT_EQ(labels(0, 1), 1.0f);
+  EXPECT_EQ(labels(1, 0), -1.0f);
+  EXPECT_EQ(labels(0, 2), -1.0f);  // on the boundary: not counted
+}
+
+ActorCriticConfig SmallNetworks() {
+  ActorCriticConfig c;
+  c.actor.proprio_size = 3;
+  c.actor.history_frames = 2;
+  c.actor.command_size = 1;
+  c.actor.gait_size = 1;
+  c.actor.latent_size = 4;
+  c.actor.velocity_size = 2;
+  c.actor.action_size = 2;
+  c.actor.encoder_hidden = {8};
+  c.actor.estimator_hidden = {8};
+  c.actor.actor_hidden = {8};
+  c.critic_input_size = 5;
+  c.critic_hidden = {8};
+  return c;
+}
+
+TEST(DistillationTest, LossGradientsMatchFiniteDifferences) {
+  const ActorCritic model(SmallNetworks());
+  terrains::Rng rng(12);
+  const Eigen::VectorXf theta = model.Initialize(&rng);
+  DistillationData data{Random(model.actor_input_size(), 20, &rng, 1.0), Random(2, 20, &rng, 0.9),
+                        Random(2, 20, &rng, 0.5)};
+  std::vector<int> cols(20);
+  std::iota(cols.begin(), cols.end(), 0);
+  const RegressionConfig config;
+  const RegressionLoss bc = BehaviourCloningLoss(model, config, theta, data, cols);
+  EXPECT_EQ(bc.gradient.tail(model.num_parameters() - model.critic_offset()).norm(), 0.0f);  // actor only
+  // v̂ enters the actor with its gradient stopped: the estimator's parameters follow the estimator loss alone, the
+  // others the whole loss (which the estimator loss does not depend on).
+  auto encoder_and_actor = testing::SpreadIndices(0, model.estimator().offset(), 100);
+  const auto actor = testing::SpreadIndices(model.actor().offset(), model.log_std_offset(), 100);
+  encoder_and_actor.insert(encoder_and_actor.end(), actor.begin(), actor.end());
+  testing::ExpectGradientMatches(
+      [&](const Eigen::VectorXf& t) { return BehaviourCloningLoss(model, config, t, data, cols).total; }, theta,
+      bc.gradient, encoder_and_actor);
+  testing::ExpectGradientMatches(
+      [&](const Eigen::VectorXf& t) { return BehaviourCloningLoss(model, config, t, data, cols).estimator; }, theta,
+      bc.gradient, testing::SpreadIndices(model.estimator().offset(), model.estimator().end(), 100));
+  const Eigen::MatrixXf critic_obs = Random(5, 20, &rng, 1.0);
+  const Eigen::VectorXf returns = Random(20, 1, &rng, 2.0);
+  const RegressionLoss v = ValueRegressionLoss(model, config, theta, critic_obs, returns, cols);
+  EXPECT_EQ(v.gradient.head(model.critic_offset()).norm(), 0.0f);  // critic only
+  testing::ExpectGradientMatches(
+      [&](const Eigen::VectorXf& t) { return ValueRegressionLoss(model, config, t, critic_obs, returns, cols).total; },
+      theta, v.gradient, testing::SpreadIndices(model.critic_offset(), model.num_parameters(), 200));
+}
+
+TEST(DistillationTest, BehaviourCloningFitsATeacherAndTheCriticFitsReturns) {
+  const ActorCritic model(SmallNetworks());
+  TrainingState state = MakeTrainingState(model, 3, 3e-3);
+  terrains::Rng rng(4);
+  // Teacher: a fixed smooth function of the input, inside the tanh range; velocity: another one.
+  DistillationData data{Random(model.actor_input_size(), 512, &rng, 1.0), Eigen::MatrixXf(2, 512),
+                        Eigen::MatrixXf(2, 512)};
+  for (int c = 0; c < 512; ++c) {
+    data.teacher_actions(0, c) = 0.8f * std::tanh(data.actor_obs(0, c) - 0.5f * data.actor_obs(6, c));
+    data.teacher_actions(1, c) = 0.5f * data.actor_obs(3, c);
+    data.true_velocity.col(c) = data.actor_obs.col(c).head(2) * 0.7f;
+  }
+  RegressionConfig config;
+  const RegressionStats first = DistillationUpdate(model, config, data, &state);
+  RegressionStats last;
+  for (int i = 0; i < 30; ++i) last = DistillationUpdate(model, config, data, &state);
+  EXPECT_LT(last.action_loss, 0.2 * first.action_loss) << first.action_loss << " → " << last.action_loss;
+  EXPECT_LT(last.estimator_loss, 0.2 * first.estimator_loss);
+  EXPECT_EQ(state.samples, 31 * 512);
+
+  // Critic: constant reward 0.02 per step, no dones, bootstrap from the critic itself: returns approach 2.
+  RolloutBuffer buffer(8, 64, model.actor_input_size(), 5, 2, 2);
+  buffer.critic_obs = Random(5, 512, &rng, 1.0);
+  buffer.rewards.setConstant(0.02f);
+  PpoConfig returns;
+  RegressionStats critic_first = CriticFitUpdate(model, config, returns, buffer, buffer.critic_obs.leftCols(8), &state);
+  RegressionStats critic_last;
+  for (int i = 0; i < 20; ++i) {
+    critic_last = CriticFitUpdate(model, config, returns, buffer, buffer.critic_obs.leftCols(8), &state);
+  }
+  EXPECT_LT(critic_last.value_loss, critic_first.value_loss);
+}
+
+}  // namespace
+}  // namespace locobench::train

@@ -1,0 +1,29 @@
+// Adam as torch.optim.Adam computes it (β 0.9 / 0.999, ε 1e-8, no weight decay; the learning rate is passed per step
+// because PPO adapts it), and torch.nn.utils.clip_grad_norm_.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace locobench::train {
+
+struct AdamState {
+  Eigen::VectorXf m, v;    // first and second moments, one per parameter
+  std::int64_t steps = 0;  // t
+};
+
+struct AdamSettings {
+  double beta1 = 0.9, beta2 = 0.999, epsilon = 1e-8;
+};
+
+AdamState MakeAdamState(int num_parameters);
+
+// θ ← θ − lr·m̂/(√v̂ + ε), in torch's form: step = lr/(1 − β1^t), denominator √v/√(1 − β2^t) + ε.
+void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
+              Eigen::VectorXf* theta);
+
+// Scales gradient[begin, end) so that its 2-norm is at most max_norm (coefficient max_norm/(norm + 1e-6), applied
+// only when below 1, as torch does); returns the norm before clipping.
+double ClipGradientNorm(Eigen::VectorXf* gradient, int begin, int end, double max_norm);
+
+}  // namespace locobench::train

@@ -1,0 +1,32 @@
+// The whole training state in one small binary file, written atomically (temporary file + rename) so that a run
+// stopped at any moment resumes from the last complete checkpoint, bit for bit.
+//
+// Format (docs/training.md, "Checkpoints"), little-endian: the 8 bytes "LBTRAIN\n", u32 schema version (1), then
+// named sections in a fixed order, each u32 name length, name, u8 type (1 float32 array, 2 float64, 3 int64, 4 bytes),
+// u64 element count, the elements. Sections: parameters, adam_m, adam_v (float32, one per parameter), adam_steps,
+// learning_rate, iteration, samples, rng (the learner's generator, as text), generators (the caller's generators: a
+// count, then one bytes section each), caller_state (opaque bytes: curriculum, environment counters). No rollout data.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "terrains/random.h"
+#include "train/training_state.h"
+
+namespace locobench::train {
+
+inline constexpr int kCheckpointSchemaVersion = 1;
+
+struct Checkpoint {
+  TrainingState state;
+  std::vector<terrains::Rng> generators;  // the environments' generators, in the caller's order
+  std::string caller_state;               // the caller's own state, opaque here
+};
+
+// Throws InputError(path, "", ...) when the file cannot be written.
+void WriteCheckpoint(const std::string& path, const Checkpoint& checkpoint);
+// Throws InputError(path, section, what is wrong) for a missing, truncated, foreign or newer file.
+Checkpoint ReadCheckpoint(const std::string& path);
+
+}  // namespace locobench::train

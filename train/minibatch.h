@@ -1,0 +1,31 @@
+// Gradients of a loss over a minibatch, computed on fixed column chunks and summed in chunk order: the result is the
+// same bits whatever the number of threads (design.md, determinism), and two cores share the work.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "terrains/random.h"
+
+namespace locobench::train {
+
+// Columns per chunk: large enough for efficient matrix products, small enough to split a minibatch over two cores.
+inline constexpr int kGradientChunkColumns = 512;
+
+// A random permutation of [0, n): Fisher–Yates on the portable generator. One per update, shared by its epochs
+// (rsl_rl draws it once).
+std::vector<int> ShuffledIndices(int n, terrains::Rng* rng);
+
+// Calls chunk_gradient(begin, count, gradient, losses) for each chunk [begin, begin + count) of num_columns, each with
+// its own zeroed gradient (num_parameters) and losses (num_losses) vectors, on up to num_threads threads; returns the
+// sum of the chunks' gradients and losses, added in chunk order.
+struct ChunkSums {
+  Eigen::VectorXf gradient;
+  Eigen::VectorXd losses;
+};
+ChunkSums SumOverChunks(int num_columns, int num_parameters, int num_losses, int num_threads,
+                        const std::function<void(int begin, int count, Eigen::VectorXf* gradient,
+                                                 Eigen::VectorXd* losses)>& chunk_gradient);
+
+}  // namespace locobench::train

@@ -1,0 +1,26 @@
+// Everything a training run changes, apart from its environments: what a checkpoint holds (checkpoint.h).
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "terrains/random.h"
+#include "train/actor_critic.h"
+#include "train/adam.h"
+
+namespace locobench::train {
+
+struct TrainingState {
+  Eigen::VectorXf theta;         // every parameter of the actor-critic (ActorCritic's layout)
+  AdamState adam;
+  double learning_rate = 1e-3;   // PPO adapts it to the KL target
+  terrains::Rng rng{0};          // action noise and minibatch order
+  std::int64_t iteration = 0;    // updates done
+  std::int64_t samples = 0;      // environment steps learned from
+};
+
+// Fresh parameters from Rng(MixSeed(seed, 0)); the learner's generator is Rng(MixSeed(seed, 1)).
+TrainingState MakeTrainingState(const ActorCritic& model, std::uint64_t seed, double learning_rate);
+
+}  // namespace locobench::train
