@@ -56,7 +56,7 @@ RegressionLoss BehaviourCloningLoss(const ActorCritic& model, const RegressionCo
                                     const Eigen::VectorXf& theta, const DistillationData& data,
                                     const std::vector<int>& idx) {
   const float inv_batch = 1.0f / static_cast<float>(idx.size());
-  auto chunk = [&](int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
+  auto chunk = [&](int, int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
     const std::vector<int> cols(idx.begin() + begin, idx.begin() + begin + count);
     ActorPass pass;
     model.ActorForward(theta, data.actor_obs(Eigen::all, cols), &pass);
@@ -87,7 +87,7 @@ RegressionLoss ValueRegressionLoss(const ActorCritic& model, const RegressionCon
                                    const Eigen::VectorXf& theta, const Eigen::MatrixXf& critic_obs,
                                    const Eigen::VectorXf& returns, const std::vector<int>& idx) {
   const float inv_batch = 1.0f / static_cast<float>(idx.size());
-  auto chunk = [&](int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
+  auto chunk = [&](int, int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
     const std::vector<int> cols(idx.begin() + begin, idx.begin() + begin + count);
     MlpActivations critic;
     model.CriticForward(theta, critic_obs(Eigen::all, cols), &critic);

@@ -17,15 +17,19 @@ inline constexpr int kGradientChunkColumns = 512;
 // (rsl_rl draws it once).
 std::vector<int> ShuffledIndices(int n, terrains::Rng* rng);
 
-// Calls chunk_gradient(begin, count, gradient, losses) for each chunk [begin, begin + count) of num_columns, each with
-// its own zeroed gradient (num_parameters) and losses (num_losses) vectors, on up to num_threads threads; returns the
-// sum of the chunks' gradients and losses, added in chunk order.
+// Threads used for num_columns with up to num_threads requested.
+int ChunkWorkers(int num_columns, int num_threads);
+
+// Calls chunk_gradient(worker, begin, count, gradient, losses) for each chunk [begin, begin + count) of num_columns,
+// each with its own zeroed gradient (num_parameters) and losses (num_losses) vectors, on ChunkWorkers(num_columns,
+// num_threads) threads (worker ∈ [0, that), so that the caller can keep one scratch space per worker); returns the sum
+// of the chunks' gradients and losses, added in chunk order.
 struct ChunkSums {
   Eigen::VectorXf gradient;
   Eigen::VectorXd losses;
 };
 ChunkSums SumOverChunks(int num_columns, int num_parameters, int num_losses, int num_threads,
-                        const std::function<void(int begin, int count, Eigen::VectorXf* gradient,
+                        const std::function<void(int worker, int begin, int count, Eigen::VectorXf* gradient,
                                                  Eigen::VectorXd* losses)>& chunk_gradient);
 
 }  // namespace locobench::train

@@ -4,14 +4,26 @@
 
 #include "common/error.h"
 
-#ifdef LOCOBENCH_TRAIN_OPENBLAS
 #include <cblas.h>
-#endif
+
+#include <mutex>
 
 namespace locobench::train {
 
+namespace {
+
+// The trainer parallelises over minibatch chunks itself (minibatch.h); OpenBLAS threads inside each product would
+// oversubscribe the cores. Set once, before the first product.
+void UseSingleThreadedBlas() {
+  static std::once_flag once;
+  std::call_once(once, [] { openblas_set_num_threads(1); });
+}
+
+}  // namespace
+
 Mlp::Mlp(int input_size, std::vector<int> hidden, int output_size, OutputActivation output, int offset)
     : output_(output), offset_(offset) {
+  UseSingleThreadedBlas();
   LOCO_DEMAND(input_size > 0 && output_size > 0, "an MLP needs inputs and outputs");
   widths_.push_back(input_size);
   for (int w : hidden) {
@@ -63,18 +75,17 @@ void Mlp::Forward(const Eigen::VectorXf& theta, const Eigen::Ref<const Eigen::Ma
   activations->layer[0] = x;
   for (int k = 0; k < num_layers(); ++k) {
     Eigen::MatrixXf& y = activations->layer[static_cast<size_t>(k) + 1];
-#ifdef LOCOBENCH_TRAIN_OPENBLAS
     const Eigen::MatrixXf& in = activations->layer[static_cast<size_t>(k)];
     y.resize(layer_output_size(k), in.cols());
-    cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, layer_output_size(k), in.cols(), layer_input_size(k), 1.0f,
-                W(theta, k).data(), layer_input_size(k), in.data(), layer_input_size(k), 0.0f, y.data(),
-                layer_output_size(k));
-#else
-    y.noalias() = W(theta, k) * activations->layer[static_cast<size_t>(k)];
-#endif
+    // y = W x: W row-major (out × in) is the column-major (in × out) matrix W^T.
+    cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, layer_output_size(k), static_cast<int>(in.cols()),
+                layer_input_size(k), 1.0f, W(theta, k).data(), layer_input_size(k), in.data(), layer_input_size(k),
+                0.0f, y.data(), layer_output_size(k));
     y.colwise() += b(theta, k);
     if (k + 1 < num_layers()) {
-      y = y.unaryExpr([](float z) { return z < 0.0f ? std::expm1(z) : z; });
+      // ELU branch-free as max(z, 0) + exp(min(z, 0)) − 1, so that Eigen vectorises the exp; exp − 1 instead of
+      // expm1 costs < 1e-7 absolute, which is what matters here.
+      y = y.array().max(0.0f) + (y.array().min(0.0f).exp() - 1.0f);
     } else if (output_ == OutputActivation::kTanh) {
       y = y.array().tanh();
     }
@@ -90,23 +101,17 @@ void Mlp::Backward(const Eigen::VectorXf& theta, const MlpActivations& activatio
   if (output_ == OutputActivation::kTanh) dz.array() *= 1.0f - activations.output().array().square();
   for (int k = num_layers() - 1; k >= 0; --k) {
     const Eigen::MatrixXf& input = activations.layer[static_cast<size_t>(k)];
-#ifdef LOCOBENCH_TRAIN_OPENBLAS
-    cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, layer_input_size(k), layer_output_size(k), input.cols(), 1.0f,
-                input.data(), layer_input_size(k), dz.data(), layer_output_size(k), 1.0f, W(gradient, k).data(),
-                layer_input_size(k));
-#else
-    W(gradient, k).noalias() += dz * input.transpose();
-#endif
+    // dW += dz x^T, written as its column-major transpose: dW^T += x dz^T.
+    cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, layer_input_size(k), layer_output_size(k),
+                static_cast<int>(input.cols()), 1.0f, input.data(), layer_input_size(k), dz.data(),
+                layer_output_size(k), 1.0f, W(gradient, k).data(), layer_input_size(k));
     b(gradient, k) += dz.rowwise().sum();
     if (k == 0 && dx == nullptr) break;
-#ifdef LOCOBENCH_TRAIN_OPENBLAS
+    // dx = W^T dz.
     Eigen::MatrixXf d_input(layer_input_size(k), dz.cols());
-    cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, layer_input_size(k), dz.cols(), layer_output_size(k), 1.0f,
-                W(theta, k).data(), layer_input_size(k), dz.data(), layer_output_size(k), 0.0f, d_input.data(),
-                layer_input_size(k));
-#else
-    Eigen::MatrixXf d_input = W(theta, k).transpose() * dz;
-#endif
+    cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, layer_input_size(k), static_cast<int>(dz.cols()),
+                layer_output_size(k), 1.0f, W(theta, k).data(), layer_input_size(k), dz.data(), layer_output_size(k),
+                0.0f, d_input.data(), layer_input_size(k));
     if (k == 0) {
       *dx = std::move(d_input);
       break;

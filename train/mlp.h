@@ -6,6 +6,9 @@
 //
 // Parameter layout of layer k, from offset(): W_k (out × in, row-major, the layout of torch.nn.Linear.weight and of
 // the ONNX Gemm with transB = 1 that policies/neural/ask1_actor writes), then b_k (out).
+//
+// The three products per layer go to OpenBLAS's sgemm (single-threaded; it picks AVX2/AVX-512 kernels at run time,
+// where Eigen in a build without -march has SSE2 only): 1.8× faster updates, docs/training.md "Learning code".
 #pragma once
 
 #include <Eigen/Core>

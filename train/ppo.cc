@@ -55,10 +55,16 @@ MinibatchLoss PpoMinibatchLoss(const ActorCritic& model, const PpoConfig& config
   const Eigen::ArrayXf inv_var = (-2.0f * log_std.array()).exp();
   const float inv_batch = 1.0f / static_cast<float>(batch);
 
-  auto chunk = [&](int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
+  // Activations are reused between the chunks of one worker: reallocating them every chunk costs page faults.
+  struct Scratch {
+    ActorPass pass;
+    MlpActivations critic;
+  };
+  std::vector<Scratch> scratch(static_cast<size_t>(ChunkWorkers(batch, config.num_threads)));
+  auto chunk = [&](int worker, int begin, int count, Eigen::VectorXf* gradient, Eigen::VectorXd* losses) {
     const std::vector<int> cols(idx.begin() + begin, idx.begin() + begin + count);
     const Eigen::MatrixXf a = buffer.actions(Eigen::all, cols);
-    ActorPass pass;
+    ActorPass& pass = scratch[static_cast<size_t>(worker)].pass;
     model.ActorForward(theta, buffer.actor_obs(Eigen::all, cols), &pass);
     const Eigen::MatrixXf& mu = pass.mean();
     const Eigen::VectorXf log_prob = GaussianLogProb(a, mu, log_std);
@@ -99,7 +105,7 @@ MinibatchLoss PpoMinibatchLoss(const ActorCritic& model, const PpoConfig& config
     model.ActorBackward(theta, pass, d_mean, d_velocity, gradient);
 
     // Value loss, clipped around the rollout's values.
-    MlpActivations critic;
+    MlpActivations& critic = scratch[static_cast<size_t>(worker)].critic;
     model.CriticForward(theta, buffer.critic_obs(Eigen::all, cols), &critic);
     Eigen::MatrixXf d_value(1, count);
     const float value_scale = 2.0f * static_cast<float>(config.value_loss_coef) * inv_batch;
