@@ -10,8 +10,9 @@
 
 namespace locobench::train {
 
-// Columns per chunk: large enough for efficient matrix products, small enough to split a minibatch over two cores.
-inline constexpr int kGradientChunkColumns = 512;
+// Columns per chunk: of 64, 128, 256 and 512, 128 gave the fastest update (docs/training.md): the activations of a
+// chunk stay in cache, and a minibatch still splits over two cores.
+inline constexpr int kGradientChunkColumns = 128;
 
 // A random permutation of [0, n): Fisher–Yates on the portable generator. One per update, shared by its epochs
 // (rsl_rl draws it once).

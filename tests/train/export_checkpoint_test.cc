@@ -35,6 +35,8 @@ Eigen::MatrixXf Random(int rows, int cols, terrains::Rng* rng, double scale) {
 
 TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
   const ActorCritic model{ActorCriticConfig{}};  // Table II sizes
+  // encoder 81,888 + estimator 80,003 + actor 54,988 + log-std 12 + critic (242 inputs) 288,769.
+  EXPECT_EQ(model.num_parameters(), 505660);
   terrains::Rng rng(3);
   Eigen::VectorXf theta = model.Initialize(&rng);
   // Move the weights away from the initialisation, as training would.
