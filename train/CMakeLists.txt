@@ -1,4 +1,5 @@
-# The trainer (design.md "train/"): the paper's networks with hand-written float32 backpropagation (Eigen), Adam, GAE,
+# The trainer (design.md "train/"): the paper's networks with hand-written float32 backpropagation (Eigen, products in
+# OpenBLAS), Adam, GAE,
 # PPO, distillation losses, the Table III reward terms, command and gait sampling, checkpoints. docs/training.md.
 # OpenBLAS (libopenblas-dev): the MLP's matrix products; docs/building.md says why.
 locobench_room_needs(robots terrains policies reports)

@@ -27,11 +27,7 @@ fs::path TestDir() {
   return dir;
 }
 
-Eigen::MatrixXf Random(int rows, int cols, terrains::Rng* rng, double scale) {
-  Eigen::MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
-  return m;
-}
+const auto Random = testing::RandomMatrix;
 
 TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
   const ActorCritic model{ActorCriticConfig{}};  // Table II sizes

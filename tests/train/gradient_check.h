@@ -1,4 +1,5 @@
-// Central finite differences of a scalar function of a float32 parameter vector, for checking backpropagation.
+// Central finite differences of a scalar function of a float32 parameter vector, for checking backpropagation, and
+// random test matrices.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <functional>
 #include <vector>
+
+#include "terrains/random.h"
 
 namespace locobench::train::testing {
 
@@ -40,6 +43,13 @@ inline std::vector<int> SpreadIndices(int begin, int end, int count) {
   }
   for (int k = 0; k < count; ++k) out.push_back(begin + static_cast<int>((static_cast<long long>(k) * n) / count));
   return out;
+}
+
+// rows × cols of U(−scale, scale) from rng: inputs, targets and perturbations for the tests.
+inline Eigen::MatrixXf RandomMatrix(int rows, int cols, terrains::Rng* rng, double scale) {
+  Eigen::MatrixXf m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
+  return m;
 }
 
 }  // namespace locobench::train::testing

@@ -9,11 +9,7 @@
 namespace locobench::train {
 namespace {
 
-Eigen::MatrixXf RandomMatrix(int rows, int cols, terrains::Rng* rng, double scale = 1.0) {
-  Eigen::MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
-  return m;
-}
+using testing::RandomMatrix;
 
 TEST(MlpTest, LayoutIsTorchLinearRowMajorWeightsThenBias) {
   const Mlp mlp(3, {4}, 2, OutputActivation::kLinear, 10);
@@ -62,7 +58,7 @@ void CheckBackward(OutputActivation output) {
   Eigen::VectorXf theta = Eigen::VectorXf::Zero(mlp.end() + 3);
   mlp.Initialize(&theta, &rng);
   const Eigen::MatrixXf x = RandomMatrix(5, 9, &rng, 2.0);
-  const Eigen::MatrixXf c = RandomMatrix(3, 9, &rng);  // loss L = Σ c ⊙ y
+  const Eigen::MatrixXf c = RandomMatrix(3, 9, &rng, 1.0);  // loss L = Σ c ⊙ y
   auto loss = [&](const Eigen::VectorXf& t) {
     MlpActivations act;
     mlp.Forward(t, x, &act);
@@ -100,7 +96,7 @@ TEST(MlpTest, BackwardAccumulatesIntoTheGradient) {
   terrains::Rng rng(2);
   Eigen::VectorXf theta = Eigen::VectorXf::Zero(mlp.num_parameters());
   mlp.Initialize(&theta, &rng);
-  const Eigen::MatrixXf x = RandomMatrix(2, 4, &rng);
+  const Eigen::MatrixXf x = RandomMatrix(2, 4, &rng, 1.0);
   MlpActivations act;
   mlp.Forward(theta, x, &act);
   const Eigen::MatrixXf dy = Eigen::MatrixXf::Ones(1, 4);

@@ -137,7 +137,7 @@ ActorCriticConfig SmallConfig() {
 }
 
 void Fill(Eigen::MatrixXf* m, terrains::Rng* rng, double scale) {
-  for (Eigen::Index i = 0; i < m->size(); ++i) m->data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
+  *m = testing::RandomMatrix(static_cast<int>(m->rows()), static_cast<int>(m->cols()), rng, scale);
 }
 
 TEST(ActorCriticTest, LayoutGroupsAndExportRoundTrip) {
