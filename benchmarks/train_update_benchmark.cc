@@ -19,7 +19,7 @@ using namespace locobench::train;
 RolloutBuffer FilledRollout(const ActorCritic& model, const Ppo& ppo, TrainingState* state, int envs, int steps) {
   RolloutBuffer buffer(envs, steps, model.actor_input_size(), model.critic_input_size(), model.action_size(),
                        model.velocity_size());
-  terrains::Rng rng(7);
+  Rng rng(7);
   auto fill = [&](Eigen::MatrixXf& m) {
     for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.Uniform(-1.0, 1.0));
   };

@@ -41,7 +41,7 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config) : config_(config) {
   LOCO_DEMAND(config.initial_std > 0.0, "initial_std must be positive");
 }
 
-Eigen::VectorXf ActorCritic::Initialize(terrains::Rng* rng) const {
+Eigen::VectorXf ActorCritic::Initialize(Rng* rng) const {
   Eigen::VectorXf theta = Eigen::VectorXf::Zero(num_parameters());
   encoder_.Initialize(&theta, rng);
   estimator_.Initialize(&theta, rng);

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "policies/neural/ask1_actor.h"
-#include "terrains/random.h"
+#include "common/random.h"
 #include "train/mlp.h"
 
 namespace locobench::train {
@@ -58,7 +58,7 @@ class ActorCritic {
   const Mlp& critic() const { return critic_; }
 
   // Fresh parameters: torch's default initialisation from `rng`, log_std = log(initial_std).
-  Eigen::VectorXf Initialize(terrains::Rng* rng) const;
+  Eigen::VectorXf Initialize(Rng* rng) const;
 
   Eigen::Map<const Eigen::VectorXf> log_std(const Eigen::VectorXf& theta) const;
 

@@ -104,8 +104,8 @@ class Reader {
   size_t at_ = 0;
 };
 
-terrains::Rng GeneratorFrom(const std::string& state, Reader* reader, const std::string& section) {
-  terrains::Rng rng(0);
+Rng GeneratorFrom(const std::string& state, Reader* reader, const std::string& section) {
+  Rng rng(0);
   try {
     rng.SetState(state);
   } catch (const InputError& e) {
@@ -131,7 +131,7 @@ void WriteCheckpoint(const std::string& path, const Checkpoint& c) {
   w.Int("samples", s.samples);
   w.Bytes("rng", s.rng.State());
   w.Int("generators", static_cast<std::int64_t>(c.generators.size()));
-  for (const terrains::Rng& g : c.generators) w.Bytes("generator", g.State());
+  for (const Rng& g : c.generators) w.Bytes("generator", g.State());
   w.Bytes("caller_state", c.caller_state);
   reports::WriteFileAtomically(path, w.str());
 }

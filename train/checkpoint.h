@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "terrains/random.h"
+#include "common/random.h"
 #include "train/training_state.h"
 
 namespace locobench::train {
@@ -20,7 +20,7 @@ inline constexpr int kCheckpointSchemaVersion = 1;
 
 struct Checkpoint {
   TrainingState state;
-  std::vector<terrains::Rng> generators;  // the environments' generators, in the caller's order
+  std::vector<Rng> generators;  // the environments' generators, in the caller's order
   std::string caller_state;               // the caller's own state, opaque here
 };
 

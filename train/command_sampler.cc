@@ -7,21 +7,21 @@
 namespace locobench::train {
 namespace {
 
-double Draw(const Range& r, terrains::Rng* rng) {
+double Draw(const Range& r, Rng* rng) {
   LOCO_DEMAND(r.lo <= r.hi, "command range with lo > hi");
   return r.lo == r.hi ? r.lo : rng->Uniform(r.lo, r.hi);
 }
 
 }  // namespace
 
-LocomotionCommand SampleCommand(const CommandRanges& ranges, terrains::Rng* rng) {
+LocomotionCommand SampleCommand(const CommandRanges& ranges, Rng* rng) {
   LOCO_DEMAND(!ranges.gaits.empty(), "no gait to sample");
   LocomotionCommand c;
   c.velocity.vx_mps = Draw(ranges.vx_mps, rng);
   c.velocity.vy_mps = Draw(ranges.vy_mps, rng);
   c.velocity.yaw_rate_radps = Draw(ranges.yaw_rate_radps, rng);
   const auto gait_index = rng->UniformInt(0, static_cast<std::int64_t>(ranges.gaits.size()) - 1);
-  c.gait.phase_offsets = policies::builtin::GaitPhaseOffsets(ranges.gaits[static_cast<size_t>(gait_index)]);
+  c.gait.phase_offsets = policies::GaitPhaseOffsets(ranges.gaits[static_cast<size_t>(gait_index)]);
   c.gait.frequency_hz = Draw(ranges.frequency_hz, rng);
   c.gait.stance_ratio = Draw(ranges.stance_ratio, rng);
   c.gait.body_height_m = ranges.nominal_body_height_m + Draw(ranges.body_height_offset_m, rng);

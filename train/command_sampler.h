@@ -7,9 +7,9 @@
 
 #include <vector>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 #include "policies/policy.h"
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::train {
 
@@ -28,18 +28,18 @@ struct CommandRanges {
   double nominal_body_height_m = 0.30;      // walk-these-ways' Go1; the robot's own for others
   // Gaits drawn with equal probability. Default: trot only, the teacher's gait (builtin:trot) for the warm start;
   // walk-these-ways trains all four.
-  std::vector<policies::builtin::Gait> gaits{policies::builtin::Gait::kTrot};
+  std::vector<policies::Gait> gaits{policies::Gait::kTrot};
   double resample_interval_s = 10.0;
 };
 
 struct LocomotionCommand {
-  policies::VelocityCommand velocity;
+  VelocityCommand velocity;
   policies::GaitCommand gait;  // body_height_m absolute [m]
 };
 
 // One draw: each field uniform in its range (a range with lo == hi gives that value), in a fixed order (vx, vy, yaw
 // rate, gait, frequency, stance ratio, body height, swing height) so that a seed gives the same commands everywhere.
-LocomotionCommand SampleCommand(const CommandRanges& ranges, terrains::Rng* rng);
+LocomotionCommand SampleCommand(const CommandRanges& ranges, Rng* rng);
 
 // True at the control steps where a new command is drawn within an episode: every resample_interval_s (step 0 is the
 // episode's start, drawn by the caller at reset).

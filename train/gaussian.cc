@@ -29,7 +29,7 @@ Eigen::VectorXf GaussianKl(const Eigen::MatrixXf& old_mean, const Eigen::VectorX
   return ((quadratic.colwise() + log_term) - 0.5f).colwise().sum().matrix().transpose();
 }
 
-Eigen::MatrixXf SampleGaussian(const Eigen::MatrixXf& mean, const Eigen::VectorXf& log_std, terrains::Rng* rng) {
+Eigen::MatrixXf SampleGaussian(const Eigen::MatrixXf& mean, const Eigen::VectorXf& log_std, Rng* rng) {
   Eigen::MatrixXf out(mean.rows(), mean.cols());
   for (Eigen::Index c = 0; c < mean.cols(); ++c) {
     for (Eigen::Index r = 0; r < mean.rows(); ++r) {

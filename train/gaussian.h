@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::train {
 
@@ -17,6 +17,6 @@ double GaussianEntropy(const Eigen::VectorXf& log_std);
 Eigen::VectorXf GaussianKl(const Eigen::MatrixXf& old_mean, const Eigen::VectorXf& old_log_std,
                            const Eigen::MatrixXf& mean, const Eigen::VectorXf& log_std);
 // μ + σ·ε, ε standard normal, drawn column by column from rng.
-Eigen::MatrixXf SampleGaussian(const Eigen::MatrixXf& mean, const Eigen::VectorXf& log_std, terrains::Rng* rng);
+Eigen::MatrixXf SampleGaussian(const Eigen::MatrixXf& mean, const Eigen::VectorXf& log_std, Rng* rng);
 
 }  // namespace locobench::train

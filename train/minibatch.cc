@@ -10,7 +10,7 @@
 
 namespace locobench::train {
 
-std::vector<int> ShuffledIndices(int n, terrains::Rng* rng) {
+std::vector<int> ShuffledIndices(int n, Rng* rng) {
   std::vector<int> p(static_cast<size_t>(n));
   std::iota(p.begin(), p.end(), 0);
   for (int i = n - 1; i > 0; --i) std::swap(p[static_cast<size_t>(i)], p[static_cast<size_t>(rng->UniformInt(0, i))]);

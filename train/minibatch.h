@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::train {
 
@@ -16,7 +16,7 @@ inline constexpr int kGradientChunkColumns = 128;
 
 // A random permutation of [0, n): Fisher–Yates on the portable generator. One per update, shared by its epochs
 // (rsl_rl draws it once).
-std::vector<int> ShuffledIndices(int n, terrains::Rng* rng);
+std::vector<int> ShuffledIndices(int n, Rng* rng);
 
 // Threads used for num_columns with up to num_threads requested.
 int ChunkWorkers(int num_columns, int num_threads);

@@ -54,7 +54,7 @@ Eigen::Map<Eigen::VectorXf> Mlp::b(Eigen::VectorXf* theta, int k) const {
           layer_output_size(k)};
 }
 
-void Mlp::Initialize(Eigen::VectorXf* theta, terrains::Rng* rng, float output_gain) const {
+void Mlp::Initialize(Eigen::VectorXf* theta, Rng* rng, float output_gain) const {
   LOCO_DEMAND(theta->size() >= end(), "parameter vector too short for the MLP");
   for (int k = 0; k < num_layers(); ++k) {
     const float bound = 1.0f / std::sqrt(static_cast<float>(layer_input_size(k)));

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::train {
 
@@ -52,7 +52,7 @@ class Mlp {
   Eigen::Map<Eigen::VectorXf> b(Eigen::VectorXf* theta, int k) const;
 
   // torch.nn.Linear's default: weights and biases U(±1/√fan_in); `output_gain` scales the output layer.
-  void Initialize(Eigen::VectorXf* theta, terrains::Rng* rng, float output_gain = 1.0f) const;
+  void Initialize(Eigen::VectorXf* theta, Rng* rng, float output_gain = 1.0f) const;
 
   // x (input × B) → activations->output() (output × B).
   void Forward(const Eigen::VectorXf& theta, const Eigen::Ref<const Eigen::MatrixXf>& x,

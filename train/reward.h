@@ -38,7 +38,7 @@ struct RewardWeights {
 struct RewardInputs {
   const robots::RobotState* now = nullptr;     // after this control step
   const robots::RobotState* before = nullptr;  // after the previous one
-  policies::VelocityCommand command;           // c_t
+  VelocityCommand command;           // c_t
   double gait_frequency_hz = 2.0;              // f of g_t
   double commanded_body_height_m = 0.0;        // h_b^cmd (absolute)
   double base_height_m = 0.0;                  // h_b: base above the terrain under it

@@ -12,12 +12,12 @@ constexpr std::array<double, 4> kLeftSign{1.0, -1.0, 1.0, -1.0};
 
 }  // namespace
 
-double LinearVelocityTracking(const policies::VelocityCommand& command, const Eigen::Vector3d& v_B, double sigma) {
+double LinearVelocityTracking(const VelocityCommand& command, const Eigen::Vector3d& v_B, double sigma) {
   const double ex = command.vx_mps - v_B.x(), ey = command.vy_mps - v_B.y();
   return std::exp(-(ex * ex + ey * ey) / sigma);
 }
 
-double YawRateTracking(const policies::VelocityCommand& command, const Eigen::Vector3d& w_B, double sigma) {
+double YawRateTracking(const VelocityCommand& command, const Eigen::Vector3d& w_B, double sigma) {
   const double e = command.yaw_rate_radps - w_B.z();
   return std::exp(-(e * e) / sigma);
 }
@@ -49,7 +49,7 @@ double RollPitchRateSquared(const Eigen::Vector3d& w_B) { return w_B.head<2>().s
 
 double TiltSquared(const Eigen::Vector3d& projected_gravity_B) { return projected_gravity_B.head<2>().squaredNorm(); }
 
-std::array<Eigen::Vector2d, 4> RaibertDesiredFootPositions(const policies::VelocityCommand& command,
+std::array<Eigen::Vector2d, 4> RaibertDesiredFootPositions(const VelocityCommand& command,
                                                            double frequency_hz, const FootArray& foot_phases,
                                                            const RaibertStance& stance) {
   LOCO_DEMAND(frequency_hz > 0.0, "gait frequency must be positive");

@@ -16,9 +16,9 @@ namespace locobench::train {
 using FootArray = std::array<double, 4>;
 
 // r^g: exp(−‖c_xy − v_xy‖²/σ), v in the base frame [m/s], σ 0.15 (Table III).
-double LinearVelocityTracking(const policies::VelocityCommand& command, const Eigen::Vector3d& v_B, double sigma);
+double LinearVelocityTracking(const VelocityCommand& command, const Eigen::Vector3d& v_B, double sigma);
 // r^g: exp(−(c_ωz − ω_z)²/σ), ω in the base frame [rad/s], σ 0.15.
-double YawRateTracking(const policies::VelocityCommand& command, const Eigen::Vector3d& w_B, double sigma);
+double YawRateTracking(const VelocityCommand& command, const Eigen::Vector3d& w_B, double sigma);
 
 // r^l penalties, all ≥ 0 (the weight carries the sign):
 double TorqueSquared(const Eigen::VectorXd& tau);                                        // Σ τ² [N²m²]
@@ -38,7 +38,7 @@ struct RaibertStance {
   double width_m = 0.30;   // W (walk-these-ways' Go1 default)
   double length_m = 0.45;  // L
 };
-std::array<Eigen::Vector2d, 4> RaibertDesiredFootPositions(const policies::VelocityCommand& command,
+std::array<Eigen::Vector2d, 4> RaibertDesiredFootPositions(const VelocityCommand& command,
                                                            double frequency_hz, const FootArray& foot_phases,
                                                            const RaibertStance& stance);
 // Feet (x, y) relative to the base, in the yaw-aligned base frame (the frame the desired positions are in).

@@ -3,12 +3,12 @@
 namespace locobench::train {
 
 TrainingState MakeTrainingState(const ActorCritic& model, std::uint64_t seed, double learning_rate) {
-  terrains::Rng init(terrains::MixSeed(seed, 0));
+  Rng init(MixSeed(seed, 0));
   TrainingState state;
   state.theta = model.Initialize(&init);
   state.adam = MakeAdamState(model.num_parameters());
   state.learning_rate = learning_rate;
-  state.rng = terrains::Rng(terrains::MixSeed(seed, 1));
+  state.rng = Rng(MixSeed(seed, 1));
   return state;
 }
 

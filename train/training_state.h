@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "terrains/random.h"
+#include "common/random.h"
 #include "train/actor_critic.h"
 #include "train/adam.h"
 
@@ -15,7 +15,7 @@ struct TrainingState {
   Eigen::VectorXf theta;         // every parameter of the actor-critic (ActorCritic's layout)
   AdamState adam;
   double learning_rate = 1e-3;   // PPO adapts it to the KL target
-  terrains::Rng rng{0};          // action noise and minibatch order
+  Rng rng{0};          // action noise and minibatch order
   std::int64_t iteration = 0;    // updates done
   std::int64_t samples = 0;      // environment steps learned from
 };

@@ -9,8 +9,8 @@ namespace {
 
 TEST(CommandSamplerTest, DrawsStayInTheirRangesAndCoverThem) {
   CommandRanges r;
-  r.gaits = {policies::builtin::Gait::kTrot, policies::builtin::Gait::kPace};
-  terrains::Rng rng(1);
+  r.gaits = {policies::Gait::kTrot, policies::Gait::kPace};
+  Rng rng(1);
   double vx_min = 1, vx_max = -1;
   int pace = 0;
   for (int i = 0; i < 2000; ++i) {
@@ -26,7 +26,7 @@ TEST(CommandSamplerTest, DrawsStayInTheirRangesAndCoverThem) {
     EXPECT_LE(c.gait.swing_height_m, 0.35);
     vx_min = std::min(vx_min, c.velocity.vx_mps);
     vx_max = std::max(vx_max, c.velocity.vx_mps);
-    if (c.gait.phase_offsets == policies::builtin::GaitPhaseOffsets(policies::builtin::Gait::kPace)) ++pace;
+    if (c.gait.phase_offsets == policies::GaitPhaseOffsets(policies::Gait::kPace)) ++pace;
   }
   EXPECT_LT(vx_min, -0.99);
   EXPECT_GT(vx_max, 0.99);
@@ -35,7 +35,7 @@ TEST(CommandSamplerTest, DrawsStayInTheirRangesAndCoverThem) {
 }
 
 TEST(CommandSamplerTest, SameSeedSameCommands) {
-  terrains::Rng a(9), b(9);
+  Rng a(9), b(9);
   for (int i = 0; i < 5; ++i) {
     const LocomotionCommand x = SampleCommand(CommandRanges{}, &a), y = SampleCommand(CommandRanges{}, &b);
     EXPECT_EQ(x.velocity.vx_mps, y.velocity.vx_mps);

@@ -11,6 +11,7 @@
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/onnx_model.h"
 #include "reports/atomic_file.h"
+#include "tests/temp_dir.h"
 #include "train/checkpoint.h"
 #include "train/distillation.h"
 
@@ -20,11 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TestDir() {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("train_" + std::to_string(::getpid()) + "_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(dir);
-  return dir;
+  return locobench::testing::UniqueTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 const auto Random = testing::RandomMatrix;
@@ -33,7 +30,7 @@ TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
   const ActorCritic model{ActorCriticConfig{}};  // Table II sizes
   // encoder 81,888 + estimator 80,003 + actor 54,988 + log-std 12 + critic (242 inputs) 288,769.
   EXPECT_EQ(model.num_parameters(), 505660);
-  terrains::Rng rng(3);
+  Rng rng(3);
   Eigen::VectorXf theta = model.Initialize(&rng);
   // Move the weights away from the initialisation, as training would.
   theta += Random(static_cast<int>(theta.size()), 1, &rng, 0.02);
@@ -66,8 +63,8 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   small.actor.actor_hidden = {16};
   small.critic_hidden = {16};
   const ActorCritic model(small);
-  Checkpoint c{MakeTrainingState(model, 5, 3e-4), {terrains::Rng(1), terrains::Rng(2)}, std::string("\0curr\xff", 6)};
-  terrains::Rng noise(9);
+  Checkpoint c{MakeTrainingState(model, 5, 3e-4), {Rng(1), Rng(2)}, std::string("\0curr\xff", 6)};
+  Rng noise(9);
   c.state.adam.m = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-3);
   c.state.adam.v = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-6).cwiseAbs();
   c.state.adam.steps = 123;
@@ -91,11 +88,10 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   EXPECT_EQ(r.caller_state, c.caller_state);
   ASSERT_EQ(r.generators.size(), 2u);
   // The generators continue where they were.
-  terrains::Rng a = r.state.rng, b = c.state.rng;
+  Rng a = r.state.rng, b = c.state.rng;
   EXPECT_EQ(a.Next(), b.Next());
-  terrains::Rng g1 = r.generators[1], g2 = c.generators[1];
+  Rng g1 = r.generators[1], g2 = c.generators[1];
   EXPECT_EQ(g1.Normal(), g2.Normal());
-  fs::remove_all(dir);
 }
 
 void ExpectReadError(const std::string& path, const std::string& contents, const std::string& message) {
@@ -131,7 +127,6 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   ExpectReadError(path, newer, "version 2, this build reads 1");
   ExpectReadError(path, good + "x", "data after the last section");
   EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
-  fs::remove_all(dir);
 }
 
 TEST(DistillationTest, LabelsOutsideTheTanhRangeAreClippedAndCounted) {
@@ -162,7 +157,7 @@ ActorCriticConfig SmallNetworks() {
 
 TEST(DistillationTest, LossGradientsMatchFiniteDifferences) {
   const ActorCritic model(SmallNetworks());
-  terrains::Rng rng(12);
+  Rng rng(12);
   const Eigen::VectorXf theta = model.Initialize(&rng);
   DistillationData data{Random(model.actor_input_size(), 20, &rng, 1.0), Random(2, 20, &rng, 0.9),
                         Random(2, 20, &rng, 0.5)};
@@ -194,7 +189,7 @@ TEST(DistillationTest, LossGradientsMatchFiniteDifferences) {
 TEST(DistillationTest, BehaviourCloningFitsATeacherAndTheCriticFitsReturns) {
   const ActorCritic model(SmallNetworks());
   TrainingState state = MakeTrainingState(model, 3, 3e-3);
-  terrains::Rng rng(4);
+  Rng rng(4);
   // Teacher: a fixed smooth function of the input, inside the tanh range; velocity: another one.
   DistillationData data{Random(model.actor_input_size(), 512, &rng, 1.0), Eigen::MatrixXf(2, 512),
                         Eigen::MatrixXf(2, 512)};

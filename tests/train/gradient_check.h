@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "terrains/random.h"
+#include "common/random.h"
 
 namespace locobench::train::testing {
 
@@ -46,7 +46,7 @@ inline std::vector<int> SpreadIndices(int begin, int end, int count) {
 }
 
 // rows × cols of U(−scale, scale) from rng: inputs, targets and perturbations for the tests.
-inline Eigen::MatrixXf RandomMatrix(int rows, int cols, terrains::Rng* rng, double scale) {
+inline Eigen::MatrixXf RandomMatrix(int rows, int cols, Rng* rng, double scale) {
   Eigen::MatrixXf m(rows, cols);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng->Uniform(-scale, scale));
   return m;

@@ -43,7 +43,7 @@ TEST(MlpTest, ForwardIsEluHiddenLayersAndTanhOutput) {
 TEST(MlpTest, InitialisationIsTorchDefaultBoundAndDeterministic) {
   const Mlp mlp(16, {8}, 4, OutputActivation::kLinear, 0);
   Eigen::VectorXf a = Eigen::VectorXf::Zero(mlp.num_parameters()), b = a;
-  terrains::Rng r1(3), r2(3);
+  Rng r1(3), r2(3);
   mlp.Initialize(&a, &r1, 0.5f);
   mlp.Initialize(&b, &r2, 0.5f);
   EXPECT_EQ(a, b);
@@ -54,7 +54,7 @@ TEST(MlpTest, InitialisationIsTorchDefaultBoundAndDeterministic) {
 
 void CheckBackward(OutputActivation output) {
   const Mlp mlp(5, {7, 6}, 3, output, 4);  // offset 4: the MLP sits inside a larger vector
-  terrains::Rng rng(11);
+  Rng rng(11);
   Eigen::VectorXf theta = Eigen::VectorXf::Zero(mlp.end() + 3);
   mlp.Initialize(&theta, &rng);
   const Eigen::MatrixXf x = RandomMatrix(5, 9, &rng, 2.0);
@@ -93,7 +93,7 @@ TEST(MlpTest, BackwardMatchesFiniteDifferencesTanhOutput) { CheckBackward(Output
 
 TEST(MlpTest, BackwardAccumulatesIntoTheGradient) {
   const Mlp mlp(2, {3}, 1, OutputActivation::kLinear, 0);
-  terrains::Rng rng(2);
+  Rng rng(2);
   Eigen::VectorXf theta = Eigen::VectorXf::Zero(mlp.num_parameters());
   mlp.Initialize(&theta, &rng);
   const Eigen::MatrixXf x = RandomMatrix(2, 4, &rng, 1.0);

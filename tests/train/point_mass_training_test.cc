@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "tests/temp_dir.h"
 #include "train/checkpoint.h"
 #include "train/ppo.h"
 
@@ -61,7 +62,7 @@ class PointMasses {
     out.append(reinterpret_cast<const char*>(steps_.data()), sizeof(int) * steps_.size());
     return out;
   }
-  void Load(const std::string& state, const terrains::Rng& rng) {
+  void Load(const std::string& state, const Rng& rng) {
     const char* at = state.data();
     for (Eigen::MatrixXd* m : {&p_, &v_, &target_}) {
       std::memcpy(m->data(), at, sizeof(double) * static_cast<size_t>(m->size()));
@@ -70,7 +71,7 @@ class PointMasses {
     std::memcpy(steps_.data(), at, sizeof(int) * steps_.size());
     rng_ = rng;
   }
-  const terrains::Rng& rng() const { return rng_; }
+  const Rng& rng() const { return rng_; }
 
  private:
   void Reset(int e) {
@@ -79,7 +80,7 @@ class PointMasses {
     target_.col(e) = Eigen::Vector2d(rng_.Uniform(-0.5, 0.5), rng_.Uniform(-0.5, 0.5));
     steps_[static_cast<size_t>(e)] = 0;
   }
-  terrains::Rng rng_;
+  Rng rng_;
   Eigen::MatrixXd p_, v_, target_;
   std::vector<int> steps_;
 };
@@ -143,10 +144,7 @@ TEST(PointMassTrainingTest, ReturnImprovesOverTwentyIterations) {
 }
 
 TEST(PointMassTrainingTest, ResumeFromACheckpointEqualsAnUninterruptedRun) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("point_mass_resume_" + std::to_string(::getpid()) + "_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(dir);
+  const fs::path dir = locobench::testing::UniqueTempDir("point_mass_resume");
   const std::string path = (dir / "checkpoint.bin").string();
 
   TrainingRun uninterrupted;
@@ -169,7 +167,6 @@ TEST(PointMassTrainingTest, ResumeFromACheckpointEqualsAnUninterruptedRun) {
   EXPECT_EQ(resumed.state.iteration, 5);
   EXPECT_EQ(resumed.env.Save(), uninterrupted.env.Save());
   EXPECT_EQ(resumed.mean_rewards[1], uninterrupted.mean_rewards[4]);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST(GaussianTest, LogProbEntropyAndKlMatchClosedForms) {
 TEST(GaussianTest, SamplesHaveTheRequestedMomentsAndRepeatWithTheSeed) {
   Eigen::MatrixXf mu = Eigen::MatrixXf::Constant(1, 20000, 0.25f);
   Eigen::VectorXf log_std = Eigen::VectorXf::Constant(1, std::log(0.3f));
-  terrains::Rng r1(5), r2(5);
+  Rng r1(5), r2(5);
   const Eigen::MatrixXf s = SampleGaussian(mu, log_std, &r1);
   EXPECT_EQ(s, SampleGaussian(mu, log_std, &r2));
   const double mean = s.cast<double>().mean();
@@ -136,7 +136,7 @@ ActorCriticConfig SmallConfig() {
   return c;
 }
 
-void Fill(Eigen::MatrixXf* m, terrains::Rng* rng, double scale) {
+void Fill(Eigen::MatrixXf* m, Rng* rng, double scale) {
   *m = testing::RandomMatrix(static_cast<int>(m->rows()), static_cast<int>(m->cols()), rng, scale);
 }
 
@@ -149,7 +149,7 @@ TEST(ActorCriticTest, LayoutGroupsAndExportRoundTrip) {
   EXPECT_EQ(model.log_std_offset(), model.actor().end());
   EXPECT_EQ(model.critic_offset(), model.log_std_offset() + 3);
   EXPECT_EQ(model.actor().input_size(), 3 + 2 + 2 + 1);  // [h, v̂, command, gait]
-  terrains::Rng rng(1);
+  Rng rng(1);
   const Eigen::VectorXf theta = model.Initialize(&rng);
   EXPECT_NEAR(model.log_std(theta)(0), std::log(0.6f), 1e-7);
   Eigen::VectorXf copy = Eigen::VectorXf::Zero(theta.size());
@@ -159,7 +159,7 @@ TEST(ActorCriticTest, LayoutGroupsAndExportRoundTrip) {
 
 TEST(ActorCriticTest, ActorGradientMatchesFiniteDifferencesAndStopsAtTheEstimator) {
   const ActorCritic model(SmallConfig());
-  terrains::Rng rng(4);
+  Rng rng(4);
   const Eigen::VectorXf theta = model.Initialize(&rng);
   Eigen::MatrixXf obs(model.actor_input_size(), 5), c_mean(3, 5), c_vel(2, 5);
   Fill(&obs, &rng, 1.5);
@@ -206,7 +206,7 @@ struct SmallRollout {
   TrainingState state = MakeTrainingState(model, 9, 1e-3);
   RolloutBuffer buffer;
   explicit SmallRollout(int steps = 16) : buffer(4, steps, model.actor_input_size(), model.critic_input_size(), 3, 2) {
-    terrains::Rng rng(21);
+    Rng rng(21);
     Fill(&buffer.actor_obs, &rng, 1.0);
     Fill(&buffer.critic_obs, &rng, 1.0);
     Fill(&buffer.true_velocity, &rng, 0.5);
@@ -230,7 +230,7 @@ TEST(PpoTest, MinibatchLossGradientMatchesFiniteDifferences) {
   std::iota(cols.begin(), cols.end(), 0);
   // Away from the rollout's parameters so that some ratios and values are clipped: the check covers both branches.
   Eigen::VectorXf theta = r.state.theta;
-  terrains::Rng rng(8);
+  Rng rng(8);
   for (Eigen::Index i = 0; i < theta.size(); ++i) theta(i) += static_cast<float>(rng.Uniform(-0.1, 0.1));
   const MinibatchLoss at = PpoMinibatchLoss(r.model, r.config, theta, r.buffer, gae, cols);
   EXPECT_GT(at.clip_fraction, 0.0);

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "policies/builtin/gait_scheduler.h"
+#include "policies/gait_clock.h"
 
 namespace locobench::train {
 namespace {
@@ -22,7 +22,7 @@ robots::RobotState StandingState() {
 }
 
 TEST(RewardTermsTest, PerfectTrackingGivesTheMaximumAndErrorsDecayWithSigma) {
-  policies::VelocityCommand c{0.5, -0.2, 0.7};
+  VelocityCommand c{0.5, -0.2, 0.7};
   EXPECT_DOUBLE_EQ(LinearVelocityTracking(c, {0.5, -0.2, 0.3}, 0.15), 1.0);  // v_z does not count
   EXPECT_DOUBLE_EQ(YawRateTracking(c, {0.4, -0.1, 0.7}, 0.15), 1.0);         // only ω_z counts
   EXPECT_NEAR(LinearVelocityTracking(c, {0.2, 0.2, 0.0}, 0.15), std::exp(-(0.09 + 0.16) / 0.15), 1e-12);
@@ -71,7 +71,7 @@ TEST(RaibertTest, OffsetsFollowThePhaseTheVelocityAndTheYawGeometry) {
   const double f = 2.0;  // half period 0.25 s
   // At touchdown (t = 0) φ = +0.5: the foot lands ahead by 0.5·v·0.5/f; mid-stance (t = 0.25) φ = 0; lift-off
   // (t = 0.5) φ = −0.5: behind.
-  policies::VelocityCommand forward{0.8, 0.0, 0.0};
+  VelocityCommand forward{0.8, 0.0, 0.0};
   const auto d = RaibertDesiredFootPositions(forward, f, {0.0, 0.25, 0.5, 0.75}, stance);
   EXPECT_NEAR(d[0].x() - 0.225, 0.5 * 0.8 * 0.25, 1e-12);
   EXPECT_NEAR(d[1].x() - 0.225, 0.0, 1e-12);
@@ -102,9 +102,7 @@ TEST(RaibertTest, ErrorIsTheSumOfSquaredDistances) {
 
 TEST(ContactScheduleTest, SwingFootPressingTheGroundIsPenalisedAndStanceFeetMayPush) {
   // Trot, clock 0.25: FR and RL in stance (t' = 0.25 → C ≈ 1), FL and RR in swing (C ≈ 0).
-  policies::builtin::GaitScheduler clock;
-  clock.Reset(0.25);
-  const auto feet = clock.Evaluate(policies::builtin::GaitPhaseOffsets(policies::builtin::Gait::kTrot), 0.5);
+  const auto feet = policies::EvaluateGait(0.25, policies::GaitPhaseOffsets(policies::Gait::kTrot), 0.5);
   FootArray c{};
   for (size_t i = 0; i < 4; ++i) c[i] = feet[i].desired_contact;
   EXPECT_LT(c[0], 1e-3);
