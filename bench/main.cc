@@ -7,6 +7,7 @@
 #include "bench/robot_command.h"
 #include "bench/run_command.h"
 #include "bench/terrain_command.h"
+#include "bench/train_command.h"
 #include "bench/build_info.h"
 #include "common/error.h"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   locobench::bench::AddTerrainCommand(app);
   locobench::bench::AddPolicyCommand(app);
   locobench::bench::AddReportCommands(app);
+  locobench::bench::AddTrainCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& error) {

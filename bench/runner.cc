@@ -103,6 +103,7 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
       }
     }
     for (size_t r = 0; r < num_robots; ++r) {
+      if (!ref.RunsOn(suite.robots[r])) continue;  // no episodes of this pair
       if (!package_error.empty()) {
         errors[r] = package_error;
         continue;

@@ -9,31 +9,7 @@
 #include "common/error.h"
 #include "common/json_fields.h"
 #include "common/random.h"
-
-namespace locobench::episodes {
-
-template <class Archive>
-void Serialize(Archive* a, InitialRandomisation* p) {
-  a->Visit("random_yaw", &p->random_yaw);
-  a->Visit("joint_noise_rad", &p->joint_noise_rad, Range{0.0, 1.0});
-  a->Visit("base_xy_noise_m", &p->base_xy_noise_m, Range{0.0, 10.0});
-}
-
-}  // namespace locobench::episodes
-
-namespace locobench::policies {
-
-template <class Archive>
-void Serialize(Archive* a, GaitCommand* g) {
-  a->Visit("frequency_hz", &g->frequency_hz, Range{0.1, 10.0});
-  a->Visit("phase_offsets", &g->phase_offsets, Range{-1.0, 1.0});
-  a->Visit("stance_ratio", &g->stance_ratio, Range{0.05, 0.95});
-  a->Visit("body_height_m", &g->body_height_m, Range{0.0, 2.0});
-  a->Visit("swing_height_m", &g->swing_height_m, Range{0.0, 1.0});
-  a->Visit("start_s", &g->start_s, Range{0.0, 3600.0});
-}
-
-}  // namespace locobench::policies
+#include "episodes/setup_json.h"
 
 namespace locobench::bench {
 namespace {
@@ -58,7 +34,8 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   if (j.is_string()) {
     ref.name = j.get<std::string>();
   } else {
-    JsonFields f(j, file, path, {"label", "name", "path", "params"});
+    JsonFields f(j, file, path, {"label", "name", "path", "params", "robots"});
+    if (auto robots = f.Optional("robots")) ref.robots = robots->Strings();
     ref.label = f.Get<std::string>("label", "");
     ref.name = f.Get<std::string>("name", "");
     ref.package_path = f.Get<std::string>("path", "");
@@ -215,44 +192,6 @@ void Serialize(Archive* a, PhysicsSection* p) {
   a->Visit("gravity_mps2", &p->gravity_mps2, Range{0.0, 100.0});
 }
 
-struct PushSection {
-  double interval_s = 15.0;        // legged_gym's push_interval_s
-  double max_velocity_mps = 1.0;   // legged_gym's max_push_vel_xy
-};
-
-template <class Archive>
-void Serialize(Archive* a, PushSection* p) {
-  a->Visit("interval_s", &p->interval_s, Range{0.02, 3600.0});
-  a->Visit("max_velocity_mps", &p->max_velocity_mps, Range{0.0, 10.0});
-}
-
-struct RandomisationSection {
-  episodes::Randomisation ranges;
-  std::optional<PushSection> push;  // absent: no pushes
-};
-
-RandomisationSection ToSection(const episodes::Randomisation& r) {
-  RandomisationSection section{r, std::nullopt};
-  if (r.push_interval_s > 0.0) section.push = PushSection{r.push_interval_s, r.push_max_velocity_mps};
-  return section;
-}
-
-episodes::Randomisation FromSection(const RandomisationSection& section) {
-  episodes::Randomisation r = section.ranges;
-  r.push_interval_s = section.push ? section.push->interval_s : 0.0;
-  r.push_max_velocity_mps = section.push ? section.push->max_velocity_mps : 0.0;
-  return r;
-}
-
-template <class Archive>
-void Serialize(Archive* a, RandomisationSection* s) {
-  episodes::Randomisation& r = s->ranges;
-  a->VisitInterval("friction", &r.friction_min, &r.friction_max, Range{0.0, 10.0});
-  a->VisitInterval("added_base_mass_kg", &r.added_base_mass_min_kg, &r.added_base_mass_max_kg, Range{-100.0, 100.0});
-  a->VisitInterval("motor_strength", &r.motor_strength_min, &r.motor_strength_max, Range{0.0, 10.0});
-  a->Nested("push", &s->push);
-  a->Visit("observation_noise", &r.observation_noise);
-}
 
 }  // namespace
 
@@ -284,6 +223,13 @@ Suite ParseSuite(const json& doc, const std::string& file) {
       f.Fail(IndexedPath("policies", i), "'" + suite.policies.back().label +
                                          "' is listed twice (give variants their own \"label\")");
     }
+    const std::vector<std::string>& only = suite.policies.back().robots;
+    for (size_t k = 0; k < only.size(); ++k) {
+      if (std::find(suite.robots.begin(), suite.robots.end(), only[k]) == suite.robots.end()) {
+        f.Fail(IndexedPath(FieldPath(IndexedPath("policies", i), "robots"), k),
+               "'" + only[k] + "' is not one of the suite's robots");
+      }
+    }
   }
   const json& terrains = ArrayField(f, "terrains", true);
   std::set<std::pair<std::string, double>> terrain_keys;
@@ -309,7 +255,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   suite.settle_window_s = f.Number("settle_window_s", 1.0, 0.0, 60.0);
 
   PhysicsSection physics{suite.world.dt_s, suite.decimation, suite.world.solver_iterations, suite.world.gravity_mps2};
-  RandomisationSection randomisation = ToSection(suite.randomisation);
+  episodes::RandomisationSection randomisation = episodes::ToSection(suite.randomisation);
   if (f.Has("physics")) ReadJsonObject(f.At("physics"), file, "physics", &physics);
   if (f.Has("initial")) ReadJsonObject(f.At("initial"), file, "initial", &suite.init);
   if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
@@ -318,7 +264,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   suite.decimation = physics.decimation;
   suite.world.solver_iterations = physics.solver_iterations;
   suite.world.gravity_mps2 = physics.gravity_mps2;
-  suite.randomisation = FromSection(randomisation);
+  suite.randomisation = episodes::FromSection(randomisation);
   const std::string traces = f.Get<std::string>("traces", "first_seed");
   if (traces == "none") {
     suite.traces = TraceSelection::kNone;
@@ -400,6 +346,7 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
         for (double difficulty : suite.terrains[t].difficulties) {
           for (size_t c = 0; c < suite.commands.size(); ++c) {
             for (size_t s = 0; s < suite.seeds.size(); ++s) {
+              if (!suite.policies[p].RunsOn(suite.robots[r])) continue;
               EpisodeSpec e;
               e.robot = r;
               e.policy = p;

@@ -3,6 +3,8 @@
 // (`terrains[2].difficulties[1]: must be in [0, 1], got 1.5`); ExpandSuite lists the episodes in a fixed order.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,6 +21,10 @@ struct PolicyRef {
   std::string name;          // "builtin:trot", or the policy package's folder name
   std::string package_path;  // for neural policies: folder holding policy.json (empty for builtin)
   nlohmann::json params = nlohmann::json::object();  // builtin parameters (override the robot's tuning file)
+  std::vector<std::string> robots;  // the suite robots it runs on, as the suite names them; empty: all of them
+  bool RunsOn(const std::string& robot) const {
+    return robots.empty() || std::find(robots.begin(), robots.end(), robot) != robots.end();
+  }
 };
 
 struct TerrainEntry {

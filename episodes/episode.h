@@ -52,6 +52,7 @@ class Episode {
   int control_step() const { return step_; }
   int control_steps() const { return control_steps_; }  // the episode's length in control steps
   double control_dt_s() const { return control_dt_s_; }
+  const EpisodeSetup& setup() const { return setup_; }
   const Perturbations& perturbations() const { return perturbations_; }
   const robots::RobotState& state() const;
   const sim::World& world() const { return *world_; }

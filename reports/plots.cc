@@ -324,4 +324,32 @@ PngInfo InspectPng(const std::string& png_path) {
   return info;
 }
 
+void PlotLearningCurves(const std::vector<double>& iterations, const std::vector<LearningCurvePanel>& panels,
+                        const std::string& title, const std::string& png_path) {
+  constexpr int kPanelWidth = 620, kPanelHeight = 300;
+  const int rows = static_cast<int>((panels.size() + 1) / 2);
+  cv::Mat img = BlankFigure(2 * kPanelWidth, kFigureTitleHeight + std::max(1, rows) * kPanelHeight, title);
+  for (size_t k = 0; k < panels.size(); ++k) {
+    Panel p;
+    p.title = panels[k].title;
+    p.x_label = "iteration";
+    p.y_label = panels[k].y_label;
+    int color = 0;
+    for (const auto& [label, values] : panels[k].lines) {
+      Series s;
+      s.label = panels[k].lines.size() > 1 ? label : "";
+      s.x = iterations;
+      s.y = values;
+      s.color = plot::PaletteColor(color++);
+      p.series.push_back(std::move(s));
+    }
+    p.legend = panels[k].lines.size() > 1;
+    plot::DrawPanel(img,
+                    cv::Rect(static_cast<int>(k % 2) * kPanelWidth,
+                             kFigureTitleHeight + static_cast<int>(k / 2) * kPanelHeight, kPanelWidth, kPanelHeight),
+                    p);
+  }
+  plot::WritePng(img, png_path);
+}
+
 }  // namespace locobench::reports

@@ -35,6 +35,15 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
                         const std::string& png_path);
 
 // What a PNG file holds, for tests and sanity checks: size, and pixels that differ from the white background.
+// A training run's learning curves (the paper's Fig. 6): one panel per quantity, against the iteration; each line a
+// (label, values) pair with one value per iteration (NaN: none at that iteration). Two panels per row.
+struct LearningCurvePanel {
+  std::string title, y_label;
+  std::vector<std::pair<std::string, std::vector<double>>> lines;
+};
+void PlotLearningCurves(const std::vector<double>& iterations, const std::vector<LearningCurvePanel>& panels,
+                        const std::string& title, const std::string& png_path);
+
 struct PngInfo {
   int width = 0;
   int height = 0;

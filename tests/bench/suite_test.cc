@@ -91,6 +91,21 @@ TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
   EXPECT_FALSE(episodes[1].keep_trace);
 }
 
+TEST(SuiteTest, APolicyMayBeLimitedToSomeRobots) {
+  json doc = SmallSuite();
+  doc["robots"] = {"go1", "ask1"};
+  doc["policies"] = {"builtin:stand", {{"name", "builtin:trot"}, {"robots", {"ask1"}}}};
+  const Suite suite = ParseSuite(doc, "suite.json");
+  const auto episodes = ExpandSuite(suite);
+  // stand on both robots, trot on ask1 only: 3 of the 4 robot × policy pairs, 6 episodes each.
+  ASSERT_EQ(episodes.size(), 3u * 6u);
+  for (const EpisodeSpec& e : episodes) {
+    EXPECT_FALSE(suite.robots[e.robot] == "go1" && suite.policies[e.policy].name == "builtin:trot") << e.id;
+  }
+  doc["policies"][1]["robots"] = {"a1"};
+  EXPECT_EQ(SuiteError(doc), "suite.json: policies[1].robots[0]: 'a1' is not one of the suite's robots");
+}
+
 TEST(SuiteTest, RepeatedNamesAndSeedsAreErrors) {
   json bad = SmallSuite();
   bad["seeds"] = {1, 2, 1};

@@ -1,0 +1,159 @@
+// locobench train's run: a resumed run equals the uninterrupted one bit for bit, the weights do not depend on the
+// number of threads, every phase runs and exports a package NeuralPolicy loads, and bad configs are refused naming the
+// field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/error.h"
+#include "policies/neural/neural_policy.h"
+#include "robots/robot_loader.h"
+#include "tests/temp_dir.h"
+#include "train/checkpoint.h"
+#include "train/trainer.h"
+#include "train/training_config.h"
+
+namespace locobench::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TestDir(const std::string& suffix) {
+  return (locobench::testing::UniqueTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name()) / suffix)
+      .string();
+}
+
+nlohmann::json TinyConfigJson() {
+  return nlohmann::json::parse(R"({
+    "name": "tiny", "robot": "go1", "seed": 3, "environments": 3, "steps_per_environment": 12,
+    "episode_length_s": 0.2,
+    "terrains": [{"terrain": {"type": "flat"}, "weight": 1},
+                 {"terrain": {"type": "random_uniform", "difficulty": 0.2, "length_m": 4, "width_m": 4}}],
+    "commands": {"vx_mps": [0.2, 0.5], "frequency_hz": [2.5, 2.5], "swing_height_m": [0.1, 0.1],
+                 "body_height_offset_m": [0, 0], "resample_interval_s": 0.1},
+    "randomisation": {"friction": [0.7, 1.1], "observation_noise": true},
+    "student": {"action_scale": 1.5, "initial_std": 0.2},
+    "teacher": {"params": {"use_gait_command": true}},
+    "dagger": {"iterations": 2, "ramp_iterations": 1, "student_probability_start": 0.5,
+               "regression": {"epochs": 2, "minibatches": 2}},
+    "critic_fit": {"iterations": 1, "regression": {"epochs": 1, "minibatches": 2}},
+    "ppo": {"epochs": 1, "minibatches": 2},
+    "ppo_iterations": 2,
+    "checkpoint_interval": 1
+  })");
+}
+
+TrainerResult Train(const TrainingConfig& config, const std::string& out, int jobs, bool resume, int max_iterations) {
+  static const robots::RobotModel robot = robots::LoadRobot("go1");
+  TrainerOptions options;
+  options.out_dir = out;
+  options.data_root = LOCOBENCH_SOURCE_DIR;
+  options.jobs = jobs;
+  options.resume = resume;
+  options.progress = false;
+  options.max_iterations = max_iterations;
+  return RunTraining(config, robot, options);
+}
+
+void ExpectSameState(const std::string& a_dir, const std::string& b_dir) {
+  const Checkpoint a = ReadCheckpoint(a_dir + "/checkpoint.lbtrain");
+  const Checkpoint b = ReadCheckpoint(b_dir + "/checkpoint.lbtrain");
+  EXPECT_EQ(a.state.iteration, b.state.iteration);
+  EXPECT_EQ(a.state.samples, b.state.samples);
+  EXPECT_TRUE(a.state.theta == b.state.theta);
+  EXPECT_TRUE(a.state.adam.m == b.state.adam.m);
+  EXPECT_TRUE(a.state.adam.v == b.state.adam.v);
+  EXPECT_EQ(a.state.adam.steps, b.state.adam.steps);
+  EXPECT_EQ(a.state.learning_rate, b.state.learning_rate);
+  EXPECT_EQ(a.state.rng.State(), b.state.rng.State());
+}
+
+TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
+  const TrainingConfig config = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
+  const std::string whole = TestDir("whole"), split = TestDir("split"), threads = TestDir("threads");
+  const TrainerResult r = Train(config, whole, 1, false, 0);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.iterations, 5);  // 2 DAgger + 1 critic fit + 2 PPO
+  EXPECT_EQ(r.samples, 5 * 3 * 12);
+
+  // Stopped after DAgger's first iteration, then after the critic fit, then resumed to the end.
+  EXPECT_FALSE(Train(config, split, 1, false, 1).finished);
+  EXPECT_FALSE(Train(config, split, 1, true, 2).finished);
+  EXPECT_TRUE(Train(config, split, 1, true, 0).finished);
+  ExpectSameState(whole, split);
+
+  Train(config, threads, 2, false, 0);
+  ExpectSameState(whole, threads);
+
+  // One log line per iteration, the phases in order, and no line repeated by the resumes.
+  std::ifstream log(split + "/train_log.jsonl");
+  std::vector<std::string> phases;
+  for (std::string line; std::getline(log, line);) phases.push_back(nlohmann::json::parse(line).at("phase"));
+  EXPECT_EQ(phases, (std::vector<std::string>{"dagger", "dagger", "critic_fit", "ppo", "ppo"}));
+  EXPECT_TRUE(fs::exists(split + "/learning_curves.png"));
+  EXPECT_TRUE(fs::exists(split + "/policy-distilled/policy.onnx"));
+
+  // The exported package loads and acts.
+  const robots::RobotModel robot = robots::LoadRobot("go1");
+  auto policy = policies::neural::NeuralPolicy::Load(whole + "/policy", robot);
+  const nlohmann::json provenance = policies::neural::LoadPolicySpec(whole + "/policy/policy.json").provenance;
+  EXPECT_EQ(provenance.at("iterations"), 5);
+  EXPECT_EQ(provenance.at("samples"), 180);
+  EXPECT_EQ(provenance.at("phase"), "final");
+}
+
+TEST(TrainerTest, RefusesToOverwriteARunAndToResumeNothing) {
+  const TrainingConfig config = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
+  const std::string out = TestDir("run");
+  EXPECT_THROW(Train(config, out, 1, true, 1), InputError);
+  Train(config, out, 1, false, 1);
+  try {
+    Train(config, out, 1, false, 1);
+    FAIL() << "a second fresh run into the same directory must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrainingConfigTest, BadFieldsNameTheField) {
+  struct Case {
+    const char* patch;
+    const char* message;
+  };
+  const Case cases[] = {
+      {R"({"environmets": 4})", "environmets: unknown field"},
+      {R"({"environments": 0})", "environments:"},
+      {R"({"commands": {"vx_mps": [1.0, 0.5]}})", "commands.vx_mps: must be [min, max] with min ≤ max"},
+      {R"({"student": {"action_scale": -1}})", "student.action_scale:"},
+      {R"({"teacher": {"policy": "policies/playground-go1"}})", "teacher.policy: must be a built-in controller"},
+      {R"({"terrains": []})", "terrains: must be a non-empty array"},
+      {R"({"terrains": [{"terrain": {"type": "lava"}}]})", "terrains[0].terrain.type:"},
+      {R"({"control_dt_s": 0.013})", "control_dt_s: must be a whole number of physics_dt_s"},
+      {R"({"dagger": {"regression": {"epochs": 0}}})", "dagger.regression.epochs:"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json doc = TinyConfigJson();
+    doc.merge_patch(nlohmann::json::parse(c.patch));
+    try {
+      ParseTrainingConfig(doc, "tiny.json");
+      ADD_FAILURE() << c.patch << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("tiny.json: ") + c.message), std::string::npos) << c.patch << " → " << what;
+    }
+  }
+}
+
+TEST(TrainingConfigTest, ShippedConfigsParse) {
+  for (const char* name : {"ask1_seed", "go1_seed"}) {
+    const TrainingConfig c =
+        LoadTrainingConfig(std::string(LOCOBENCH_SOURCE_DIR) + "/train/configs/" + name + ".json");
+    EXPECT_EQ(c.decimation(), 4);
+    EXPECT_EQ(c.control_steps_per_episode(), 1000);  // 20 s at 50 Hz
+    EXPECT_FALSE(c.terrains.empty());
+  }
+}
+
+}  // namespace
+}  // namespace locobench::train

@@ -1,0 +1,134 @@
+// The trainer's environments against evaluation: the network input training builds equals what NeuralPolicy builds
+// for the exported package, value for value, on the same states; the teacher's labels reproduce its torque under the
+// student's PD; the critic input's layout.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/random.h"
+#include "episodes/episode.h"
+#include "policies/neural/neural_policy.h"
+#include "robots/robot_loader.h"
+#include "tests/temp_dir.h"
+#include "train/actor_critic.h"
+#include "train/student_policy.h"
+#include "train/training_config.h"
+#include "train/training_environment.h"
+
+namespace locobench::train {
+namespace {
+
+std::string TestDir() {
+  return locobench::testing::UniqueTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name()).string();
+}
+
+TrainingConfig SmallConfig() {
+  TrainingConfig c = ParseTrainingConfig(
+      nlohmann::json::parse(R"({
+        "name": "test-student", "robot": "ask1", "environments": 1, "episode_length_s": 4,
+        "terrains": [{"terrain": {"type": "random_uniform", "difficulty": 0.3, "length_m": 8, "width_m": 8}}],
+        "commands": {"vx_mps": [0.3, 0.6], "frequency_hz": [2.5, 2.5], "swing_height_m": [0.1, 0.1],
+                     "body_height_offset_m": [0, 0], "resample_interval_s": 1.0},
+        "randomisation": {"friction": [0.6, 1.2], "motor_strength": [0.9, 1.1],
+                          "push": {"interval_s": 0.5, "max_velocity_mps": 0.3}, "observation_noise": true},
+        "student": {"action_scale": 1.5},
+        "teacher": {"params": {"use_gait_command": true}}
+      })"),
+      "test.json");
+  return c;
+}
+
+TEST(TrainingEnvironmentTest, NetworkInputEqualsTheExportedPackagesOnTheSameStates) {
+  const TrainingConfig config = SmallConfig();
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  ActorCriticConfig small_actions;
+  small_actions.actor_output_gain = 0.01f;  // near the default pose, so that the robot stands through the test
+  const ActorCritic model{small_actions};
+  Rng rng(5);
+  const Eigen::VectorXf theta = model.Initialize(&rng);
+  const std::string dir = TestDir();
+  const policies::neural::PolicySpec spec = WriteStudentPolicy(dir, config, robot, model, theta, nlohmann::json::object());
+  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  TrainingEnvironment env(resources);
+  const std::uint64_t seed = 42;
+  env.BeginEpisode(seed, /*student_drives=*/true, /*teacher_labels=*/true);
+
+  // Evaluation: the exported package through NeuralPolicy, on an engine at the package's own control period.
+  auto policy = policies::neural::NeuralPolicy::Load(dir, robot);
+  episodes::Episode eval(env.episode().setup(), episodes::ControlDecimation(*policy, 0.005, 4), policy->required_terms());
+  policy->Reset(MixSeed(seed, HashName("episode.policy")));
+
+  std::vector<float> actor(static_cast<size_t>(model.actor_input_size())),
+      critic(static_cast<size_t>(model.critic_input_size())), velocity(3), label(12);
+  int steps = 0, pushes_seen = 0;
+  double last_speed = 0.0;
+  while (!eval.done() && steps < 150) {
+    env.Observe(actor.data(), critic.data(), velocity.data(), label.data());
+    const policies::Action action = policy->Act(eval.observation());
+    const std::vector<float>& expected = policy->last_network_input();
+    ASSERT_EQ(expected.size(), actor.size());
+    for (size_t i = 0; i < actor.size(); ++i) ASSERT_EQ(actor[i], expected[i]) << "input " << i << " at step " << steps;
+    // The same state: the base position agrees bit for bit.
+    ASSERT_EQ(env.episode().state().p_WB, eval.state().p_WB) << "step " << steps;
+    (void)action;
+    // Both driven by the same network output: the teacher's label (so that the robot walks through the test).
+    std::vector<float> network(label.size());
+    for (size_t k = 0; k < label.size(); ++k) network[k] = std::clamp(label[k], -1.0f, 1.0f);
+    eval.Step(policies::neural::MapNetworkOutput(spec, resources.student_binding, network.data()));
+    const StepOutcome outcome = env.Step(network.data());
+    const double speed = eval.state().v_WB_W.head<2>().norm();
+    if (std::abs(speed - last_speed) > 0.2) ++pushes_seen;
+    last_speed = speed;
+    ++steps;
+    if (outcome.done) break;
+  }
+  EXPECT_GE(steps, 50) << eval.record().termination_detail << " / " << env.episode().record().termination_detail;
+  EXPECT_GT(pushes_seen, 0);  // the comparison covered pushes too
+}
+
+TEST(TrainingEnvironmentTest, TeacherLabelGivesTheTeachersTorqueUnderTheStudentsGains) {
+  const TrainingConfig config = SmallConfig();
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  const ActorCritic model{ActorCriticConfig{}};
+  Rng rng(1);
+  const std::string dir = TestDir();
+  const policies::neural::PolicySpec spec = WriteStudentPolicy(dir, config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+  const policies::neural::PolicyBinding binding = policies::neural::BindPolicy(spec, robot);
+  const int n = robot.nq();
+  robots::RobotState state;
+  state.q = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  state.qd = Eigen::VectorXd::LinSpaced(n, 3.0, -2.0);
+  policies::Action teacher;
+  teacher.q_target = Eigen::VectorXd::LinSpaced(n, 0.2, -0.4);
+  teacher.kp = Eigen::VectorXd::Constant(n, 30.0);
+  teacher.kd = Eigen::VectorXd::Constant(n, 0.8);
+  teacher.tau_ff = Eigen::VectorXd::LinSpaced(n, -2.0, 5.0);
+  const Eigen::VectorXd label = TeacherLabel(teacher, state, spec, binding);
+  std::vector<float> output(label.data(), label.data() + label.size());
+  // Unclipped labels: map them back with a clip wide enough (the package's clip is 100).
+  const policies::Action student = policies::neural::MapNetworkOutput(spec, binding, output.data());
+  for (int i = 0; i < n; ++i) {
+    const double tau_teacher = teacher.kp[i] * (teacher.q_target[i] - state.q[i]) - teacher.kd[i] * state.qd[i] +
+                               teacher.tau_ff[i];
+    const double tau_student = student.kp[i] * (student.q_target[i] - state.q[i]) - student.kd[i] * state.qd[i];
+    EXPECT_NEAR(tau_student, tau_teacher, 1e-4) << "joint " << i;
+  }
+  EXPECT_DOUBLE_EQ(student.kp[0], 20.0);
+  EXPECT_DOUBLE_EQ(student.kd[0], 0.5);
+}
+
+TEST(TrainingEnvironmentTest, CriticInputIsThePapersLayout) {
+  const TrainingConfig config = SmallConfig();
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  const ActorCritic model{ActorCriticConfig{}};
+  Rng rng(1);
+  const policies::neural::PolicySpec spec =
+      WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+  // o^p 30 + command 3 + gait 12 + v_B 3 + foot forces 4 + friction, mass, strength 3 + 187 heights.
+  EXPECT_EQ(CriticInputSize(spec), 242);
+  EXPECT_EQ(spec.observation_size(), model.actor_input_size());
+}
+
+}  // namespace
+}  // namespace locobench::train
