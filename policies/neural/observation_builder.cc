@@ -17,6 +17,7 @@ ObservationBuilder::ObservationBuilder(const PolicySpec& spec, const PolicyBindi
     : terms_(spec.observation),
       q_index_(binding.q_index),
       default_q_policy_(binding.default_q_policy),
+      nominal_base_height_m_(binding.nominal_base_height_m),
       nq_(binding.nq),
       control_dt_s_(spec.control_dt_s),
       observation_noise_(observation_noise) {
@@ -82,7 +83,8 @@ void ObservationBuilder::RawTerm(const ObsTermSpec& term, const Observation& obs
       break;
     }
     case ObsTerm::kGaitParameters:
-      *out = Eigen::Vector4d(obs.gait.frequency_hz, obs.gait.stance_ratio, obs.gait.body_height_m,
+      *out = Eigen::Vector4d(obs.gait.frequency_hz, obs.gait.stance_ratio,
+                             obs.gait.body_height_m > 0.0 ? obs.gait.body_height_m : nominal_base_height_m_,
                              obs.gait.swing_height_m);
       break;
     case ObsTerm::kFootContacts:

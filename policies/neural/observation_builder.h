@@ -40,6 +40,7 @@ class ObservationBuilder {
   std::vector<ObsTermSpec> terms_;
   std::vector<int> q_index_;
   Eigen::VectorXd default_q_policy_;
+  double nominal_base_height_m_ = 0.0;
   int nq_ = 0;
   double control_dt_s_ = 0.02;
   bool observation_noise_ = false;

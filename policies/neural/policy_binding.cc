@@ -14,6 +14,7 @@ double Component(const Eigen::VectorXd& v, int k) { return v.size() == 1 ? v(0) 
 PolicyBinding BindPolicy(const PolicySpec& spec, const robots::RobotModel& robot) {
   PolicyBinding b;
   b.nq = robot.nq();
+  b.nominal_base_height_m = robot.config().nominal_base_height_m;
   const int nj = spec.num_joints();
   const robots::RobotConfig& config = robot.config();
   const bool robot_has_default = config.default_q.size() == b.nq;

@@ -19,6 +19,9 @@ struct PolicyBinding {
   Eigen::VectorXd action_scale;      // policy order
   Eigen::VectorXd kp, kd;            // robot q order (nq): the policy's gains on its joints, the robot's elsewhere
   Eigen::VectorXd hold_q;            // [rad] robot q order: targets of joints the policy does not drive
+  // [m] what a gait's body height of 0 means (GaitCommand: "0: the robot's nominal height"); the gait_parameters
+  // input carries the height itself, so that a policy sees the same number from a suite and from training.
+  double nominal_base_height_m = 0.0;
   int nq = 0;
 };
 

@@ -196,6 +196,9 @@ TEST_F(ShapedTermsTest, ScaleOffsetClipAndHistory) {
   // Gait parameters: frequency, stance ratio, body height, swing height.
   EXPECT_FLOAT_EQ(x[223], 2.5f);
   EXPECT_FLOAT_EQ(x[224], 0.5f);
+  // A body height of 0 ("the robot's nominal height") is given as that height, as training gives it.
+  EXPECT_FLOAT_EQ(x[225], static_cast<float>(robot_->config().nominal_base_height_m));
+  EXPECT_FLOAT_EQ(x[226], 0.08f);
 
   // Two more frames: history is oldest → newest.
   policy.Act(Obs(2.0));
