@@ -2,10 +2,12 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench/merge_command.h"
 #include "bench/policy_command.h"
 #include "bench/report_command.h"
 #include "bench/robot_command.h"
 #include "bench/run_command.h"
+#include "bench/slurm_command.h"
 #include "bench/terrain_command.h"
 #include "bench/train_command.h"
 #include "bench/build_info.h"
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   locobench::bench::AddPolicyCommand(app);
   locobench::bench::AddReportCommands(app);
   locobench::bench::AddTrainCommand(app);
+  locobench::bench::AddMergeCommand(app);
+  locobench::bench::AddSlurmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& error) {

@@ -45,13 +45,15 @@ reports::Context MakeContext(const Suite& suite, int jobs) {
   return context;
 }
 
-ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool resume)
+ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume)
     : dir_(std::move(dir)), suite_(suite) {
   fs::create_directories(dir_);
   const fs::path journal_path = fs::path(dir_) / "journal.jsonl";
-  // The first line names the suite (as resolved) the episodes belong to: a journal of another suite, or of this one
-  // edited since, is not resumed.
-  const std::string header = nlohmann::json{{"journal_of", suite.resolved}}.dump();
+  // The first line names the suite (as resolved) the episodes belong to, and the shard: a journal of another suite
+  // or shard, or of this suite edited since, is not resumed.
+  nlohmann::json header_json{{"journal_of", suite.resolved}};
+  if (!shard.empty()) header_json["shard"] = shard;
+  const std::string header = header_json.dump();
   bool ends_with_newline = true;
   if (resume && fs::exists(journal_path) && fs::file_size(journal_path) > 0) {
     std::set<std::string> ids;
@@ -61,8 +63,8 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, bool res
     std::getline(in, line);
     if (line != header) {
       throw InputError(journal_path.string(), "journal_of",
-                       "was written by another suite (or this one before an edit): run without --resume, or with "
-                       "another --out");
+                       "was written by another suite or shard (or this one before an edit): run without --resume, "
+                       "or with another --out");
     }
     int line_number = 1;
     while (std::getline(in, line)) {

@@ -22,9 +22,9 @@ reports::Context MakeContext(const Suite& suite, int jobs);
 
 class ResultsDirectory {
  public:
-  // Creates dir. resume: keep the journal of an earlier run (its rows are returned by journal_rows()); otherwise
-  // start a new one.
-  ResultsDirectory(std::string dir, const Suite& suite, bool resume);
+  // Creates dir. shard: "I/N" for a shard of the suite, else empty. resume: keep the journal of an earlier run of
+  // the same suite and shard (its rows are returned by journal_rows()); otherwise start a new one.
+  ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume);
 
   // Rows of the journal that belong to this suite's episodes, by id (the last line per id wins; a torn last line,
   // from a run that was killed while writing, is skipped).

@@ -12,6 +12,7 @@
 
 #include "bench/results_directory.h"
 #include "bench/runner.h"
+#include "bench/shard.h"
 #include "bench/suite.h"
 #include "common/error.h"
 
@@ -25,6 +26,7 @@ struct RunArgs {
   bool quiet = false;
   bool json_output = false;
   bool resume = false;
+  std::string shard;  // "I/N" or empty
 };
 
 std::string FormatDuration(double seconds) {
@@ -40,9 +42,28 @@ std::string FormatDuration(double seconds) {
 
 void RunSuiteCommand(const RunArgs& args) {
   const Suite suite = LoadSuite(args.suite);
-  const std::vector<EpisodeSpec> episodes = ExpandSuite(suite);
+  const std::vector<EpisodeSpec> suite_episodes = ExpandSuite(suite);
+  std::optional<reports::ShardInfo> shard;
+  std::vector<EpisodeSpec> episodes;  // this run's: the whole suite, or one shard of it
+  if (args.shard.empty()) {
+    episodes = suite_episodes;
+  } else {
+    const ShardSelection selection = ParseShardSelection(args.shard, "--shard");
+    shard = reports::ShardInfo{selection.index, selection.count, SuiteHash(suite), suite_episodes.size(), {}};
+    const std::vector<int> shard_of = AssignShards(suite, suite_episodes, selection.count);
+    for (size_t i = 0; i < suite_episodes.size(); ++i) {
+      if (shard_of[i] != selection.index) continue;
+      episodes.push_back(suite_episodes[i]);
+      shard->positions.push_back(i);
+    }
+  }
+  const std::string label = suite.name + (shard ? " shard " + args.shard : "");
   const int jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const std::string out = args.out.empty() ? "results/" + suite.name : args.out;
+  std::string out = args.out;
+  if (out.empty()) {
+    out = "results/" + suite.name;
+    if (shard) out += "/shards/" + std::to_string(shard->index) + "-of-" + std::to_string(shard->count);
+  }
 
   for (const std::string& warning : TileReachWarnings(suite)) std::cerr << "warning: " << warning << "\n";
   const SuiteResources resources = LoadSuiteResources(suite);
@@ -54,14 +75,14 @@ void RunSuiteCommand(const RunArgs& args) {
       }
     }
   }
-  ResultsDirectory directory(out, suite, args.resume);
+  ResultsDirectory directory(out, suite, args.shard, args.resume);
   std::vector<EpisodeSpec> todo;
   for (const EpisodeSpec& spec : episodes) {
     if (!directory.journal_rows().count(spec.id)) todo.push_back(spec);
   }
   const bool live_progress = !args.quiet && isatty(STDERR_FILENO);
   if (!args.quiet) {
-    std::cerr << "locobench run " << suite.name << ": " << episodes.size() << " episodes of "
+    std::cerr << "locobench run " << label << ": " << episodes.size() << " episodes of "
               << suite.episode_length_s << " s on " << jobs << " worker(s) → " << out << "\n";
     if (todo.size() < episodes.size()) {
       std::cerr << "  resuming: " << episodes.size() - todo.size() << " episodes are in the journal, " << todo.size()
@@ -101,7 +122,9 @@ void RunSuiteCommand(const RunArgs& args) {
   for (const auto& row : ran) by_id[row.id] = row;
   std::vector<reports::EpisodeRow> rows;
   for (const EpisodeSpec& spec : episodes) rows.push_back(by_id.at(spec.id));
-  const reports::Results results = directory.Finish(std::move(rows), MakeContext(suite, jobs));
+  reports::Context context = MakeContext(suite, jobs);
+  context.shard = shard;
+  const reports::Results results = directory.Finish(std::move(rows), std::move(context));
 
   std::map<std::string, int> statuses;
   for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];
@@ -109,15 +132,16 @@ void RunSuiteCommand(const RunArgs& args) {
   for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
   const std::string results_path = (std::filesystem::path(out) / "results.json").string();
   if (args.json_output) {
-    const nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
+    nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
                                     {"statuses", statuses},        {"jobs", jobs},
                                     {"ran", todo.size()},          {"wall_s", wall_s},
                                     {"episodes_per_min", todo.size() / wall_s * 60.0},
                                     {"real_time_factor", simulated_s / wall_s}, {"results", results_path}};
+    if (shard) summary["shard"] = args.shard;
     std::cout << summary.dump(2) << "\n";
   } else {
     std::printf("%s: %zu episodes (%s); ran %zu in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
-                suite.name.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
+                label.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
                 todo.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
   }
 }
@@ -136,6 +160,10 @@ void AddRunCommand(CLI::App& root) {
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");
   run->add_flag("--resume", args->resume,
                 "keep the episodes already in DIR/journal.jsonl (from a run that stopped) and run only the rest");
+  run->add_option("--shard", args->shard,
+                  "run only shard I of N (I/N, 1 <= I <= N): a fixed split of the suite's episodes that keeps a "
+                  "terrain's episodes together; `locobench merge` joins the shards (default --out: "
+                  "results/SUITE_NAME/shards/I-of-N)");
   run->add_flag("--json", args->json_output, "print the final summary as JSON (results.json has everything)");
   run->callback([args] { RunSuiteCommand(*args); });
 }

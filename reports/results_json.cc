@@ -31,6 +31,20 @@ ojson ContextToJson(const Context& c) {
   // The suite arrives as a sorted nlohmann::json; re-parsing keeps its (sorted) order and makes it ordered_json.
   j["suite"] = ojson::parse(c.suite.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   j["seeds"] = c.seeds;
+  if (c.shard) {
+    j["shard"] = {{"index", c.shard->index},
+                  {"count", c.shard->count},
+                  {"suite_hash", c.shard->suite_hash},
+                  {"suite_episodes", c.shard->suite_episodes},
+                  {"positions", c.shard->positions}};
+  }
+  if (!c.merged_from.empty()) {
+    j["merged_from"] = ojson::array();
+    for (const MergedShard& m : c.merged_from) {
+      j["merged_from"].push_back(
+          {{"index", m.index}, {"host", m.host}, {"created_utc", m.created_utc}, {"jobs", m.jobs}});
+    }
+  }
   return j;
 }
 
@@ -138,6 +152,23 @@ Context ReadContext(const JsonValue& value) {
   if (const auto v = f.Optional("suite")) c.suite = Object(*v).object();
   if (const auto v = f.Optional("seeds")) {
     for (size_t i = 0; i < v->ArraySize(); ++i) c.seeds.push_back(v->Element(i).Unsigned());
+  }
+  if (const auto v = f.Optional("shard")) {
+    const JsonFields s = Object(*v);
+    ShardInfo& shard = c.shard.emplace();
+    shard.index = Int(s.Required("index"));
+    shard.count = Int(s.Required("count"));
+    shard.suite_hash = s.Required("suite_hash").String();
+    shard.suite_episodes = s.Required("suite_episodes").Unsigned();
+    const JsonValue positions = s.Required("positions");
+    for (size_t i = 0; i < positions.ArraySize(); ++i) shard.positions.push_back(positions.Element(i).Unsigned());
+  }
+  if (const auto v = f.Optional("merged_from")) {
+    for (size_t i = 0; i < v->ArraySize(); ++i) {
+      const JsonFields m = Object(v->Element(i));
+      c.merged_from.push_back({Int(m.Required("index")), OptString(m, "host"), OptString(m, "created_utc"),
+                               m.Optional("jobs") ? Int(*m.Optional("jobs")) : 1});
+    }
   }
   return c;
 }

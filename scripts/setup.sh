@@ -19,6 +19,7 @@ packages=(
   libonnx-dev libprotobuf-dev protobuf-compiler libopenblas-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema
+  slurm-wlm munge
 )
 missing=()
 for package in "${packages[@]}"; do
@@ -27,8 +28,17 @@ done
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
+  # munge and slurm-wlm would start their daemons on installation; the Slurm test starts its own cluster and stops
+  # it, and nothing may be left running. A policy-rc.d that denies every start (exit 101) does that for the install.
+  policy=/usr/sbin/policy-rc.d
+  own_policy=0
+  if [[ ! -e "$policy" ]]; then
+    printf '#!/bin/sh\nexit 101\n' >"$policy" && chmod +x "$policy" && own_policy=1
+    trap '[[ $own_policy == 1 ]] && rm -f "$policy"; true' EXIT
+  fi
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  if ((own_policy)); then rm -f "$policy"; own_policy=0; fi
 fi
 
 if [[ ! -f "$build/CMakeCache.txt" ]]; then

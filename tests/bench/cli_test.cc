@@ -1,36 +1,22 @@
 // The locobench command line as a user meets it: exit codes, error text on stderr, help.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "shell.h"
 #include "tests/temp_dir.h"
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result Locobench(const std::string& args) {
-  const std::string command = std::string(LOCOBENCH_CLI) + " " + args + " 2>&1";
-  Result result;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using Result = locobench::bench::testing::ShellResult;
+using locobench::bench::testing::Locobench;
 
 TEST(CliTest, HelpListsTheCommands) {
   const Result r = Locobench("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* command : {"run", "robot", "terrain", "policy"}) {
+  for (const char* command : {"run", "robot", "terrain", "policy", "merge", "slurm"}) {
     EXPECT_NE(r.output.find(command), std::string::npos) << command;
   }
 }

@@ -96,7 +96,7 @@ TEST(RunnerTest, APolicyThatOutputsNanDivergesWhileTheOthersComplete) {
 // The run as `locobench run` does it: every episode recorded as it finishes, then the directory finished.
 reports::Results RunIntoDirectory(const Suite& suite, const std::vector<EpisodeSpec>& episodes, const fs::path& dir,
                                   bool resume) {
-  ResultsDirectory directory(dir.string(), suite, resume);
+  ResultsDirectory directory(dir.string(), suite, "", resume);
   std::vector<EpisodeSpec> todo;
   for (const auto& spec : episodes) {
     if (!directory.journal_rows().count(spec.id)) todo.push_back(spec);
@@ -152,19 +152,19 @@ TEST(RunnerTest, ResumeFromAJournalGivesTheSameEpisodes) {
   const reports::Results resumed = RunIntoDirectory(suite, episodes, dir, true);
   EXPECT_EQ(EpisodesJson(full.episodes), EpisodesJson(resumed.episodes));
   // The torn line was closed: a second resume finds every episode and runs none.
-  ResultsDirectory again(dir.string(), suite, true);
+  ResultsDirectory again(dir.string(), suite, "", true);
   EXPECT_EQ(again.journal_rows().size(), episodes.size());
 }
 
 TEST(RunnerTest, ResumeRefusesTheJournalOfAnotherSuite) {
   const fs::path dir = TempDir("other_suite");
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
-  { ResultsDirectory first(dir.string(), suite, false); }
+  { ResultsDirectory first(dir.string(), suite, "", false); }
   json edited = SmallSuite();
   edited["episode_length_s"] = 3;
   const Suite other = ParseSuite(edited, "suite.json");
   try {
-    ResultsDirectory resumed(dir.string(), other, true);
+    ResultsDirectory resumed(dir.string(), other, "", true);
     FAIL() << "resumed another suite's journal";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("journal_of: was written by another suite"), std::string::npos)
