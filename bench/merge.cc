@@ -39,9 +39,10 @@ Shard ReadShard(const std::string& dir) {
   if (!fs::exists(results_path)) {
     const fs::path journal = fs::path(dir) / "journal.jsonl";
     if (fs::exists(journal)) {
-      throw InputError(dir, "", "has no results.json: the shard has not finished (its journal holds " +
-                                    std::to_string(JournalEpisodes(journal)) +
-                                    " episodes); run it again with --resume to finish it");
+      throw InputError(dir, "",
+                       "has no results.json: the shard has not finished (its journal holds " +
+                           std::to_string(JournalEpisodes(journal)) +
+                           " episodes); run it again with --resume to finish it");
     }
     throw InputError(dir, "", "has no results.json (not a results directory)");
   }
@@ -58,9 +59,9 @@ Shard ReadShard(const std::string& dir) {
   }
   for (std::uint64_t position : info.positions) {
     if (position >= info.suite_episodes) {
-      throw InputError(file, "context.shard.positions", "position " + std::to_string(position) +
-                                                            " is beyond the suite's " +
-                                                            std::to_string(info.suite_episodes) + " episodes");
+      throw InputError(file, "context.shard.positions",
+                       "position " + std::to_string(position) + " is beyond the suite's " +
+                           std::to_string(info.suite_episodes) + " episodes");
     }
   }
   return shard;
@@ -74,8 +75,9 @@ void CheckSameRun(const Shard& first, const Shard& other) {
   if (b.shard->suite_hash != a.shard->suite_hash || b.shard->suite_episodes != a.shard->suite_episodes) {
     throw InputError(file, "context.shard.suite_hash",
                      "is of another suite than " + first.dir + " (" + b.shard->suite_hash + " vs " +
-                         a.shard->suite_hash + "): shards of different suites (or of a suite edited between runs) "
-                                               "do not merge");
+                         a.shard->suite_hash +
+                         "): shards of different suites (or of a suite edited between runs) "
+                         "do not merge");
   }
   if (b.shard->count != a.shard->count) {
     throw InputError(file, "context.shard.count",
@@ -159,8 +161,9 @@ reports::Results MergeShards(const std::vector<std::string>& shard_dirs, const s
   size_t absent = 0;
   for (const auto* row : rows) absent += row == nullptr;
   if (absent > 0) {
-    throw InputError("merge", "", std::to_string(absent) + " of the suite's " + std::to_string(rows.size()) +
-                                      " episodes are in no shard");
+    throw InputError(
+        "merge", "",
+        std::to_string(absent) + " of the suite's " + std::to_string(rows.size()) + " episodes are in no shard");
   }
 
   const fs::path out_dir(out);

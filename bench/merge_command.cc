@@ -16,9 +16,10 @@ void AddMergeCommand(CLI::App& root) {
     bool json_output = false;
   };
   auto args = std::make_shared<MergeArgs>();
-  CLI::App* merge = root.add_subcommand(
-      "merge", "join the shards of one suite (locobench run --shard I/N) into one results directory, as an "
-               "unsharded run would have written it");
+  CLI::App* merge =
+      root.add_subcommand("merge",
+                          "join the shards of one suite (locobench run --shard I/N) into one results directory, as an "
+                          "unsharded run would have written it");
   merge->add_option("DIR", args->shards, "shard results directories (every shard 1..N of one suite and build)")
       ->required();
   merge->add_option("--out", args->out, "merged results directory")->required();
@@ -38,9 +39,8 @@ void AddMergeCommand(CLI::App& root) {
                        .dump(2)
                 << "\n";
     } else {
-      std::cout << suite << ": merged " << merged.context.merged_from.size() << " shards, "
-                << merged.episodes.size() << " episodes, " << merged.aggregates.size() << " aggregates; results in "
-                << results << "\n";
+      std::cout << suite << ": merged " << merged.context.merged_from.size() << " shards, " << merged.episodes.size()
+                << " episodes, " << merged.aggregates.size() << " aggregates; results in " << results << "\n";
     }
   });
 }

@@ -82,8 +82,8 @@ void RunSuiteCommand(const RunArgs& args) {
   }
   const bool live_progress = !args.quiet && isatty(STDERR_FILENO);
   if (!args.quiet) {
-    std::cerr << "locobench run " << label << ": " << episodes.size() << " episodes of "
-              << suite.episode_length_s << " s on " << jobs << " worker(s) → " << out << "\n";
+    std::cerr << "locobench run " << label << ": " << episodes.size() << " episodes of " << suite.episode_length_s
+              << " s on " << jobs << " worker(s) → " << out << "\n";
     if (todo.size() < episodes.size()) {
       std::cerr << "  resuming: " << episodes.size() - todo.size() << " episodes are in the journal, " << todo.size()
                 << " to run\n";
@@ -132,11 +132,15 @@ void RunSuiteCommand(const RunArgs& args) {
   for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
   const std::string results_path = (std::filesystem::path(out) / "results.json").string();
   if (args.json_output) {
-    nlohmann::json summary = {{"suite", suite.name},         {"episodes", episodes.size()},
-                                    {"statuses", statuses},        {"jobs", jobs},
-                                    {"ran", todo.size()},          {"wall_s", wall_s},
-                                    {"episodes_per_min", todo.size() / wall_s * 60.0},
-                                    {"real_time_factor", simulated_s / wall_s}, {"results", results_path}};
+    nlohmann::json summary = {{"suite", suite.name},
+                              {"episodes", episodes.size()},
+                              {"statuses", statuses},
+                              {"jobs", jobs},
+                              {"ran", todo.size()},
+                              {"wall_s", wall_s},
+                              {"episodes_per_min", todo.size() / wall_s * 60.0},
+                              {"real_time_factor", simulated_s / wall_s},
+                              {"results", results_path}};
     if (shard) summary["shard"] = args.shard;
     std::cout << summary.dump(2) << "\n";
   } else {

@@ -50,8 +50,7 @@ ShardSelection ParseShardSelection(const std::string& text, const std::string& f
   };
   const std::string_view all(text);
   if (slash == std::string::npos || !parse(all.substr(0, slash), &shard.index) ||
-      !parse(all.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 1 ||
-      shard.index > shard.count) {
+      !parse(all.substr(slash + 1), &shard.count) || shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
     throw InputError(field, "", "must be I/N with 1 <= I <= N (shard I of N), got '" + text + "'");
   }
   return shard;
@@ -71,8 +70,8 @@ double ExpectedEpisodeCost(const Suite& suite, const EpisodeSpec& episode) {
 std::vector<int> AssignShards(const Suite& suite, const std::vector<EpisodeSpec>& episodes, int count) {
   LOCO_DEMAND(count >= 1, "a split needs at least one shard");
   std::vector<Unit> groups = TerrainUnits(suite, episodes);
-  const double total = std::accumulate(groups.begin(), groups.end(), 0.0,
-                                       [](double sum, const Unit& u) { return sum + u.cost; });
+  const double total =
+      std::accumulate(groups.begin(), groups.end(), 0.0, [](double sum, const Unit& u) { return sum + u.cost; });
   const double share = total / count;
   // A group worth more than a shard's share is cut into that many consecutive pieces of near-equal size.
   std::vector<Unit> units;

@@ -32,8 +32,7 @@ void WriteScript(const fs::path& path, const std::string& text) {
   file << text;
   file.close();
   if (!file) throw InputError(path.string(), "", "cannot write the sbatch script");
-  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
-                  fs::perm_options::add);
+  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
 }
 
 // Runs `sbatch --parsable ARGS` and returns the job id it prints; on failure, prints sbatch's output and exits 1.
@@ -70,8 +69,9 @@ void SlurmCommand(const SlurmArgs& args) {
   job.partition = args.partition;
   job.time_limit = args.time_limit;
   if (static_cast<size_t>(job.shards) > episodes) {
-    throw InputError("--shards", "", std::to_string(job.shards) + " shards for " + std::to_string(episodes) +
-                                         " episodes: some would be empty");
+    throw InputError(
+        "--shards", "",
+        std::to_string(job.shards) + " shards for " + std::to_string(episodes) + " episodes: some would be empty");
   }
 
   const fs::path slurm_dir = fs::path(job.out) / "slurm";
@@ -113,14 +113,16 @@ void SlurmCommand(const SlurmArgs& args) {
 void AddSlurmCommand(CLI::App& root) {
   auto args = std::make_shared<SlurmArgs>();
   CLI::App* slurm = root.add_subcommand(
-      "slurm", "write (and with --submit submit) a Slurm job array running a suite as N shards, and a merge job "
-               "that joins them once all have succeeded (docs/scale-out.md)");
+      "slurm",
+      "write (and with --submit submit) a Slurm job array running a suite as N shards, and a merge job "
+      "that joins them once all have succeeded (docs/scale-out.md)");
   slurm->add_option("SUITE", args->suite, "suite file")->required()->check(CLI::ExistingFile);
   slurm->add_option("--shards", args->shards, "number of shards: one array task each")
       ->required()
       ->check(CLI::PositiveNumber);
-  slurm->add_option("--cpus-per-shard", args->cpus_per_shard,
-                    "CPUs of each task (--cpus-per-task), one worker thread each (default 1)")
+  slurm
+      ->add_option("--cpus-per-shard", args->cpus_per_shard,
+                   "CPUs of each task (--cpus-per-task), one worker thread each (default 1)")
       ->check(CLI::PositiveNumber);
   slurm->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)");
   slurm->add_option("--time", args->time_limit, "time limit per task, in Slurm's format (30, 1:00:00, 1-0)");

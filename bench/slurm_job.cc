@@ -41,8 +41,8 @@ std::string ShardArrayScript(const SlurmJob& job) {
   s << "# --resume: a requeued or restarted task keeps the episodes its journal already holds.\n";
   s << "exec " << ShellQuote(job.locobench) << " run " << ShellQuote(job.suite) << " --shard \"${SLURM_ARRAY_TASK_ID}/"
     << n << "\" \\\n";
-  s << "  --out " << ShellQuote(job.out + "/shards/") << "\"${SLURM_ARRAY_TASK_ID}-of-" << n << "\" --jobs \"${SLURM_CPUS_PER_TASK:-"
-    << job.cpus_per_shard << "}\" --resume --quiet --json\n";
+  s << "  --out " << ShellQuote(job.out + "/shards/") << "\"${SLURM_ARRAY_TASK_ID}-of-" << n
+    << "\" --jobs \"${SLURM_CPUS_PER_TASK:-" << job.cpus_per_shard << "}\" --resume --quiet --json\n";
   return s.str();
 }
 

@@ -17,7 +17,7 @@ struct SlurmJob {
   std::string locobench;  // absolute path of the locobench binary the tasks run
   std::string suite;      // absolute path of the suite file
   std::string suite_name;
-  std::string out;        // absolute output directory
+  std::string out;  // absolute output directory
   int shards = 1;
   int cpus_per_shard = 1;  // one worker thread per CPU
   std::string partition;   // empty: the cluster's default

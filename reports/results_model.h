@@ -25,9 +25,9 @@ inline constexpr int kResultsSchemaVersion = 1;
 // Which part of a suite a sharded run (`locobench run --shard I/N`) holds: enough for `locobench merge` to check that
 // shards belong together and to put their episodes back in the suite's order.
 struct ShardInfo {
-  int index = 1;           // I, 1-based
-  int count = 1;           // N
-  std::string suite_hash;  // of the resolved suite: shards of one suite share it
+  int index = 1;                         // I, 1-based
+  int count = 1;                         // N
+  std::string suite_hash;                // of the resolved suite: shards of one suite share it
   std::uint64_t suite_episodes = 0;      // episodes of the whole suite
   std::vector<std::uint64_t> positions;  // this shard's episodes: their indices in the suite's expansion order
 };
@@ -52,8 +52,8 @@ struct Context {
   int jobs = 1;                   // worker threads (does not change episodes)
   nlohmann::json suite = nlohmann::json::object();  // the suite as resolved (defaults filled in)
   std::vector<std::uint64_t> seeds;
-  std::optional<ShardInfo> shard;          // set in a shard's results
-  std::vector<MergedShard> merged_from;    // set in results merged from shards, in shard order
+  std::optional<ShardInfo> shard;        // set in a shard's results
+  std::vector<MergedShard> merged_from;  // set in results merged from shards, in shard order
 };
 
 enum class EpisodeStatus { kCompleted, kFell, kDiverged, kError };

@@ -21,7 +21,8 @@ class LocalSlurm {
  public:
   explicit LocalSlurm(const std::filesystem::path& dir) : dir_(dir) {
     // munged needs every directory above its socket searchable; the test's own temporary directory is private.
-    std::filesystem::permissions(dir.parent_path(), std::filesystem::perms::others_exec | std::filesystem::perms::group_exec,
+    std::filesystem::permissions(dir.parent_path(),
+                                 std::filesystem::perms::others_exec | std::filesystem::perms::group_exec,
                                  std::filesystem::perm_options::add);
     const ShellResult r = Shell(Script() + " start " + dir.string() + " 2");
     started_ = true;

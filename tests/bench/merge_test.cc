@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
 #include "../reports/json_schema_subset.h"
+#include "results_text.h"
 #include "shell.h"
 #include "small_suite.h"
 #include "tests/temp_dir.h"
@@ -23,24 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::Locobench;
+using testing::RawSection;
+using testing::ReadText;
 using testing::ShellResult;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// The text of one top-level array of results.json, exactly as written.
-std::string RawSection(const fs::path& results, const std::string& key, const std::string& next_key) {
-  const std::string text = ReadText(results);
-  const size_t begin = text.find("\"" + key + "\":");
-  const size_t end = next_key.empty() ? text.size() : text.find("\"" + next_key + "\":", begin);
-  EXPECT_NE(begin, std::string::npos) << results;
-  EXPECT_NE(end, std::string::npos) << results;
-  return text.substr(begin, end - begin);
-}
 
 fs::path WriteSuite(const fs::path& dir, const json& doc) {
   const fs::path path = dir / (doc["name"].get<std::string>() + ".json");
@@ -68,6 +53,7 @@ TEST(MergeTest, MergedShardsEqualTheUnshardedRun) {
   EXPECT_NE(merge.output.find("small: merged 3 shards, 12 episodes"), std::string::npos) << merge.output;
 
   const fs::path plain = dir / "plain" / "results.json", merged = dir / "merged" / "results.json";
+  ASSERT_NE(RawSection(plain, "episodes", "aggregates").find("\"id\""), std::string::npos);
   EXPECT_EQ(RawSection(merged, "episodes", "aggregates"), RawSection(plain, "episodes", "aggregates"));
   EXPECT_EQ(RawSection(merged, "aggregates", ""), RawSection(plain, "aggregates", ""));  // and thresholds
   // summary.md: the same tables under a header that names the run.
@@ -128,7 +114,8 @@ TEST(MergeTest, RefusesOtherSuitesBuildsSplitsOverlapsAndGaps) {
   doc["name"] = "other";
   const fs::path other = WriteSuite(dir, doc);
   const std::string a1 = (dir / "a1").string(), a2 = (dir / "a2").string(), b2 = (dir / "b2").string(),
-                    c1 = (dir / "c1").string(), plain = (dir / "plain").string(), out = " --out " + (dir / "m").string();
+                    c1 = (dir / "c1").string(), plain = (dir / "plain").string(),
+                    out = " --out " + (dir / "m").string();
   ASSERT_EQ(RunSuite(suite, a1, "--shard 1/2").exit_code, 0);
   ASSERT_EQ(RunSuite(suite, a2, "--shard 2/2").exit_code, 0);
   ASSERT_EQ(RunSuite(other, b2, "--shard 2/2").exit_code, 0);
@@ -137,7 +124,8 @@ TEST(MergeTest, RefusesOtherSuitesBuildsSplitsOverlapsAndGaps) {
   ASSERT_EQ(Locobench("merge " + a1 + " " + a2 + out).exit_code, 0);
 
   ExpectRefused(a1 + " " + b2 + out, b2 + "/results.json: context.shard.suite_hash: is of another suite than " + a1);
-  ExpectRefused(a1 + " " + a2 + " " + a1 + out, a1 + ": context.shard.index: overlaps " + a1 + ": both are shard 1 of 2");
+  ExpectRefused(a1 + " " + a2 + " " + a1 + out,
+                a1 + ": context.shard.index: overlaps " + a1 + ": both are shard 1 of 2");
   ExpectRefused(a1 + out, "merge: missing shard(s) 2 of 2: 2 of the suite's 4 episodes are in none");
   ExpectRefused(a1 + " " + c1 + out, c1 + "/results.json: context.shard.count: is shard 1 of 3, " + a1 + " is of 2");
   ExpectRefused(plain + " " + a2 + out, plain + "/results.json: context.shard: missing: not a shard");
@@ -177,8 +165,8 @@ TEST(MergeTest, AKilledShardResumesFromItsJournal) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(LOCOBENCH_CLI, LOCOBENCH_CLI, "run", suite.c_str(), "--out", (dir / "s2").c_str(), "--shard", "2/2",
-          "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
+    execl(LOCOBENCH_CLI, LOCOBENCH_CLI, "run", suite.c_str(), "--out", (dir / "s2").c_str(), "--shard", "2/2", "--jobs",
+          "1", "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -193,17 +181,21 @@ TEST(MergeTest, AKilledShardResumesFromItsJournal) {
   ASSERT_GE(kept, 2u);
   ASSERT_FALSE(fs::exists(dir / "s2" / "results.json"));
 
-  const std::string shards = (dir / "s1").string() + " " + (dir / "s2").string() + " --out " + (dir / "merged").string();
-  ExpectRefused(shards, (dir / "s2").string() + ": has no results.json: the shard has not finished (its "
-                                                         "journal holds " + std::to_string(kept) + " episodes)");
+  const std::string shards =
+      (dir / "s1").string() + " " + (dir / "s2").string() + " --out " + (dir / "merged").string();
+  ExpectRefused(shards, (dir / "s2").string() +
+                            ": has no results.json: the shard has not finished (its "
+                            "journal holds " +
+                            std::to_string(kept) + " episodes)");
   // Resumed (as a requeued Slurm task is): only the episodes the journal lacks run.
   const ShellResult resumed = RunSuite(suite, dir / "s2", "--shard 2/2 --resume --json");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   const json line = json::parse(resumed.output.substr(resumed.output.find('{')));
   EXPECT_EQ(line["ran"].get<size_t>() + kept, line["episodes"].get<size_t>());
   ASSERT_EQ(Locobench("merge " + shards).exit_code, 0);
-  EXPECT_EQ(RawSection(dir / "merged" / "results.json", "episodes", "aggregates"),
-            RawSection(dir / "plain" / "results.json", "episodes", "aggregates"));
+  const std::string plain = RawSection(dir / "plain" / "results.json", "episodes", "aggregates");
+  ASSERT_NE(plain.find("\"id\""), std::string::npos);
+  EXPECT_EQ(RawSection(dir / "merged" / "results.json", "episodes", "aggregates"), plain);
 }
 
 }  // namespace

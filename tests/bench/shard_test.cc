@@ -73,7 +73,8 @@ TEST(ShardTest, MoreShardsThanTerrainsCutsTheGroupsButStillPartitions) {
   // 6 episodes (2 policies x 3 commands) on one rough terrain over 4 shards: the group is cut into 4 pieces.
   nlohmann::json doc = testing::SmallSuite();
   doc["terrains"] = {{{"type", "random_uniform"}, {"difficulties", {0.3}}}};
-  doc["commands"] = {{{"name", "a"}, {"vx_mps", 0.1}}, {{"name", "b"}, {"vx_mps", 0.2}}, {{"name", "c"}, {"vx_mps", 0.3}}};
+  doc["commands"] = {
+      {{"name", "a"}, {"vx_mps", 0.1}}, {{"name", "b"}, {"vx_mps", 0.2}}, {{"name", "c"}, {"vx_mps", 0.3}}};
   doc["seeds"] = {1};
   const Suite suite = ParseSuite(doc, "suite.json");
   const auto episodes = ExpandSuite(suite);

@@ -36,9 +36,10 @@ TEST(SlurmJobTest, ArrayScriptHasOneTaskPerShardAndResumesOnRequeue) {
   const fs::path dir = locobench::testing::UniqueTempDir("slurm-job");
   SlurmJob job = Job(dir);
   std::string script = ShardArrayScript(job);
-  for (const std::string& line : std::vector<std::string>{"#!/bin/bash\n", "#SBATCH --array=1-3\n", "#SBATCH --cpus-per-task=2\n",
-                                 "#SBATCH --ntasks=1\n", "#SBATCH --requeue\n", "#SBATCH --open-mode=append\n",
-                                 "#SBATCH --output=" + job.out + "/slurm/shard-%a.log\n"}) {
+  for (const std::string& line :
+       std::vector<std::string>{"#!/bin/bash\n", "#SBATCH --array=1-3\n", "#SBATCH --cpus-per-task=2\n",
+                                "#SBATCH --ntasks=1\n", "#SBATCH --requeue\n", "#SBATCH --open-mode=append\n",
+                                "#SBATCH --output=" + job.out + "/slurm/shard-%a.log\n"}) {
     EXPECT_NE(script.find(line), std::string::npos) << line << "\n" << script;
   }
   EXPECT_EQ(script.find("--partition"), std::string::npos);
@@ -65,8 +66,8 @@ TEST(SlurmJobTest, MergeScriptNamesEveryShardAndDiesWithAFailedArray) {
   EXPECT_NE(script.find("#SBATCH --output=" + job.out + "/slurm/merge.log\n"), std::string::npos) << script;
   const auto r = Shell("bash " + Write(dir / "merge.sbatch", script).string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output, "merge " + ShardDirectory(job, 1) + " " + ShardDirectory(job, 2) + " " +
-                          ShardDirectory(job, 3) + " --out " + job.out + "\n");
+  EXPECT_EQ(r.output, "merge " + ShardDirectory(job, 1) + " " + ShardDirectory(job, 2) + " " + ShardDirectory(job, 3) +
+                          " --out " + job.out + "\n");
   EXPECT_EQ(ShardDirectory(job, 2), job.out + "/shards/2-of-3");
 }
 

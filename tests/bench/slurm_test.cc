@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "local_slurm.h"
+#include "results_text.h"
 #include "shell.h"
 #include "tests/temp_dir.h"
 
@@ -20,21 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::Locobench;
+using testing::RawSection;
+using testing::ReadText;
 using testing::Shell;
 using testing::ShellResult;
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string EpisodesText(const fs::path& results) {
-  const std::string text = ReadText(results);
-  const size_t begin = text.find("\"episodes\":"), end = text.find("\"aggregates\":");
-  return begin == std::string::npos || end == std::string::npos ? "" : text.substr(begin, end - begin);
-}
 
 TEST(SlurmTest, SmokeSuiteAsAThreeShardArrayMergesToTheUnshardedRun) {
   const fs::path dir = locobench::testing::UniqueTempDir("slurm");
@@ -85,9 +75,9 @@ TEST(SlurmTest, SmokeSuiteAsAThreeShardArrayMergesToTheUnshardedRun) {
 
   r = Locobench("run " + suite + " --out " + (dir / "plain").string() + " --jobs 2 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string plain = EpisodesText(dir / "plain" / "results.json");
+  const std::string plain = RawSection(dir / "plain" / "results.json", "episodes", "aggregates");
   ASSERT_FALSE(plain.empty());
-  EXPECT_EQ(EpisodesText(out / "results.json"), plain);
+  EXPECT_EQ(RawSection(out / "results.json", "episodes", "aggregates"), plain);
   const json merged = json::parse(ReadText(out / "results.json"));
   EXPECT_EQ(merged["context"]["merged_from"].size(), 3u);
   EXPECT_EQ(merged["aggregates"], json::parse(ReadText(dir / "plain" / "results.json"))["aggregates"]);

@@ -187,6 +187,33 @@ TEST(ResultsJson, ReaderErrorsNameTheField) {
   EXPECT_THROW(ReadResultsJson("/nonexistent/results.json"), InputError);
 }
 
+TEST(ResultsJson, ShardAndMergeContextRoundTripAndValidate) {
+  Results shard = testing::MakeSweepResults();
+  shard.context.shard = ShardInfo{2, 3, "0123456789abcdef", 40, {}};
+  for (size_t k = 0; k < shard.episodes.size(); ++k) shard.context.shard->positions.push_back(3 * k + 1);
+  Results merged = testing::MakeSweepResults();
+  merged.context.merged_from = {{1, "a", "2026-12-16T10:00:00Z", 2}, {2, "b", "2026-12-16T10:01:00Z", 4}};
+  testing::SchemaSubsetValidator validator(LoadSchema());
+  for (const Results& results : {shard, merged}) {
+    const std::string text = ResultsToJsonString(results);
+    const Results back = ResultsFromJsonString(text, "results.json");
+    EXPECT_EQ(ResultsToJsonString(back), text);
+    const auto errors = validator.Validate(json::parse(text));
+    EXPECT_TRUE(errors.empty()) << errors.front();
+  }
+  const Results back = ResultsFromJsonString(ResultsToJsonString(shard), "results.json");
+  ASSERT_TRUE(back.context.shard);
+  EXPECT_EQ(back.context.shard->index, 2);
+  EXPECT_EQ(back.context.shard->count, 3);
+  EXPECT_EQ(back.context.shard->suite_hash, "0123456789abcdef");
+  EXPECT_EQ(back.context.shard->positions, shard.context.shard->positions);
+  EXPECT_TRUE(back.context.merged_from.empty());
+  // A shard whose context is missing a field names it.
+  json j = json::parse(ResultsToJsonString(shard));
+  j["context"]["shard"].erase("suite_hash");
+  EXPECT_NE(ReadError(j).find("context.shard.suite_hash | "), std::string::npos) << ReadError(j);
+}
+
 TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
   const std::string dir = testing::TestOutputDir("atomic");
   const std::string path = dir + "/sub/results.json";
