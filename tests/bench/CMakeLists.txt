@@ -1,11 +1,8 @@
-foreach(test cli runner stand suite shard slurm_job)
+foreach(test cli merge runner shard slurm slurm_job stand suite)
   locobench_test(${test}_test.cc LIBS locobench_bench)
 endforeach()
 # These run the locobench command as a user does.
 foreach(test cli merge slurm)
-  if(NOT TARGET bench_${test}_test)
-    locobench_test(${test}_test.cc LIBS locobench_bench)
-  endif()
   target_compile_definitions(bench_${test}_test PRIVATE LOCOBENCH_CLI="$<TARGET_FILE:locobench>")
   add_dependencies(bench_${test}_test locobench)
 endforeach()

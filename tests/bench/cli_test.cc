@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "shell.h"
@@ -85,6 +86,37 @@ TEST(CliTest, BadSuiteExitsTwoNamingTheField) {
   const Result r = Locobench("run " + path.string() + " --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("terrains[0].difficulties[1]: must be in [0, 1], got 2"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, BadShardsExitTwoNamingTheFlag) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-bad-shard");
+  const std::string smoke = std::string(LOCOBENCH_SOURCE_DIR) + "/suites/smoke.json";
+  Result r = Locobench("run " + smoke + " --shard 4/3 --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("error: --shard: must be I/N with 1 <= I <= N (shard I of N), got '4/3'"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "never"));
+  r = Locobench("slurm " + smoke + " --shards 19 --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("error: --shards: 19 shards for 18 episodes: some would be empty"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "never"));
+}
+
+TEST(CliTest, SlurmWritesBothScriptsAndHowToSubmitThem) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-slurm");
+  const Result r = Locobench(std::string("slurm ") + LOCOBENCH_SOURCE_DIR + "/suites/smoke.json --shards 3 --out " +
+                             (dir / "out").string() + " --partition cpu --time 10");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string array = (dir / "out" / "slurm" / "shards.sbatch").string();
+  const std::string merge = (dir / "out" / "slurm" / "merge.sbatch").string();
+  EXPECT_NE(r.output.find("array=$(sbatch --parsable '" + array + "')"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sbatch --dependency=afterok:$array '" + merge + "'"), std::string::npos) << r.output;
+  std::ifstream in(array);
+  const std::string script((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("#SBATCH --partition=cpu\n#SBATCH --time=10\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("/suites/smoke.json' --shard \"${SLURM_ARRAY_TASK_ID}/3\""), std::string::npos) << script;
+  EXPECT_TRUE(std::filesystem::exists(merge));
 }
 
 TEST(CliTest, PolicyInspectShowsTheTensors) {
