@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "bench/build_info.h"
 #include "bench/command.h"
 #include "robots/robot_loader.h"
 #include "train/trainer.h"
@@ -40,6 +41,7 @@ void TrainCommand(const TrainArgs& args) {
   options.progress = !args.quiet && isatty(STDERR_FILENO);
   options.max_iterations = args.iterations;
   options.stop = &g_stop;
+  options.build = VersionLine();
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
   const train::TrainerResult result = train::RunTraining(config, robot, options);

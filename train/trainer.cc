@@ -144,6 +144,7 @@ json TrainingRun::Provenance(const std::string& phase) const {
           {"architecture", "Ask1 paper Table II: history encoder [256,128,64] ELU → h (32); estimator [256,128,64] ELU "
                            "→ v̂ (3); actor [256,128,64] ELU on [h, v̂, command, gait] → tanh → 12"},
           {"phase", phase},
+          {"build", o_.build},
           {"iterations", state_.iteration},
           {"samples", state_.samples},
           {"wall_time_s", wall_time_s_},

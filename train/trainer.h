@@ -29,6 +29,8 @@ struct TrainerOptions {
   const std::atomic<bool>* stop = nullptr;
   // Stop after this many iterations in this call (0: run to the end); tests interrupt runs with it.
   int max_iterations = 0;
+  // The binary's version and commit (bench's VersionLine), recorded in the exported package's provenance.
+  std::string build;
 };
 
 struct TrainerResult {
