@@ -158,7 +158,7 @@ void TrainingRun::WritePolicy(const std::string& dir, const std::string& phase) 
 }
 
 void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
-  const int E = c_.environments, T = c_.rollout_steps(), n = model_.action_size();
+  const int E = c_.environments, T = c_.rollout_steps();
   RolloutBuffer& b = *buffer_;
   const bool dagger = phase == Phase::kDagger;
   const double p_student = dagger ? StudentProbability(c_.dagger, within) : 1.0;
@@ -201,7 +201,6 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
     }
     b.RecordStep(t, rewards, dones, time_outs, c_.ppo.gamma);
   }
-  (void)n;
   json terms = json::object();
   const double samples = static_cast<double>(b.size());
   for (int k = 0; k < kNumRewardTerms; ++k) {
@@ -410,8 +409,8 @@ TrainerResult TrainingRun::Run() {
   SaveCheckpoint();
   WritePolicy(policy_dir, state_.iteration >= total ? "final" : "interrupted");
   if (!log_.empty()) PlotCurves();
-  if (state_.iteration >= c_.dagger.iterations && !fs::exists(o_.out_dir + "/policy-distilled") &&
-      c_.critic_fit.iterations + c_.ppo_iterations == 0) {
+  // A run of DAgger alone has no critic-fit iteration to write it at.
+  if (state_.iteration >= c_.dagger.iterations && !fs::exists(o_.out_dir + "/policy-distilled")) {
     WritePolicy(o_.out_dir + "/policy-distilled", "distilled");
   }
   return {state_.iteration, state_.samples, wall_time_s_, state_.iteration >= total};
