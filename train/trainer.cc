@@ -173,6 +173,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
 
   std::vector<StepOutcome> outcomes(static_cast<size_t>(E));
   std::array<double, kNumRewardTerms> term_sums{};
+  double total_sum = 0.0;  // the rewards themselves (the buffer's have the time-outs' bootstrap added)
   EpisodeTally student, teacher;
   Eigen::VectorXf rewards(E), dones(E), time_outs(E);
   for (int t = 0; t < T; ++t) {
@@ -193,6 +194,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
     for (int e = 0; e < E; ++e) {
       const StepOutcome& o = outcomes[static_cast<size_t>(e)];
       rewards[e] = static_cast<float>(o.reward.total);
+      total_sum += o.reward.total;
       for (int k = 0; k < kNumRewardTerms; ++k) term_sums[k] += o.reward.weighted[k];
       const bool cut = !o.done && t + 1 == T;  // the iteration ends it: a time-out, not a finished episode
       dones[e] = o.done || cut ? 1.0f : 0.0f;
@@ -208,7 +210,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   }
   (*log)["student_probability"] = p_student;
   (*log)["reward_per_s"] = terms;
-  (*log)["reward_total_per_s"] = b.rewards.cast<double>().mean() / c_.control_dt_s;
+  (*log)["reward_total_per_s"] = total_sum / samples / c_.control_dt_s;
   (*log)["student_episodes"] = student.ToJson();
   (*log)["teacher_episodes"] = teacher.ToJson();
 }
