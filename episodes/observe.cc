@@ -31,6 +31,7 @@ void Observe(const robots::RobotState& s, const std::vector<policies::ObsTerm>& 
   if (Needs(terms, ObsTerm::kFootContacts)) {
     for (size_t foot = 0; foot < 4; ++foot) obs->foot_contacts[foot] = s.foot_normal_force_N[foot] > 0.0;
   }
+  if (Needs(terms, ObsTerm::kTerrainMap)) obs->terrain = policies::TerrainQuery(terrain, s.p_WB, robots::YawOf(s.R_WB));
   if (Needs(terms, ObsTerm::kHeightScan)) {
     obs->height_scan.resize(terrains::kHeightScanPoints);
     if (terrain) {

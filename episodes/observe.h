@@ -1,5 +1,5 @@
 // What a policy sees of the simulated robot at a control step: the proprioceptive read-outs always, the privileged
-// terms (true base velocity, contact flags, height scan) only when the policy declares them.
+// terms (true base velocity, contact flags, height scan, terrain map) only when the policy declares them.
 #pragma once
 
 #include <vector>

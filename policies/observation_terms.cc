@@ -23,6 +23,7 @@ constexpr TermInfo kTerms[] = {
     {ObsTerm::kGaitClock, "gait_clock", false},
     {ObsTerm::kGaitParameters, "gait_parameters", false},
     {ObsTerm::kFootContacts, "foot_contacts", true},
+    {ObsTerm::kTerrainMap, "terrain_map", true},
 };
 
 const TermInfo& Info(ObsTerm term) {
@@ -66,9 +67,13 @@ int ObsTermSize(ObsTerm term, int num_joints, int height_scan_size) {
     case ObsTerm::kGaitParameters:
     case ObsTerm::kFootContacts:
       return 4;
+    case ObsTerm::kTerrainMap:
+      return 0;
   }
   return 0;
 }
+
+bool IsNetworkInput(ObsTerm term) { return term != ObsTerm::kTerrainMap; }
 
 bool IsPrivileged(ObsTerm term) { return Info(term).privileged; }
 

@@ -24,6 +24,8 @@ enum class ObsTerm {
   kGaitParameters,       // the commanded gait; as a network input frequency [Hz], stance ratio, body height [m],
                          // swing height [m] (4)
   kFootContacts,         // contact flags FL, FR, RL, RR (4): privileged on robots without foot sensors (Ask1)
+  kTerrainMap,           // the terrain's height anywhere near the base (policies/terrain_query.h), privileged; a query
+                         // for built-in controllers, not a network input (size 0, rejected in policy.json)
 };
 
 // The policy.json name of a term ("base_linear_velocity", ...), and the inverse (nullopt when unknown).
@@ -33,6 +35,8 @@ std::optional<ObsTerm> ObsTermFromName(const std::string& name);
 std::vector<std::string> ObsTermNames();
 // Values one frame of the term has as a network input.
 int ObsTermSize(ObsTerm term, int num_joints, int height_scan_size);
+// False for a term a network cannot read (kTerrainMap).
+bool IsNetworkInput(ObsTerm term);
 // Only a simulator has it (results say so: a policy that reads one is "privileged").
 bool IsPrivileged(ObsTerm term);
 // A policy that reads the commanded gait follows its clock, and is scored against it (contact_schedule_agreement).

@@ -13,6 +13,7 @@
 
 #include "common/velocity_command.h"
 #include "policies/observation_terms.h"
+#include "policies/terrain_query.h"
 
 namespace locobench::policies {
 
@@ -43,6 +44,8 @@ struct Observation {
   // base_z − h. legged_gym's observation is clip(this − 0.5, −1, 1) · 5.
   Eigen::VectorXd height_scan;
   std::array<bool, 4> foot_contacts{false, false, false, false};
+  // kTerrainMap: the episode's terrain around the base as it stood at this step (a query, not a copy).
+  TerrainQuery terrain;
 };
 
 // Joint-space output. sim/ computes tau = kp (q_target - q) - kd q̇ + tau_ff at every physics step, then clamps it to

@@ -33,6 +33,42 @@ void Serialize(Archive* a, VelocityEstimatorParams* p) {
 }
 
 template <class Archive>
+void Serialize(Archive* a, FootholdSearchParams* p) {
+  a->Visit("search_radius_m", &p->search_radius_m, Range{0.0, 1.0});
+  a->Visit("grid_m", &p->grid_m, Range{1e-3, 1.0});
+  a->Visit("edge_margin_m", &p->edge_margin_m, Range{0.0, 1.0});
+  a->Visit("max_edge_step_m", &p->max_edge_step_m, Range{0.0, 1.0});
+  a->Visit("max_drop_m", &p->max_drop_m, Range{0.0, 10.0});
+}
+
+template <class Archive>
+void Serialize(Archive* a, LiftFirstTiming* p) {
+  a->Visit("apex_hold", &p->apex_hold, Range{0.0, 1.0});
+  a->Visit("min_vertical", &p->min_vertical, Range{1e-3, 0.5});
+  a->Visit("xy_start", &p->xy_start, Range{0.0, 1.0});
+  a->Visit("xy_end", &p->xy_end, Range{0.0, 1.0});
+  if (Archive::kReading && !(p->apex_hold + 2.0 * p->min_vertical <= 1.0)) {
+    a->Fail("apex_hold", "with twice min_vertical must not exceed 1");
+  }
+  if (Archive::kReading && !(p->xy_start < p->xy_end)) a->Fail("xy_end", "must be greater than xy_start");
+}
+
+template <class Archive>
+void Serialize(Archive* a, PerceptionParams* p) {
+  a->Nested("foothold", &p->foothold);
+  a->Visit("foothold_freeze_progress", &p->foothold_freeze_progress, Range{0.0, 1.0});
+  a->Visit("foothold_hysteresis_m", &p->foothold_hysteresis_m, Range{0.0, 1.0});
+  a->Visit("clearance_m", &p->clearance_m, Range{0.0, 1.0});
+  a->Visit("min_lift_m", &p->min_lift_m, Range{0.0, 1.0});
+  a->Nested("swing", &p->swing);
+  a->Visit("support_padding_m", &p->support_padding_m, Range{0.0, 1.0});
+  a->Visit("pitch_follow", &p->pitch_follow, Range{0.0, 2.0});
+  a->Visit("max_pitch_rad", &p->max_pitch_rad, Range{0.0, 1.5});
+  a->Visit("slope_time_constant_s", &p->slope_time_constant_s, Range{1e-3, 100.0});
+  a->Visit("descent_height_per_slope_m", &p->descent_height_per_slope_m, Range{0.0, 1.0});
+}
+
+template <class Archive>
 void Serialize(Archive* a, TrotParams* p) {
   a->Visit("gait", &p->gait);
   a->Visit("frequency_hz", &p->frequency_hz, Range{0.1, 10.0});
@@ -71,6 +107,8 @@ void Serialize(Archive* a, TrotParams* p) {
   a->Nested("force", &p->force);
   a->Nested("estimator", &p->estimator);
   a->Visit("privileged", &p->privileged);
+  a->Visit("perceptive", &p->perceptive);
+  a->Nested("perception", &p->perception);
   if (Archive::kReading && p->gait != "trot" && p->gait != "pace" && p->gait != "bound" && p->gait != "pronk") {
     a->Fail("gait", "must be one of trot, pace, bound, pronk, got '" + p->gait + "'");
   }

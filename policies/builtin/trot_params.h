@@ -8,9 +8,34 @@
 #include <string>
 
 #include "policies/builtin/stance_force.h"
+#include "policies/builtin/swing_trajectory.h"
+#include "policies/builtin/terrain_perception.h"
 #include "policies/builtin/velocity_estimator.h"
 
 namespace locobench::policies::builtin {
+
+// The perceptive mode's tuning (TrotParams::perceptive; docs/trot.md "Perceptive mode"). Read only when it is on.
+struct PerceptionParams {
+  FootholdSearchParams foothold;
+  // The touchdown foothold is searched again each step until this swing progress; a foothold chosen before is kept
+  // while it stays clear and no more than foothold_hysteresis_m further from the target than the best new one.
+  double foothold_freeze_progress = 0.6;
+  double foothold_hysteresis_m = 0.03;
+  // Swing apex: the foot sphere's bottom clearance_m above the highest terrain along its path, and its centre at least
+  // min_lift_m above the higher of lift-off and touchdown.
+  double clearance_m = 0.04;
+  double min_lift_m = 0.06;
+  LiftFirstTiming swing;
+  // Reference ground: a plane through the terrain under the stance rectangle, lengthened by support_padding_m at
+  // each end; the base keeps body_height_m above it and pitches by pitch_follow × its slope angle (bounded).
+  double support_padding_m = 0.15;
+  double pitch_follow = 1.0;
+  double max_pitch_rad = 0.6;
+  double slope_time_constant_s = 0.1;  // low-pass of the plane's slope (its height is not filtered: a measurement)
+  // Going down, the base rises by this times the plane's downward slope: a knee-backward leg's knee trails behind
+  // and below its hip, over the step behind the foot, and only a longer leg keeps it above that step's nose.
+  double descent_height_per_slope_m = 0.0;
+};
 
 struct TrotParams {
   // Gait (walk-these-ways parameters).
@@ -70,6 +95,10 @@ struct TrotParams {
   StanceForceParams force;
   VelocityEstimatorParams estimator;
   bool privileged = false;  // use the simulator's true base velocity instead of the estimate
+  // Privileged terrain access (ObsTerm::kTerrainMap): touchdown heights, footholds, swing clearance, body
+  // height and pitch from the terrain instead of the plane through past footholds. Off: the blind controller.
+  bool perceptive = false;
+  PerceptionParams perception;
 };
 
 struct StandParams {

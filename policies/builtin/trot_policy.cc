@@ -46,6 +46,7 @@ std::vector<ObsTerm> TrotPolicy::required_terms() const {
     terms.push_back(ObsTerm::kGaitParameters);
   }
   if (params_.privileged) terms.push_back(ObsTerm::kBaseLinearVelocity);
+  if (params_.perceptive) terms.push_back(ObsTerm::kTerrainMap);
   return terms;
 }
 
@@ -61,6 +62,8 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   yaw_integral_ = 0.0;
   has_stood_.fill(false);
   ground_slope_.setZero();
+  terrain_slope_.setZero();
+  swings_.fill(PerceptiveSwing{});
   was_stance_.fill(true);
   for (int i = 0; i < kNumFeet; ++i) {
     const Eigen::Vector2d xy = NominalFootPosition(stance_, i);
@@ -87,6 +90,21 @@ Action TrotPolicy::Act(const Observation& obs) {
     swing_height_m = obs.gait.swing_height_m;
     offsets = obs.gait.phase_offsets;
     if (obs.gait.body_height_m > 0.0) body_height_m = obs.gait.body_height_m;
+  }
+  // Perceptive: the reference ground is a plane through the terrain under the support polygon. The base keeps its
+  // height above the plane at its own xy (ground_z0_H, measured, not filtered) and pitches with the plane's slope.
+  const PerceptionParams& perception = params_.perception;
+  GroundPlane ground;
+  double ground_z0_H = 0.0, pitch_des_rad = 0.0;
+  if (params_.perceptive) {
+    LOCO_DEMAND(obs.terrain.available(), "perceptive builtin:trot needs the terrain map in its observation");
+    ground = FitGroundPlane(obs.terrain, Eigen::Vector2d(stance_.x_offset_m, 0.0),
+                            stance_.length_m + 2.0 * perception.support_padding_m, stance_.width_m);
+    terrain_slope_ += (1.0 - std::exp(-dt / perception.slope_time_constant_s)) * (ground.slope - terrain_slope_);
+    ground_z0_H = ground.ZAt(Eigen::Vector2d::Zero());
+    pitch_des_rad = std::clamp(-perception.pitch_follow * std::atan(terrain_slope_.x()), -perception.max_pitch_rad,
+                               perception.max_pitch_rad);
+    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x());
   }
   const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
 
@@ -169,7 +187,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   std::array<Eigen::Vector3d, kNumFeet> v_target_H;
 
   // Ground slope: where the feet stand (pressed down by the stance forces, so on the ground), once all four have stood.
-  if (params_.estimate_ground_slope && walking) {
+  if (params_.estimate_ground_slope && walking && !params_.perceptive) {
     for (size_t i = 0; i < kNumFeet; ++i) {
       if (schedule[i].stance && schedule[i].progress > 0.2) {
         p_last_stance_H_[i] = att.R_HB * p_BF_B[i];
@@ -189,8 +207,25 @@ Action TrotPolicy::Act(const Observation& obs) {
       ground_slope_ += (1.0 - std::exp(-dt / params_.ground_slope_time_constant_s)) * (slope - ground_slope_);
     }
   }
-  // Stance height above the ground plane under foot position xy.
+  // Blind: the stance height above the ground plane under foot position xy.
   auto ground_z = [&](const Eigen::Vector2d& xy) { return foot_z_H + ground_slope_.dot(xy); };
+  // The attitude the joint targets assume: towards level (blind) or the terrain's pitch (perceptive).
+  const Eigen::Quaterniond attitude_des =
+      params_.perceptive ? Eigen::Quaterniond(Eigen::AngleAxisd(pitch_des_rad, Eigen::Vector3d::UnitY()))
+                         : Eigen::Quaterniond::Identity();
+  // Perceptive: the desired base rises along the plane as it moves; world-fixed points sink in H at that rate.
+  const double ground_rise_mps = params_.perceptive ? terrain_slope_.dot(v_stance) : 0.0;
+  SwingStep swing_step;
+  if (params_.perceptive) {
+    swing_step.terrain = &obs.terrain;
+    swing_step.ground = ground;
+    swing_step.foot_z_offset_m = foot_z_H - ground_z0_H;
+    swing_step.foot_radius_m = robot_.foot_radius_m();
+    swing_step.v_body = v_H_.head<2>();
+    swing_step.yaw_rate_radps = w_H.z();
+    swing_step.dt_s = dt;
+    swing_step.swing_duration_s = (1.0 - stance_ratio) / frequency_hz;
+  }
 
   // Foot targets in H.
   for (size_t i = 0; i < kNumFeet; ++i) {
@@ -202,8 +237,15 @@ Action TrotPolicy::Act(const Observation& obs) {
       const Eigen::Vector2d xy = p.head<2>();
       const Eigen::Vector2d v_foot = v_stance + yaw_stance * Eigen::Vector2d(-xy.y(), xy.x());
       p.head<2>() -= v_foot * dt;
-      p.z() = ground_z(p.head<2>());
-      v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), 0.0);
+      // Perceptive: on the terrain where the foot stands, for the base at its desired height. Where it stands, not
+      // under its target, which can be on the other side of a riser when the foot landed off its foothold.
+      if (params_.perceptive) {
+        p.z() = SupportZ_H(obs.terrain, (att.R_HB * p_BF_B[i]).head<2>(), robot_.foot_radius_m()) +
+                swing_step.foot_z_offset_m;
+      } else {
+        p.z() = ground_z(p.head<2>());
+      }
+      v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), params_.perceptive ? -ground_rise_mps : 0.0);
     } else {
       if (was_stance_[i]) p_liftoff_H_[i] = p;
       // Touchdown: eq. (2)–(4) at φ = +0.5 with gain d (the neutral point), plus Raibert's velocity feedback, and the
@@ -214,11 +256,19 @@ Action TrotPolicy::Act(const Observation& obs) {
       xy_td += (params_.velocity_feedback_s * v_err)
                    .cwiseMax(-params_.max_feedback_step_m)
                    .cwiseMin(params_.max_feedback_step_m);
-      const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
       const double tau = std::min(1.0, schedule[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
-      p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
-      v_target_H[i] = SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
+      if (params_.perceptive) {
+        if (was_stance_[i]) swings_[i].LiftOff((att.R_HB * p_BF_B[i]).head<2>());
+        const SwingTarget target = swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau);
+        p = target.p_H;
+        v_target_H[i] = target.v_H;
+      } else {
+        const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
+        p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
+        v_target_H[i] =
+            SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
+      }
     }
     was_stance_[i] = schedule[i].stance;
   }
@@ -230,14 +280,15 @@ Action TrotPolicy::Act(const Observation& obs) {
     height_sum += stance_weight[i] * (-(att.R_HB * p_BF_B[i]).z() + robot_.foot_radius_m());
     height_weight += stance_weight[i];
   }
-  const double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
+  double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
+  if (params_.perceptive) height_est = -ground_z0_H;  // the base above the reference ground, measured
   BodyPdInput pd;
   pd.mass_kg = robot_.mass_kg();
   pd.gravity_mps2 = gravity_mps2_;
   pd.height_error_m = body_height_m - height_est;
-  pd.vz_mps = v_H_.z();
+  pd.vz_mps = v_H_.z() - (params_.perceptive ? ground_rise_mps : 0.0);  // relative to the desired rise
   pd.roll_rad = att.roll_rad;
-  pd.pitch_rad = att.pitch_rad;
+  pd.pitch_rad = att.pitch_rad - pitch_des_rad;
   pd.w_H = w_H;
   pd.v_xy_error_H = -v_err;
   pd.yaw_rate_error_radps = command_.yaw_rate_radps - w_H.z();
@@ -254,7 +305,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   a.kd = Eigen::VectorXd::Constant(nq, params_.stance_kd);
   a.tau_ff = Eigen::VectorXd::Zero(nq);
   const Eigen::Matrix3d R_HB_target =
-      Eigen::Quaterniond(att.R_HB).slerp(params_.attitude_target_blend, Eigen::Quaterniond::Identity()).toRotationMatrix();
+      Eigen::Quaterniond(att.R_HB).slerp(params_.attitude_target_blend, attitude_des).toRotationMatrix();
   for (size_t i = 0; i < kNumFeet; ++i) {
     const LegGeometry& leg = robot_.leg(static_cast<int>(i));
     const Eigen::Vector3d p_B = R_HB_target.transpose() * p_target_H_[i];

@@ -5,13 +5,16 @@
 // Observes what the robot has: gyro ω_B, projected gravity (IMU roll/pitch), joint positions and velocities, the
 // velocity command (and the gait command when TrotParams::use_gait_command). The base velocity is estimated from leg
 // kinematics (VelocityEstimator); TrotParams::privileged replaces it with the simulator's true v_B, and only then is
-// kBaseLinearVelocity declared.
+// kBaseLinearVelocity declared. TrotParams::perceptive (privileged as well, only then is kTerrainMap declared) plans
+// from the terrain: footholds off edges and out of gaps, swings that clear the terrain along their path, body height
+// and pitch that follow the ground under the support polygon.
 #pragma once
 
 #include <array>
 
 #include "common/gravity.h"
 #include "policies/builtin/foot_placement.h"
+#include "policies/builtin/perceptive_swing.h"
 #include "policies/builtin/quadruped.h"
 #include "policies/builtin/trot_params.h"
 #include "policies/builtin/velocity_estimator.h"
@@ -58,6 +61,9 @@ class TrotPolicy final : public Policy {
   std::array<bool, kNumFeet> was_stance_{true, true, true, true};
   std::array<Eigen::Vector3d, kNumFeet> p_target_H_;
   std::array<Eigen::Vector3d, kNumFeet> p_liftoff_H_;
+  // Perceptive mode: the low-passed slope of the ground under the support polygon, and each foot's swing.
+  Eigen::Vector2d terrain_slope_ = Eigen::Vector2d::Zero();
+  std::array<PerceptiveSwing, kNumFeet> swings_;
 };
 
 }  // namespace locobench::policies::builtin

@@ -90,6 +90,9 @@ void ObservationBuilder::RawTerm(const ObsTermSpec& term, const Observation& obs
     case ObsTerm::kFootContacts:
       for (int leg = 0; leg < 4; ++leg) (*out)(leg) = obs.foot_contacts[static_cast<size_t>(leg)] ? 1.0 : 0.0;
       break;
+    case ObsTerm::kTerrainMap:  // PolicySpec rejects it
+      LOCO_DEMAND(false, "terrain_map is not a network input");
+      break;
   }
 }
 

@@ -109,6 +109,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
       for (const std::string& n : ObsTermNames()) known += (known.empty() ? "" : ", ") + n;
       t.Fail("term", "unknown term '" + name + "'; the catalogue has " + known);
     }
+    if (!IsNetworkInput(*kind)) t.Fail("term", "'" + name + "' is a query for built-in controllers, not a network input");
     term.term = *kind;
     term.size = ObsTermSize(term.term, nj, spec.height_scan_size);
     if (const auto v = t.Optional("scale")) term.scale = NumberOrVector(*v, term.size);

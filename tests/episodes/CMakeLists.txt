@@ -1,1 +1,2 @@
 locobench_test(episode_test.cc LIBS locobench_episodes locobench_neural)
+locobench_test(observe_test.cc LIBS locobench_episodes)

@@ -10,6 +10,7 @@
 #include "policies/builtin/trot_params.h"
 #include "policies/builtin/trot_policy.h"
 #include "robots/kinematics.h"
+#include "terrains/heightfield.h"
 
 namespace locobench::policies::builtin {
 namespace {
@@ -160,6 +161,70 @@ TEST_P(BuiltinPolicyTest, TrotStepsThroughAGaitCycleWithFiniteBoundedActions) {
     obs.time_s += 0.02;
   }
   EXPECT_GT(swing_steps, 80);
+}
+
+TEST_P(BuiltinPolicyTest, PerceptiveTrotDeclaresTheTerrainMapAndLandsOnTheTerrain) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  auto blind = MakeBuiltinPolicy("trot", *model, nlohmann::json::object());
+  const auto blind_terms = blind->required_terms();
+  EXPECT_EQ(std::find(blind_terms.begin(), blind_terms.end(), ObsTerm::kTerrainMap), blind_terms.end());
+  auto policy = MakeBuiltinPolicy(
+      "trot", *model, nlohmann::json::parse(R"({"perceptive": true, "privileged": true, "stand_time_s": 0.0, "control_rate_hz": 200.0})"));
+  const auto terms = policy->required_terms();
+  EXPECT_NE(std::find(terms.begin(), terms.end(), ObsTerm::kTerrainMap), terms.end());
+  auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
+  ASSERT_NE(trot, nullptr);
+
+  // A single 0.10 m step up, its riser the cell from world x = 0.44 to 0.45, on 0.01 m cells.
+  const int nx = 301, ny = 101;
+  std::vector<double> heights(static_cast<size_t>(nx * ny));
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) heights[static_cast<size_t>(iy * nx + ix)] = -1.0 + 0.01 * ix >= 0.45 - 1e-9 ? 0.1 : 0.0;
+  }
+  const terrains::Heightfield step(nx, ny, 0.01, Eigen::Vector2d(-1.0, -0.5), heights);
+
+  // The base walks at the command (true velocity given) with the joints tracking perfectly; each foot's target at its last swing step is
+  // its touchdown. Feet of a diagonal pair land together: their touchdown heights differ by the terrain's heights
+  // under their footholds, exactly, and no foothold is on or next to the riser.
+  policy->Reset(1);
+  Observation obs = StandingObservation(*model);
+  obs.command = {0.3, 0.0, 0.0};
+  obs.v_B = Eigen::Vector3d(0.3, 0.0, 0.0);  // privileged: the swing predicts its landing from the body's velocity
+  const double dt = trot->control_dt_s(), base_z = model->config().nominal_base_height_m;
+  Eigen::Vector3d p_WB(0.0, 0.0, base_z);
+  std::array<bool, 4> was_swing{};
+  std::array<Eigen::Vector3d, 4> last_swing_target;
+  int pairs_across = 0;
+  for (int k = 0; k < static_cast<int>(1.6 / dt); ++k) {
+    obs.terrain = TerrainQuery(&step, p_WB, 0.0);
+    const Action a = policy->Act(obs);
+    std::vector<int> landed;
+    for (int i = 0; i < 4; ++i) {
+      const auto& f = trot->schedule()[static_cast<size_t>(i)];
+      if (!f.stance) last_swing_target[static_cast<size_t>(i)] = trot->foot_targets_H()[static_cast<size_t>(i)];
+      if (f.stance && was_swing[static_cast<size_t>(i)]) landed.push_back(i);
+      was_swing[static_cast<size_t>(i)] = !f.stance;
+    }
+    if (landed.size() == 2) {
+      const Eigen::Vector3d& a0 = last_swing_target[static_cast<size_t>(landed[0])];
+      const Eigen::Vector3d& a1 = last_swing_target[static_cast<size_t>(landed[1])];
+      // The terrain as the previous step saw it (the touchdown targets were planned then).
+      const TerrainQuery then(&step, p_WB - Eigen::Vector3d(obs.command.vx_mps * dt, 0.0, 0.0), 0.0);
+      const double h0 = then.SurfaceZ_H(a0.head<2>()) + base_z, h1 = then.SurfaceZ_H(a1.head<2>()) + base_z;
+      EXPECT_NEAR(a0.z() - a1.z(), then.SurfaceZ_H(a0.head<2>()) - then.SurfaceZ_H(a1.head<2>()), 1e-9) << "step " << k;
+      for (const double h : {h0, h1}) EXPECT_TRUE(std::abs(h) < 1e-9 || std::abs(h - 0.1) < 1e-9) << h;
+      for (const Eigen::Vector3d* t : {&a0, &a1}) {
+        const double x_W = p_WB.x() - obs.command.vx_mps * dt + t->x();
+        EXPECT_TRUE(x_W <= 0.44 - 0.05 + 1e-9 || x_W >= 0.45 + 0.05 - 1e-9) << "foothold at x " << x_W;
+      }
+      if (std::abs(h0 - h1) > 0.05) ++pairs_across;
+    }
+    obs.q = a.q_target;
+    obs.time_s += dt;
+    p_WB.x() += obs.command.vx_mps * dt;
+  }
+  EXPECT_GT(pairs_across, 0) << "no diagonal pair landed with one foot on the step and one below";
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, BuiltinPolicyTest, ::testing::ValuesIn(testing::CandidateRobots()),

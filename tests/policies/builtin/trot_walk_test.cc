@@ -266,6 +266,34 @@ TEST_P(TrotWalkTest, StairsSweep) {
   std::cout << "highest step climbed in " << seeds << " of " << seeds << " seeds: " << best_m * 1000.0 << " mm\n";
 }
 
+// The perceptive mode (privileged terrain map) climbs a flight its robot fails blind: 9 cm for Go1 (blind: 0 of 5 from
+// 70 mm), 11 cm for Ask1 (blind: 0 of 5 from 105 mm; docs/trot.md): one seed, to the landing. Also the check that
+// RunEpisode gives the mode its map (without it the policy throws and the episode ends in an error).
+TEST_P(TrotWalkTest, PerceptiveClimbsAStairTheBlindModeCannot) {
+  const robots::RobotModel model = LoadShippedRobot(GetParam());
+  nlohmann::json params = TunedParams(GetParam());
+  params["trot"]["perceptive"] = true;
+  auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
+  terrains::TerrainSpec spec;
+  spec.type = "stairs_straight";
+  spec.params = {{"step_height_m", GetParam() == "go1" ? 0.09 : 0.11}};
+  const terrains::Heightfield field = terrains::MakeTerrain(spec, 0);
+  const double goal_x_m = 1.0 + 7 * 0.31 + 0.5;  // 0.5 m past the top riser
+  EpisodeSetup setup;
+  setup.robot = &model;
+  setup.terrain = &field;
+  setup.length_s = goal_x_m / 0.4 + 3.0;
+  setup.commands = {CommandSegment{0.0, {0.4, 0.0, 0.0}}};
+  setup.init.random_yaw = false;
+  setup.init.joint_noise_rad = 0.03;
+  setup.seed = 12;
+  const metrics::EpisodeRecord record = RunEpisode(setup, *policy);
+  double max_x = 0.0;
+  for (const auto& sample : record.samples) max_x = std::max(max_x, sample.state.p_WB.x());
+  EXPECT_GE(max_x, goal_x_m) << GetParam() << ": " << record.termination_detail;
+  EXPECT_EQ(record.termination, metrics::Termination::kNone) << record.termination_detail;
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, TrotWalkTest, ::testing::Values("go1", "ask1"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
