@@ -41,6 +41,7 @@ SwingTarget PerceptiveSwing::Step(const SwingStep& step, const PerceptionParams&
     searched_ = true;
   }
   const Eigen::Vector2d foothold = xy_land + foothold_offset_H_;
+  foothold_H_ = foothold;
   const Eigen::Vector3d lift_spot(liftoff_spot_H_.x(), liftoff_spot_H_.y(), foot_z(liftoff_spot_H_));
   const Eigen::Vector3d land_spot(foothold.x(), foothold.y(), foot_z(foothold));
   const double apex_z = SwingApexZ(terrain, lift_spot, land_spot, step.foot_radius_m, params.clearance_m,

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "policies/builtin/terrain_perception.h"
 #include "policies/builtin/trot_params.h"
@@ -48,11 +49,16 @@ class PerceptiveSwing {
   // clock's progress of this swing, which decides whether the foothold may still change.
   SwingTarget Step(const SwingStep& step, const PerceptionParams& params, const Eigen::Vector2d& xy_td, double progress,
                    double tau);
+  // The foothold this swing aims at, in H as of its last Step; nullopt before its first Step.
+  std::optional<Eigen::Vector2d> foothold_H() const {
+    return searched_ ? std::optional<Eigen::Vector2d>(foothold_H_) : std::nullopt;
+  }
 
  private:
   Eigen::Vector2d liftoff_H_ = Eigen::Vector2d::Zero();       // start of the trajectory, fixed in H
   Eigen::Vector2d liftoff_spot_H_ = Eigen::Vector2d::Zero();  // the same spot, fixed in the world
   Eigen::Vector2d foothold_offset_H_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d foothold_H_ = Eigen::Vector2d::Zero();
   bool searched_ = false;
 };
 

@@ -1,6 +1,7 @@
 #include "policies/builtin/terrain_perception.h"
 
 #include <algorithm>
+#include <Eigen/QR>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -114,6 +115,23 @@ GroundPlane FitGroundPlane(const TerrainQuery& terrain, const Eigen::Vector2d& c
   plane.centre_H = centre_H;
   plane.z0 = sum_z / (nx * ny);
   plane.slope = Eigen::Vector2d(sum_xx > 0.0 ? sum_xz / sum_xx : 0.0, sum_yy > 0.0 ? sum_yz / sum_yy : 0.0);
+  return plane;
+}
+
+GroundPlane FitSupportPlane(const TerrainQuery& terrain, const std::array<Eigen::Vector2d, 4>& p_H,
+                            double foot_radius_m) {
+  GroundPlane plane;
+  for (const Eigen::Vector2d& p : p_H) plane.centre_H += p / 4.0;
+  Eigen::Matrix<double, 4, 3> A;
+  Eigen::Vector4d z;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d d = p_H[static_cast<size_t>(i)] - plane.centre_H;
+    A.row(i) << 1.0, d.x(), d.y();
+    z[i] = SupportZ_H(terrain, p_H[static_cast<size_t>(i)], foot_radius_m);
+  }
+  const Eigen::Vector3d fit = A.colPivHouseholderQr().solve(z);
+  plane.z0 = fit[0];
+  plane.slope = fit.tail<2>();
   return plane;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 #include "policies/terrain_query.h"
 
@@ -62,5 +63,10 @@ struct GroundPlane {
 };
 GroundPlane FitGroundPlane(const TerrainQuery& terrain, const Eigen::Vector2d& centre_H, double length_m,
                            double width_m, int nx = 9, int ny = 3);
+
+// Least-squares plane through the support heights (SupportZ_H) at the four feet's points p_H (xy in H), centred at
+// their mean: the ground the legs stand on and are about to stand on.
+GroundPlane FitSupportPlane(const TerrainQuery& terrain, const std::array<Eigen::Vector2d, 4>& p_H,
+                            double foot_radius_m);
 
 }  // namespace locobench::policies::builtin

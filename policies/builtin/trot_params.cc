@@ -55,6 +55,8 @@ void Serialize(Archive* a, LiftFirstTiming* p) {
 
 template <class Archive>
 void Serialize(Archive* a, PerceptionParams* p) {
+  a->Visit("frequency_hz", &p->frequency_hz, Range{0.0, 10.0});
+  a->Visit("kp_attitude", &p->kp_attitude, kNonNegative);
   a->Nested("foothold", &p->foothold);
   a->Visit("foothold_freeze_progress", &p->foothold_freeze_progress, Range{0.0, 1.0});
   a->Visit("foothold_hysteresis_m", &p->foothold_hysteresis_m, Range{0.0, 1.0});
@@ -62,10 +64,14 @@ void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("min_lift_m", &p->min_lift_m, Range{0.0, 1.0});
   a->Nested("swing", &p->swing);
   a->Visit("support_padding_m", &p->support_padding_m, Range{0.0, 1.0});
+  a->Visit("follow_footholds", &p->follow_footholds);
   a->Visit("pitch_follow", &p->pitch_follow, Range{0.0, 2.0});
   a->Visit("max_pitch_rad", &p->max_pitch_rad, Range{0.0, 1.5});
   a->Visit("slope_time_constant_s", &p->slope_time_constant_s, Range{1e-3, 100.0});
   a->Visit("descent_height_per_slope_m", &p->descent_height_per_slope_m, Range{0.0, 1.0});
+  a->Visit("steep_slope", &p->steep_slope, Range{0.0, 10.0});
+  a->Visit("climb_speed_mps", &p->climb_speed_mps, Range{0.0, 10.0});
+  a->Visit("descent_speed_mps", &p->descent_speed_mps, Range{0.0, 10.0});
 }
 
 template <class Archive>

@@ -16,6 +16,10 @@ namespace locobench::policies::builtin {
 
 // The perceptive mode's tuning (TrotParams::perceptive; docs/trot.md "Perceptive mode"). Read only when it is on.
 struct PerceptionParams {
+  // The perceptive mode's own gait frequency [Hz] and roll/pitch stiffness [N·m/rad] (0: the blind mode's
+  // frequency_hz and body.kp_attitude): a robot may need a quicker step and a stiffer trunk on a flight.
+  double frequency_hz = 0.0;
+  double kp_attitude = 0.0;
   FootholdSearchParams foothold;
   // The touchdown foothold is searched again each step until this swing progress; a foothold chosen before is kept
   // while it stays clear and no more than foothold_hysteresis_m further from the target than the best new one.
@@ -29,12 +33,21 @@ struct PerceptionParams {
   // Reference ground: a plane through the terrain under the stance rectangle, lengthened by support_padding_m at
   // each end; the base keeps body_height_m above it and pitches by pitch_follow × its slope angle (bounded).
   double support_padding_m = 0.15;
+  // Body height and pitch from the plane through the four feet's support (stance feet where they stand, swing feet
+  // at their planned footholds) instead of the terrain under the stance rectangle: the body lowers and pitches while
+  // a front foot swings down a step, before it lands, and a leg need not reach further than it can.
+  bool follow_footholds = false;
   double pitch_follow = 1.0;
   double max_pitch_rad = 0.6;
   double slope_time_constant_s = 0.1;  // low-pass of the plane's slope (its height is not filtered: a measurement)
   // Going down, the base rises by this times the plane's downward slope: a knee-backward leg's knee trails behind
   // and below its hip, over the step behind the foot, and only a longer leg keeps it above that step's nose.
   double descent_height_per_slope_m = 0.0;
+  // Careful on flights: where the plane under the support polygon rises (falls) along the heading by more than
+  // steep_slope, the planar command is capped at climb_speed_mps (descent_speed_mps) [m/s]; 0: no cap.
+  double steep_slope = 0.25;
+  double climb_speed_mps = 0.0;
+  double descent_speed_mps = 0.0;
 };
 
 struct TrotParams {

@@ -50,6 +50,16 @@ std::vector<ObsTerm> TrotPolicy::required_terms() const {
   return terms;
 }
 
+std::array<Eigen::Vector2d, kNumFeet> TrotPolicy::SupportPoints_H(
+    const Attitude& att, const std::array<Eigen::Vector3d, kNumFeet>& p_BF_B) const {
+  std::array<Eigen::Vector2d, kNumFeet> points;
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    const auto foothold = swings_[i].foothold_H();
+    points[i] = !was_stance_[i] && foothold ? *foothold : Eigen::Vector2d((att.R_HB * p_BF_B[i]).head<2>());
+  }
+  return points;
+}
+
 double TrotPolicy::desired_foot_z_H() const { return -(body_height_m_ - robot_.foot_radius_m()); }
 
 void TrotPolicy::Reset(std::uint64_t /*seed*/) {
@@ -72,6 +82,21 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   }
 }
 
+namespace {
+
+// The command with its planar speed capped on a steep flight (PerceptionParams::climb_speed_mps, descent_speed_mps).
+VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const PerceptionParams& p) {
+  const double cap = slope_x > p.steep_slope ? p.climb_speed_mps : slope_x < -p.steep_slope ? p.descent_speed_mps : 0.0;
+  const double speed = std::hypot(c.vx_mps, c.vy_mps);
+  if (cap > 0.0 && speed > cap) {
+    c.vx_mps *= cap / speed;
+    c.vy_mps *= cap / speed;
+  }
+  return c;
+}
+
+}  // namespace
+
 Action TrotPolicy::Act(const Observation& obs) {
   const robots::RobotModel& model = robot_.model();
   const int nq = model.nq();
@@ -80,6 +105,7 @@ Action TrotPolicy::Act(const Observation& obs) {
 
   // Gait parameters: the controller's own, or the commanded ones.
   double frequency_hz = params_.frequency_hz;
+  if (params_.perceptive && params_.perception.frequency_hz > 0.0) frequency_hz = params_.perception.frequency_hz;
   double stance_ratio = params_.stance_ratio;
   double swing_height_m = params_.swing_height_m;
   std::array<double, 3> offsets = GaitPhaseOffsets(ParseGait(params_.gait));
@@ -91,22 +117,6 @@ Action TrotPolicy::Act(const Observation& obs) {
     offsets = obs.gait.phase_offsets;
     if (obs.gait.body_height_m > 0.0) body_height_m = obs.gait.body_height_m;
   }
-  // Perceptive: the reference ground is a plane through the terrain under the support polygon. The base keeps its
-  // height above the plane at its own xy (ground_z0_H, measured, not filtered) and pitches with the plane's slope.
-  const PerceptionParams& perception = params_.perception;
-  GroundPlane ground;
-  double ground_z0_H = 0.0, pitch_des_rad = 0.0;
-  if (params_.perceptive) {
-    LOCO_DEMAND(obs.terrain.available(), "perceptive builtin:trot needs the terrain map in its observation");
-    ground = FitGroundPlane(obs.terrain, Eigen::Vector2d(stance_.x_offset_m, 0.0),
-                            stance_.length_m + 2.0 * perception.support_padding_m, stance_.width_m);
-    terrain_slope_ += (1.0 - std::exp(-dt / perception.slope_time_constant_s)) * (ground.slope - terrain_slope_);
-    ground_z0_H = ground.ZAt(Eigen::Vector2d::Zero());
-    pitch_des_rad = std::clamp(-perception.pitch_follow * std::atan(terrain_slope_.x()), -perception.max_pitch_rad,
-                               perception.max_pitch_rad);
-    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x());
-  }
-  const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
 
   // IMU and kinematics.
   const Attitude att = AttitudeFromGravity(obs.projected_gravity_B);
@@ -120,6 +130,28 @@ Action TrotPolicy::Act(const Observation& obs) {
     J[i] = LegJacobian(robot_.leg(foot), q_leg[i]);
     v_BF_B[i] = J[i] * robot_.LegAngles(obs.qd, foot);
   }
+  // Perceptive: the reference ground is a plane through the terrain under the support polygon. The base keeps its
+  // height above the plane at its own xy (ground_z0_H, measured, not filtered) and pitches with the plane's slope.
+  const PerceptionParams& perception = params_.perception;
+  GroundPlane ground;
+  double ground_z0_H = 0.0, pitch_des_rad = 0.0;
+  if (params_.perceptive) {
+    LOCO_DEMAND(obs.terrain.available(), "perceptive builtin:trot needs the terrain map in its observation");
+    ground = FitGroundPlane(obs.terrain, Eigen::Vector2d(stance_.x_offset_m, 0.0),
+                            stance_.length_m + 2.0 * perception.support_padding_m, stance_.width_m);
+    Eigen::Vector2d slope = ground.slope;
+    ground_z0_H = ground.ZAt(Eigen::Vector2d::Zero());
+    if (perception.follow_footholds) {
+      const GroundPlane support = FitSupportPlane(obs.terrain, SupportPoints_H(att, p_BF_B), robot_.foot_radius_m());
+      slope = support.slope;
+      ground_z0_H = support.ZAt(Eigen::Vector2d::Zero());
+    }
+    terrain_slope_ += (1.0 - std::exp(-dt / perception.slope_time_constant_s)) * (slope - terrain_slope_);
+    pitch_des_rad = std::clamp(-perception.pitch_follow * std::atan(terrain_slope_.x()), -perception.max_pitch_rad,
+                               perception.max_pitch_rad);
+    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x());
+  }
+  const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
   if (first_step_) {
     clock_.Reset(params_.use_gait_command ? obs.gait.start_s : params_.stand_time_s, dt);
     // Start the foot targets where the feet are, at the stance height, so the first targets do not jump.
@@ -159,7 +191,8 @@ Action TrotPolicy::Act(const Observation& obs) {
   }
 
   // Command ramp: bounded acceleration keeps step changes of the schedule from kicking the body.
-  const VelocityCommand& c = obs.command;
+  VelocityCommand c = obs.command;
+  if (params_.perceptive) c = CarefulOnFlights(c, terrain_slope_.x(), perception);
   command_.vx_mps = RampTowards(command_.vx_mps, walking ? c.vx_mps : 0.0, params_.max_linear_accel_mps2 * dt);
   command_.vy_mps = RampTowards(command_.vy_mps, walking ? c.vy_mps : 0.0, params_.max_linear_accel_mps2 * dt);
   command_.yaw_rate_radps =
@@ -292,7 +325,9 @@ Action TrotPolicy::Act(const Observation& obs) {
   pd.w_H = w_H;
   pd.v_xy_error_H = -v_err;
   pd.yaw_rate_error_radps = command_.yaw_rate_radps - w_H.z();
-  const BodyWrench wrench = BodyPdWrench(params_.body, pd);
+  BodyPdGains body = params_.body;
+  if (params_.perceptive && params_.perception.kp_attitude > 0.0) body.kp_attitude = params_.perception.kp_attitude;
+  const BodyWrench wrench = BodyPdWrench(body, pd);
   const Eigen::Vector3d p_BC_B = robot_.CenterOfMass_B(obs.q);
   std::array<Eigen::Vector3d, kNumFeet> p_CF_H;
   for (size_t i = 0; i < kNumFeet; ++i) p_CF_H[i] = att.R_HB * (p_BF_B[i] - p_BC_B);

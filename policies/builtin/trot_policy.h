@@ -41,6 +41,10 @@ class TrotPolicy final : public Policy {
   double desired_foot_z_H() const;
 
  private:
+  // Perceptive: where each foot stands (measured) or, swinging, its planned foothold, in H.
+  std::array<Eigen::Vector2d, kNumFeet> SupportPoints_H(const Attitude& att,
+                                                        const std::array<Eigen::Vector3d, kNumFeet>& p_BF_B) const;
+
   Quadruped robot_;
   TrotParams params_;
   double gravity_mps2_;
