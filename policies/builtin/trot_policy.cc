@@ -22,6 +22,17 @@ double RampTowards(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
 
+// The command with its planar speed capped on a steep flight (PerceptionParams::climb_speed_mps, descent_speed_mps).
+VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const PerceptionParams& p) {
+  const double cap = slope_x > p.steep_slope ? p.climb_speed_mps : slope_x < -p.steep_slope ? p.descent_speed_mps : 0.0;
+  const double speed = std::hypot(c.vx_mps, c.vy_mps);
+  if (cap > 0.0 && speed > cap) {
+    c.vx_mps *= cap / speed;
+    c.vy_mps *= cap / speed;
+  }
+  return c;
+}
+
 }  // namespace
 
 TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2)
@@ -82,21 +93,6 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   }
 }
 
-namespace {
-
-// The command with its planar speed capped on a steep flight (PerceptionParams::climb_speed_mps, descent_speed_mps).
-VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const PerceptionParams& p) {
-  const double cap = slope_x > p.steep_slope ? p.climb_speed_mps : slope_x < -p.steep_slope ? p.descent_speed_mps : 0.0;
-  const double speed = std::hypot(c.vx_mps, c.vy_mps);
-  if (cap > 0.0 && speed > cap) {
-    c.vx_mps *= cap / speed;
-    c.vy_mps *= cap / speed;
-  }
-  return c;
-}
-
-}  // namespace
-
 Action TrotPolicy::Act(const Observation& obs) {
   const robots::RobotModel& model = robot_.model();
   const int nq = model.nq();
@@ -130,8 +126,9 @@ Action TrotPolicy::Act(const Observation& obs) {
     J[i] = LegJacobian(robot_.leg(foot), q_leg[i]);
     v_BF_B[i] = J[i] * robot_.LegAngles(obs.qd, foot);
   }
-  // Perceptive: the reference ground is a plane through the terrain under the support polygon. The base keeps its
-  // height above the plane at its own xy (ground_z0_H, measured, not filtered) and pitches with the plane's slope.
+  // Perceptive: the reference ground is a plane through the terrain under the stance rectangle (also the gaps'
+  // reference) or, with follow_footholds, through the feet's support and planned footholds. The base keeps its height
+  // above it at its own xy (ground_z0_H, measured, not filtered) and pitches with its low-passed slope.
   const PerceptionParams& perception = params_.perception;
   GroundPlane ground;
   double ground_z0_H = 0.0, pitch_des_rad = 0.0;

@@ -130,6 +130,37 @@ TEST(GroundPlane, RecoversASlopeAndTheMeanSlopeOfStairs) {
   EXPECT_NEAR(on_stairs.slope.y(), 0.0, 1e-12);
 }
 
+// The body's reference at the top of a step down: while a front foot's planned foothold is on the lower tread, the
+// plane through the feet's support tilts and drops at the front, where the terrain under the stance is still level.
+TEST(SupportPlane, TiltsAsSoonAsAFrontFootholdIsBelowTheStep) {
+  // Level at z = 0.15 up to the riser at x = 0.2, then 0 (the Step field reversed).
+  const terrains::Heightfield drop = MakeField([](double x, double) { return x >= 0.2 - 1e-9 ? 0.0 : 0.15; });
+  const double r = 0.02;
+  // Rear feet at x = −0.25, front feet at 0.10 (still on the upper level).
+  std::array<Eigen::Vector2d, 4> feet{Eigen::Vector2d(0.10, 0.1), Eigen::Vector2d(0.10, -0.1),
+                                      Eigen::Vector2d(-0.25, 0.1), Eigen::Vector2d(-0.25, -0.1)};
+  const GroundPlane level = FitSupportPlane(Query(drop), feet, r);
+  EXPECT_NEAR(level.slope.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(level.ZAt({0.0, 0.0}), 0.15 - kBaseZ, 1e-12);
+  // Both front footholds planned on the lower tread at x = 0.30: the plane falls by 0.15 over the 0.55 m.
+  feet[0].x() = feet[1].x() = 0.30;
+  const GroundPlane down = FitSupportPlane(Query(drop), feet, r);
+  EXPECT_NEAR(down.slope.x(), -0.15 / 0.55, 1e-12);
+  EXPECT_NEAR(down.slope.y(), 0.0, 1e-12);
+  EXPECT_NEAR(down.ZAt({-0.25, 0.0}), 0.15 - kBaseZ, 1e-12);
+  EXPECT_NEAR(down.ZAt({0.30, 0.0}), -kBaseZ, 1e-12);
+  // One front foot only (a trot diagonal): the plane twists about the diagonal; its height at the centre of the feet
+  // is the mean of the four supports.
+  feet[1].x() = 0.10;
+  const GroundPlane diagonal = FitSupportPlane(Query(drop), feet, r);
+  EXPECT_NEAR(diagonal.z0, 0.75 * 0.15 - kBaseZ, 1e-12);
+  EXPECT_LT(diagonal.slope.x(), 0.0);
+  // A foot sphere whose rim reaches onto the upper level rests there: its support is the upper height.
+  feet = {Eigen::Vector2d(0.205, 0.1), Eigen::Vector2d(0.205, -0.1), Eigen::Vector2d(-0.25, 0.1),
+          Eigen::Vector2d(-0.25, -0.1)};
+  EXPECT_NEAR(FitSupportPlane(Query(drop), feet, r).slope.norm(), 0.0, 1e-12);
+}
+
 TEST(LiftFirstSwing, LiftsThenMovesThenLands) {
   const LiftFirstTiming timing;
   const Eigen::Vector3d a(0.0, 0.0, -0.3), b(0.3, 0.05, -0.15);

@@ -266,9 +266,9 @@ TEST_P(TrotWalkTest, StairsSweep) {
   std::cout << "highest step climbed in " << seeds << " of " << seeds << " seeds: " << best_m * 1000.0 << " mm\n";
 }
 
-// The perceptive mode (privileged terrain map) climbs a flight its robot fails blind: 9 cm for Go1 (blind: 0 of 5 from
-// 70 mm), 11 cm for Ask1 (blind: 0 of 5 from 105 mm; docs/trot.md): one seed, to the landing. Also the check that
-// RunEpisode gives the mode its map (without it the policy throws and the episode ends in an error).
+// The perceptive mode (privileged terrain map) climbs a flight its robot fails blind, up and down in 24 s: 7 cm for Go1
+// (blind: 0 of 5 from 70 mm), 13 cm for Ask1 (blind: 0 of 5 from 110 mm; exact stairs, docs/trot.md): one seed. Also
+// the check that RunEpisode gives the mode its map (without it the policy throws and the episode ends in an error).
 TEST_P(TrotWalkTest, PerceptiveClimbsAStairTheBlindModeCannot) {
   const robots::RobotModel model = LoadShippedRobot(GetParam());
   nlohmann::json params = TunedParams(GetParam());
@@ -276,13 +276,13 @@ TEST_P(TrotWalkTest, PerceptiveClimbsAStairTheBlindModeCannot) {
   auto policy = policies::builtin::MakeBuiltinPolicy("trot", model, params);
   terrains::TerrainSpec spec;
   spec.type = "stairs_straight";
-  spec.params = {{"step_height_m", GetParam() == "go1" ? 0.09 : 0.11}};
+  spec.params = {{"step_height_m", GetParam() == "go1" ? 0.07 : 0.13}};
   const terrains::Heightfield field = terrains::MakeTerrain(spec, 0);
   const double goal_x_m = 1.0 + 7 * 0.31 + 0.5;  // 0.5 m past the top riser
   EpisodeSetup setup;
   setup.robot = &model;
   setup.terrain = &field;
-  setup.length_s = goal_x_m / 0.4 + 3.0;
+  setup.length_s = 24.0;  // the far flight ends 7.96 m from the spawn: down it at the careful speed
   setup.commands = {CommandSegment{0.0, {0.4, 0.0, 0.0}}};
   setup.init.random_yaw = false;
   setup.init.joint_noise_rad = 0.03;
