@@ -41,10 +41,6 @@ double PieceRate(double tau, double begin, double end) {
   return MinimumJerkDerivative((tau - begin) / (end - begin)) / (end - begin);
 }
 
-}  // namespace
-
-namespace {
-
 // Where each piece of a lift-first swing begins and ends, in τ.
 struct LiftFirstPieces {
   double rise_end, descent_start, xy_start, xy_end;
