@@ -22,6 +22,17 @@ double RampTowards(double current, double target, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
 
+// The command with its planar speed capped on a steep flight (PerceptionParams::climb_speed_mps, descent_speed_mps).
+VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const PerceptionParams& p) {
+  const double cap = slope_x > p.steep_slope ? p.climb_speed_mps : slope_x < -p.steep_slope ? p.descent_speed_mps : 0.0;
+  const double speed = std::hypot(c.vx_mps, c.vy_mps);
+  if (cap > 0.0 && speed > cap) {
+    c.vx_mps *= cap / speed;
+    c.vy_mps *= cap / speed;
+  }
+  return c;
+}
+
 }  // namespace
 
 TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2)
@@ -46,7 +57,18 @@ std::vector<ObsTerm> TrotPolicy::required_terms() const {
     terms.push_back(ObsTerm::kGaitParameters);
   }
   if (params_.privileged) terms.push_back(ObsTerm::kBaseLinearVelocity);
+  if (params_.perceptive) terms.push_back(ObsTerm::kTerrainMap);
   return terms;
+}
+
+std::array<Eigen::Vector2d, kNumFeet> TrotPolicy::SupportPoints_H(
+    const Attitude& att, const std::array<Eigen::Vector3d, kNumFeet>& p_BF_B) const {
+  std::array<Eigen::Vector2d, kNumFeet> points;
+  for (size_t i = 0; i < kNumFeet; ++i) {
+    const auto foothold = swings_[i].foothold_H();
+    points[i] = !was_stance_[i] && foothold ? *foothold : Eigen::Vector2d((att.R_HB * p_BF_B[i]).head<2>());
+  }
+  return points;
 }
 
 double TrotPolicy::desired_foot_z_H() const { return -(body_height_m_ - robot_.foot_radius_m()); }
@@ -61,6 +83,8 @@ void TrotPolicy::Reset(std::uint64_t /*seed*/) {
   yaw_integral_ = 0.0;
   has_stood_.fill(false);
   ground_slope_.setZero();
+  terrain_slope_.setZero();
+  swings_.fill(PerceptiveSwing{});
   was_stance_.fill(true);
   for (int i = 0; i < kNumFeet; ++i) {
     const Eigen::Vector2d xy = NominalFootPosition(stance_, i);
@@ -77,6 +101,7 @@ Action TrotPolicy::Act(const Observation& obs) {
 
   // Gait parameters: the controller's own, or the commanded ones.
   double frequency_hz = params_.frequency_hz;
+  if (params_.perceptive && params_.perception.frequency_hz > 0.0) frequency_hz = params_.perception.frequency_hz;
   double stance_ratio = params_.stance_ratio;
   double swing_height_m = params_.swing_height_m;
   std::array<double, 3> offsets = GaitPhaseOffsets(ParseGait(params_.gait));
@@ -88,7 +113,6 @@ Action TrotPolicy::Act(const Observation& obs) {
     offsets = obs.gait.phase_offsets;
     if (obs.gait.body_height_m > 0.0) body_height_m = obs.gait.body_height_m;
   }
-  const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
 
   // IMU and kinematics.
   const Attitude att = AttitudeFromGravity(obs.projected_gravity_B);
@@ -102,6 +126,29 @@ Action TrotPolicy::Act(const Observation& obs) {
     J[i] = LegJacobian(robot_.leg(foot), q_leg[i]);
     v_BF_B[i] = J[i] * robot_.LegAngles(obs.qd, foot);
   }
+  // Perceptive: the reference ground is a plane through the terrain under the stance rectangle (also the gaps'
+  // reference) or, with follow_footholds, through the feet's support and planned footholds. The base keeps its height
+  // above it at its own xy (ground_z0_H, measured, not filtered) and pitches with its low-passed slope.
+  const PerceptionParams& perception = params_.perception;
+  GroundPlane ground;
+  double ground_z0_H = 0.0, pitch_des_rad = 0.0;
+  if (params_.perceptive) {
+    LOCO_DEMAND(obs.terrain.available(), "perceptive builtin:trot needs the terrain map in its observation");
+    ground = FitGroundPlane(obs.terrain, Eigen::Vector2d(stance_.x_offset_m, 0.0),
+                            stance_.length_m + 2.0 * perception.support_padding_m, stance_.width_m);
+    Eigen::Vector2d slope = ground.slope;
+    ground_z0_H = ground.ZAt(Eigen::Vector2d::Zero());
+    if (perception.follow_footholds) {
+      const GroundPlane support = FitSupportPlane(obs.terrain, SupportPoints_H(att, p_BF_B), robot_.foot_radius_m());
+      slope = support.slope;
+      ground_z0_H = support.ZAt(Eigen::Vector2d::Zero());
+    }
+    terrain_slope_ += (1.0 - std::exp(-dt / perception.slope_time_constant_s)) * (slope - terrain_slope_);
+    pitch_des_rad = std::clamp(-perception.pitch_follow * std::atan(terrain_slope_.x()), -perception.max_pitch_rad,
+                               perception.max_pitch_rad);
+    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x());
+  }
+  const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
   if (first_step_) {
     clock_.Reset(params_.use_gait_command ? obs.gait.start_s : params_.stand_time_s, dt);
     // Start the foot targets where the feet are, at the stance height, so the first targets do not jump.
@@ -141,7 +188,8 @@ Action TrotPolicy::Act(const Observation& obs) {
   }
 
   // Command ramp: bounded acceleration keeps step changes of the schedule from kicking the body.
-  const VelocityCommand& c = obs.command;
+  VelocityCommand c = obs.command;
+  if (params_.perceptive) c = CarefulOnFlights(c, terrain_slope_.x(), perception);
   command_.vx_mps = RampTowards(command_.vx_mps, walking ? c.vx_mps : 0.0, params_.max_linear_accel_mps2 * dt);
   command_.vy_mps = RampTowards(command_.vy_mps, walking ? c.vy_mps : 0.0, params_.max_linear_accel_mps2 * dt);
   command_.yaw_rate_radps =
@@ -169,7 +217,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   std::array<Eigen::Vector3d, kNumFeet> v_target_H;
 
   // Ground slope: where the feet stand (pressed down by the stance forces, so on the ground), once all four have stood.
-  if (params_.estimate_ground_slope && walking) {
+  if (params_.estimate_ground_slope && walking && !params_.perceptive) {
     for (size_t i = 0; i < kNumFeet; ++i) {
       if (schedule[i].stance && schedule[i].progress > 0.2) {
         p_last_stance_H_[i] = att.R_HB * p_BF_B[i];
@@ -189,8 +237,25 @@ Action TrotPolicy::Act(const Observation& obs) {
       ground_slope_ += (1.0 - std::exp(-dt / params_.ground_slope_time_constant_s)) * (slope - ground_slope_);
     }
   }
-  // Stance height above the ground plane under foot position xy.
+  // Blind: the stance height above the ground plane under foot position xy.
   auto ground_z = [&](const Eigen::Vector2d& xy) { return foot_z_H + ground_slope_.dot(xy); };
+  // The attitude the joint targets assume: towards level (blind) or the terrain's pitch (perceptive).
+  const Eigen::Quaterniond attitude_des =
+      params_.perceptive ? Eigen::Quaterniond(Eigen::AngleAxisd(pitch_des_rad, Eigen::Vector3d::UnitY()))
+                         : Eigen::Quaterniond::Identity();
+  // Perceptive: the desired base rises along the plane as it moves; world-fixed points sink in H at that rate.
+  const double ground_rise_mps = params_.perceptive ? terrain_slope_.dot(v_stance) : 0.0;
+  SwingStep swing_step;
+  if (params_.perceptive) {
+    swing_step.terrain = &obs.terrain;
+    swing_step.ground = ground;
+    swing_step.foot_z_offset_m = foot_z_H - ground_z0_H;
+    swing_step.foot_radius_m = robot_.foot_radius_m();
+    swing_step.v_body = v_H_.head<2>();
+    swing_step.yaw_rate_radps = w_H.z();
+    swing_step.dt_s = dt;
+    swing_step.swing_duration_s = (1.0 - stance_ratio) / frequency_hz;
+  }
 
   // Foot targets in H.
   for (size_t i = 0; i < kNumFeet; ++i) {
@@ -202,8 +267,15 @@ Action TrotPolicy::Act(const Observation& obs) {
       const Eigen::Vector2d xy = p.head<2>();
       const Eigen::Vector2d v_foot = v_stance + yaw_stance * Eigen::Vector2d(-xy.y(), xy.x());
       p.head<2>() -= v_foot * dt;
-      p.z() = ground_z(p.head<2>());
-      v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), 0.0);
+      // Perceptive: on the terrain where the foot stands, for the base at its desired height. Where it stands, not
+      // under its target, which can be on the other side of a riser when the foot landed off its foothold.
+      if (params_.perceptive) {
+        p.z() = SupportZ_H(obs.terrain, (att.R_HB * p_BF_B[i]).head<2>(), robot_.foot_radius_m()) +
+                swing_step.foot_z_offset_m;
+      } else {
+        p.z() = ground_z(p.head<2>());
+      }
+      v_target_H[i] = Eigen::Vector3d(-v_foot.x(), -v_foot.y(), params_.perceptive ? -ground_rise_mps : 0.0);
     } else {
       if (was_stance_[i]) p_liftoff_H_[i] = p;
       // Touchdown: eq. (2)–(4) at φ = +0.5 with gain d (the neutral point), plus Raibert's velocity feedback, and the
@@ -214,11 +286,19 @@ Action TrotPolicy::Act(const Observation& obs) {
       xy_td += (params_.velocity_feedback_s * v_err)
                    .cwiseMax(-params_.max_feedback_step_m)
                    .cwiseMin(params_.max_feedback_step_m);
-      const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
       const double tau = std::min(1.0, schedule[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
-      p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
-      v_target_H[i] = SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
+      if (params_.perceptive) {
+        if (was_stance_[i]) swings_[i].LiftOff((att.R_HB * p_BF_B[i]).head<2>());
+        const SwingTarget target = swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau);
+        p = target.p_H;
+        v_target_H[i] = target.v_H;
+      } else {
+        const Eigen::Vector3d p_td(xy_td.x(), xy_td.y(), ground_z(xy_td));
+        p = SwingPosition(p_liftoff_H_[i], p_td, swing_height_m, tau);
+        v_target_H[i] =
+            SwingVelocity(p_liftoff_H_[i], p_td, swing_height_m, tau) * frequency_hz / (1.0 - stance_ratio);
+      }
     }
     was_stance_[i] = schedule[i].stance;
   }
@@ -230,18 +310,21 @@ Action TrotPolicy::Act(const Observation& obs) {
     height_sum += stance_weight[i] * (-(att.R_HB * p_BF_B[i]).z() + robot_.foot_radius_m());
     height_weight += stance_weight[i];
   }
-  const double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
+  double height_est = height_weight > 0.0 ? height_sum / height_weight : body_height_m;
+  if (params_.perceptive) height_est = -ground_z0_H;  // the base above the reference ground, measured
   BodyPdInput pd;
   pd.mass_kg = robot_.mass_kg();
   pd.gravity_mps2 = gravity_mps2_;
   pd.height_error_m = body_height_m - height_est;
-  pd.vz_mps = v_H_.z();
+  pd.vz_mps = v_H_.z() - (params_.perceptive ? ground_rise_mps : 0.0);  // relative to the desired rise
   pd.roll_rad = att.roll_rad;
-  pd.pitch_rad = att.pitch_rad;
+  pd.pitch_rad = att.pitch_rad - pitch_des_rad;
   pd.w_H = w_H;
   pd.v_xy_error_H = -v_err;
   pd.yaw_rate_error_radps = command_.yaw_rate_radps - w_H.z();
-  const BodyWrench wrench = BodyPdWrench(params_.body, pd);
+  BodyPdGains body = params_.body;
+  if (params_.perceptive && params_.perception.kp_attitude > 0.0) body.kp_attitude = params_.perception.kp_attitude;
+  const BodyWrench wrench = BodyPdWrench(body, pd);
   const Eigen::Vector3d p_BC_B = robot_.CenterOfMass_B(obs.q);
   std::array<Eigen::Vector3d, kNumFeet> p_CF_H;
   for (size_t i = 0; i < kNumFeet; ++i) p_CF_H[i] = att.R_HB * (p_BF_B[i] - p_BC_B);
@@ -254,7 +337,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   a.kd = Eigen::VectorXd::Constant(nq, params_.stance_kd);
   a.tau_ff = Eigen::VectorXd::Zero(nq);
   const Eigen::Matrix3d R_HB_target =
-      Eigen::Quaterniond(att.R_HB).slerp(params_.attitude_target_blend, Eigen::Quaterniond::Identity()).toRotationMatrix();
+      Eigen::Quaterniond(att.R_HB).slerp(params_.attitude_target_blend, attitude_des).toRotationMatrix();
   for (size_t i = 0; i < kNumFeet; ++i) {
     const LegGeometry& leg = robot_.leg(static_cast<int>(i));
     const Eigen::Vector3d p_B = R_HB_target.transpose() * p_target_H_[i];
