@@ -117,6 +117,10 @@ class TrainingRun {
     p.num_threads = std::max(1, o.jobs);
     return p;
   }
+  RegressionConfig WithThreads(RegressionConfig r) const {
+    r.num_threads = std::max(1, o_.jobs);
+    return r;
+  }
   json Provenance(const std::string& phase) const;
   json Iterate(Phase phase, std::int64_t within);
   void Collect(Phase phase, std::int64_t within, json* log);
@@ -237,18 +241,15 @@ json TrainingRun::Iterate(Phase phase, std::int64_t within) {
     DistillationData data{b.actor_obs, labels_, b.true_velocity};
     const int clipped = ClipToActionRange(&data.teacher_actions);
     state_.learning_rate = c_.dagger.learning_rate;
-    RegressionConfig regression = c_.dagger.regression;
-    regression.num_threads = std::max(1, o_.jobs);
-    const RegressionStats s = DistillationUpdate(model_, regression, data, &state_);
+    const RegressionStats s = DistillationUpdate(model_, WithThreads(c_.dagger.regression), data, &state_);
     state_.iteration += 1;
     log["clipped_label_fraction"] = static_cast<double>(clipped) / static_cast<double>(data.teacher_actions.size());
     log["action_loss"] = s.action_loss;
     log["estimator_loss"] = s.estimator_loss;
   } else if (phase == Phase::kCriticFit) {
     state_.learning_rate = c_.critic_fit.learning_rate;
-    RegressionConfig regression = c_.critic_fit.regression;
-    regression.num_threads = std::max(1, o_.jobs);
-    const RegressionStats s = CriticFitUpdate(model_, regression, c_.ppo, b, last_critic_obs, &state_);
+    const RegressionStats s =
+        CriticFitUpdate(model_, WithThreads(c_.critic_fit.regression), c_.ppo, b, last_critic_obs, &state_);
     state_.iteration += 1;
     state_.samples += b.size();
     log["value_loss"] = s.value_loss;
@@ -296,22 +297,17 @@ void TrainingRun::PlotCurves() const {
     for (const json& l : log_) y.push_back(LogNumber(l, a, b));
     return y;
   };
-  auto nested = [&](const std::string& a, const std::string& b, const std::string& c) {
-    std::vector<double> y;
-    for (const json& l : log_) y.push_back(l.contains(a) ? LogNumber(l[a], b, c) : std::nan(""));
-    return y;
-  };
   std::vector<reports::LearningCurvePanel> panels{
       {"total reward (per second of episode)", "reward / s", {{"total", column("reward_total_per_s")}}},
       {"tracking reward terms", "reward / s",
        {{"tracking_lin_vel", column("reward_per_s", "tracking_lin_vel")},
         {"tracking_ang_vel", column("reward_per_s", "tracking_ang_vel")}}},
       {"episode length (ended episodes)", "s",
-       {{"student", nested("student_episodes", "mean_length_s", "")},
-        {"teacher", nested("teacher_episodes", "mean_length_s", "")}}},
+       {{"student", column("student_episodes", "mean_length_s")},
+        {"teacher", column("teacher_episodes", "mean_length_s")}}},
       {"fall fraction (ended episodes)", "",
-       {{"student", nested("student_episodes", "fall_fraction", "")},
-        {"teacher", nested("teacher_episodes", "fall_fraction", "")}}},
+       {{"student", column("student_episodes", "fall_fraction")},
+        {"teacher", column("teacher_episodes", "fall_fraction")}}},
       {"losses", "",
        {{"action (DAgger)", column("action_loss")},
         {"estimator", column("estimator_loss")},

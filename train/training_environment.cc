@@ -36,9 +36,8 @@ TrainingResources MakeTrainingResources(const TrainingConfig& config, const robo
   r.robot = &robot;
   r.student_spec = student_spec;
   r.student_binding = policies::neural::BindPolicy(student_spec, robot);
-  const std::string teacher_name = config.teacher.policy.substr(std::string("builtin:").size());
   r.teacher_params = policies::builtin::MergeBuiltinParams(
-      teacher_name, policies::builtin::LoadBuiltinParams(data_root, robot.name()), config.teacher.params);
+      config.teacher.policy, policies::builtin::LoadBuiltinParams(data_root, robot.name()), config.teacher.params);
   double total = 0.0;
   for (size_t i = 0; i < config.terrains.size(); ++i) {
     const terrains::TerrainSpec& spec = config.terrains[i].terrain;
@@ -76,8 +75,7 @@ Eigen::VectorXd TeacherLabel(const policies::Action& teacher, const robots::Robo
 TrainingEnvironment::TrainingEnvironment(const TrainingResources& resources)
     : r_(resources), builder_(resources.student_spec, resources.student_binding,
                               resources.config->randomisation.observation_noise) {
-  const std::string teacher_name = r_.config->teacher.policy.substr(std::string("builtin:").size());
-  teacher_ = policies::builtin::MakeBuiltinPolicy(teacher_name, *r_.robot, r_.teacher_params);
+  teacher_ = policies::builtin::MakeBuiltinPolicy(r_.config->teacher.policy, *r_.robot, r_.teacher_params);
   LOCO_DEMAND(teacher_->control_dt_s() <= 0.0 ||
                   std::abs(teacher_->control_dt_s() - r_.config->physics_dt_s) < 1e-9,
               "the teacher must act at the physics rate");
