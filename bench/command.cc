@@ -1,6 +1,11 @@
 #include "bench/command.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "common/error.h"
 
 #ifndef LOCOBENCH_SOURCE_DIR
 #define LOCOBENCH_SOURCE_DIR "."
@@ -11,6 +16,45 @@ namespace locobench::bench {
 std::string DataRoot() {
   if (const char* home = std::getenv("LOCOBENCH_HOME"); home != nullptr && *home != '\0') return home;
   return LOCOBENCH_SOURCE_DIR;
+}
+
+std::string ResolveSuiteArgument(const std::string& argument) {
+  namespace fs = std::filesystem;
+  if (fs::is_regular_file(argument)) return argument;
+  const fs::path suites = fs::path(DataRoot()) / "suites";
+  const bool bare_name = argument.find('/') == std::string::npos && fs::path(argument).extension().empty();
+  if (bare_name && !argument.empty() && fs::is_regular_file(suites / (argument + ".json"))) {
+    return (suites / (argument + ".json")).string();
+  }
+  std::vector<std::string> shipped;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(suites, ec)) {
+    if (entry.path().extension() == ".json") shipped.push_back(entry.path().stem().string());
+  }
+  std::sort(shipped.begin(), shipped.end());
+  std::string known;
+  for (const std::string& name : shipped) known += (known.empty() ? "" : ", ") + name;
+  throw InputError(argument, "", "no such suite file" + (bare_name && !known.empty()
+                                                            ? " or shipped suite (shipped: " + known + ")"
+                                                            : std::string()));
+}
+
+CLI::Validator WorkerCount() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        std::size_t used = 0;
+        long n = -1;
+        try {
+          n = std::stol(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != value.size() || n < 0 || n > 1024) {
+          return "must be a whole number from 0 (all cores) to 1024, got '" + value + "'";
+        }
+        return {};
+      },
+      "0..1024");
 }
 
 }  // namespace locobench::bench

@@ -15,4 +15,11 @@ namespace locobench::bench {
 // Directory that holds robots/, suites/ and policies/ (the source tree, or $LOCOBENCH_HOME when set).
 std::string DataRoot();
 
+// A suite argument: a file path, or a shipped suite's name (`smoke` → DataRoot()/suites/smoke.json). Throws
+// InputError naming the argument and the shipped suites when neither exists.
+std::string ResolveSuiteArgument(const std::string& argument);
+
+// --jobs: 0 (all cores) … 1024, with a message that says so.
+CLI::Validator WorkerCount();
+
 }  // namespace locobench::bench

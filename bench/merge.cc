@@ -97,6 +97,10 @@ void CheckSameRun(const Shard& first, const Shard& other) {
                            "': shards of different builds do not merge");
     }
   }
+  if (a.inputs != b.inputs) {
+    throw InputError(file, "context.inputs",
+                     "differs from " + first.dir + "'s: the shards read different robot, policy, tuning or suite files");
+  }
 }
 
 // The episode's files (trace CSV, its plots) from the shard into the merged directory.

@@ -96,7 +96,7 @@ void ResultsDirectory::WriteEpisodeFiles(const EpisodeSpec& spec, reports::Episo
   if (!spec.keep_trace) return;
   std::optional<reports::HeightGrid> grid;
   if (terrain) grid = ToHeightGrid(*terrain);
-  reports::WriteEpisodeArtifacts(dir_, record, row, grid);
+  reports::WriteEpisodeArtifacts(dir_, record, row, grid, suite_.artifacts);
 }
 
 void ResultsDirectory::AppendToJournal(const reports::EpisodeRow& row) {

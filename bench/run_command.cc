@@ -10,6 +10,8 @@
 #include <iostream>
 #include <thread>
 
+#include "bench/command.h"
+#include "bench/provenance.h"
 #include "bench/results_directory.h"
 #include "bench/runner.h"
 #include "bench/shard.h"
@@ -29,6 +31,9 @@ struct RunArgs {
   std::string shard;  // "I/N" or empty
 };
 
+// Seconds between progress lines when stderr is not a terminal.
+constexpr double kProgressLineInterval_s = 30.0;
+
 std::string FormatDuration(double seconds) {
   const int s = static_cast<int>(seconds + 0.5);
   char text[32];
@@ -41,7 +46,7 @@ std::string FormatDuration(double seconds) {
 }
 
 void RunSuiteCommand(const RunArgs& args) {
-  const Suite suite = LoadSuite(args.suite);
+  const Suite suite = LoadSuite(ResolveSuiteArgument(args.suite));
   const std::vector<EpisodeSpec> suite_episodes = ExpandSuite(suite);
   std::optional<reports::ShardInfo> shard;
   std::vector<EpisodeSpec> episodes;  // this run's: the whole suite, or one shard of it
@@ -65,16 +70,16 @@ void RunSuiteCommand(const RunArgs& args) {
     if (shard) out += "/shards/" + std::to_string(shard->index) + "-of-" + std::to_string(shard->count);
   }
 
-  for (const std::string& warning : TileReachWarnings(suite)) std::cerr << "warning: " << warning << "\n";
   const SuiteResources resources = LoadSuiteResources(suite);
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     for (size_t r = 0; r < suite.robots.size(); ++r) {
       if (!resources.policy_errors[p][r].empty()) {
-        std::cerr << "warning: " << suite.policies[p].label << " on " << suite.robots[r]
+        std::cerr << "warning: " << suite.policies[p].label << " on " << suite.robot_labels[r]
                   << ": its episodes will have status error: " << resources.policy_errors[p][r] << "\n";
       }
     }
   }
+  for (const std::string& warning : resources.policy_warnings) std::cerr << "warning: " << warning << "\n";
   ResultsDirectory directory(out, suite, args.shard, args.resume);
   std::vector<EpisodeSpec> todo;
   for (const EpisodeSpec& spec : episodes) {
@@ -94,6 +99,7 @@ void RunSuiteCommand(const RunArgs& args) {
 
   RunOptions options;
   options.jobs = jobs;
+  double last_line_s = 0.0;
   std::atomic<long> simulated_us{0};  // episodes that fall end early: the real-time factor counts what ran
   options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
                           const terrains::Heightfield* terrain) {
@@ -105,11 +111,20 @@ void RunSuiteCommand(const RunArgs& args) {
     if (row.status == reports::EpisodeStatus::kError && !args.quiet) {
       std::cerr << (live_progress ? "\r\033[K" : "") << "error: " << row.id << ": " << row.message << "\n";
     }
-    if (!live_progress) return;
+    if (args.quiet) return;
     const double t = elapsed_s();
     const double eta = (total - done) * t / done;
-    std::fprintf(stderr, "\r\033[K  %zu/%zu episodes  %.1f/min  elapsed %s  ETA %s", done, total, done / t * 60.0,
-                 FormatDuration(t).c_str(), FormatDuration(eta).c_str());
+    if (live_progress) {
+      std::fprintf(stderr, "\r\033[K  %zu/%zu episodes  %.1f/min  elapsed %s  ETA %s", done, total, done / t * 60.0,
+                   FormatDuration(t).c_str(), FormatDuration(eta).c_str());
+      std::fflush(stderr);
+      return;
+    }
+    // Off a terminal (a log file, CI, Slurm): a plain line now and then, never carriage returns.
+    if (t - last_line_s < kProgressLineInterval_s && done < total) return;
+    last_line_s = t;
+    std::fprintf(stderr, "  %zu/%zu episodes (%.0f %%), %.1f/min, elapsed %s, ETA %s\n", done, total,
+                 100.0 * done / total, done / t * 60.0, FormatDuration(t).c_str(), FormatDuration(eta).c_str());
     std::fflush(stderr);
   };
   const std::vector<reports::EpisodeRow> ran = RunEpisodes(suite, resources, todo, options);
@@ -123,6 +138,7 @@ void RunSuiteCommand(const RunArgs& args) {
   std::vector<reports::EpisodeRow> rows;
   for (const EpisodeSpec& spec : episodes) rows.push_back(by_id.at(spec.id));
   reports::Context context = MakeContext(suite, jobs);
+  context.inputs = SuiteInputs(suite, resources);
   context.shard = shard;
   const reports::Results results = directory.Finish(std::move(rows), std::move(context));
 
@@ -155,12 +171,12 @@ void RunSuiteCommand(const RunArgs& args) {
 void AddRunCommand(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = root.add_subcommand("run", "run every episode of a suite and write a results directory");
-  run->add_option("SUITE", args->suite, "suite file (suites/*.json; format in docs/suites.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  run->add_option("SUITE", args->suite,
+                  "suite file, or the name of a shipped suite (smoke → suites/smoke.json; format in docs/suites.md)")
+      ->required();
   run->add_option("--out", args->out, "results directory (default: results/SUITE_NAME)");
   run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WorkerCount());
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");
   run->add_flag("--resume", args->resume,
                 "keep the episodes already in DIR/journal.jsonl (from a run that stopped) and run only the rest");

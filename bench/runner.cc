@@ -10,10 +10,12 @@
 
 #include "bench/command.h"
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "common/random.h"
 #include "episodes/episode.h"
 #include "metrics/metric_registry.h"
 #include "policies/builtin/builtin_policy.h"
+#include "policies/neural/policy_check.h"
 #include "robots/robot_loader.h"
 
 namespace locobench::bench {
@@ -24,10 +26,18 @@ reports::Command ToReportCommand(const CommandSchedule& schedule) { return {sche
 reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
   row.id = spec.id;
-  row.robot = suite.robots[spec.robot];
+  row.robot = suite.robot_labels[spec.robot];
   row.policy = suite.policies[spec.policy].label;
   row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
+  const TerrainEntry& terrain = suite.terrains[spec.terrain];
+  if (!IsPlainFlat(terrain)) {
+    terrains::TerrainSpec at = terrain.spec;
+    at.difficulty = spec.difficulty;
+    for (const auto& param : terrains::ResolveTerrain(at).params) row.terrain_params.push_back(param);
+    // By name: the order results.json's readers (unordered objects) give back, so a redraw reproduces it.
+    std::sort(row.terrain_params.begin(), row.terrain_params.end());
+  }
   row.command = ToReportCommand(suite.commands[spec.command]);
   row.seed = spec.seed;
   return row;
@@ -87,7 +97,13 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
   SuiteResources resources;
   robots::LoadOptions options;
   options.load_visual_meshes = false;  // visuals are not simulated
-  for (const std::string& robot : suite.robots) resources.robots.push_back(robots::LoadRobot(robot, options));
+  for (size_t r = 0; r < suite.robots.size(); ++r) {
+    try {
+      resources.robots.push_back(robots::LoadRobot(suite.robots[r], options));
+    } catch (const InputError& error) {
+      throw InputError(suite.file, IndexedPath("robots", r), error.what());
+    }
+  }
   const size_t num_robots = resources.robots.size();
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     const PolicyRef& ref = suite.policies[p];
@@ -116,6 +132,13 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
         MakePolicy(suite, resources, p, r);  // binds it to the robot: joint names, gains, tuning fields
       } catch (const std::exception& error) {
         errors[r] = error.what();
+        continue;
+      }
+      if (!package) continue;
+      for (const auto& item : policies::neural::CheckPolicyAgainstRobot(*package, resources.robots[r]).items) {
+        if (item.level != policies::neural::PolicyCheckItem::Level::kWarning) continue;
+        resources.policy_warnings.push_back(ref.label + " on " + suite.robot_labels[r] + ": " + item.field + ": " +
+                                            item.message);
       }
     }
   }

@@ -42,6 +42,9 @@ struct SuiteResources {
   std::vector<std::vector<nlohmann::json>> builtin_params;
   // [policy][robot]: empty, or why that policy cannot drive that robot (its episodes get status "error").
   std::vector<std::vector<std::string>> policy_errors;
+  // Warnings of a neural policy's check against a robot it runs on (policy inspect's: made for another robot,
+  // robot joints it leaves out), as "LABEL on ROBOT: FIELD: MESSAGE".
+  std::vector<std::string> policy_warnings;
 };
 
 // Loads the suite's robots (InputError on a bad robot: nothing runs), policy packages and tunings, and checks each

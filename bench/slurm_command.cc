@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench/command.h"
 #include "bench/slurm_job.h"
 #include "bench/suite.h"
 #include "common/error.h"
@@ -53,11 +54,12 @@ std::string Sbatch(const std::string& args) {
 }
 
 void SlurmCommand(const SlurmArgs& args) {
-  const Suite suite = LoadSuite(args.suite);  // a bad suite stops here, before any script is written
+  const std::string suite_path = ResolveSuiteArgument(args.suite);
+  const Suite suite = LoadSuite(suite_path);  // a bad suite stops here, before any script is written
   const size_t episodes = ExpandSuite(suite).size();
   SlurmJob job;
   job.locobench = fs::read_symlink("/proc/self/exe").string();
-  job.suite = fs::absolute(args.suite).lexically_normal().string();
+  job.suite = fs::absolute(suite_path).lexically_normal().string();
   job.suite_name = suite.name;
   job.out = fs::absolute(args.out.empty() ? "results/" + suite.name : args.out).lexically_normal().string();
   while (job.out.size() > 1 && job.out.back() == '/') job.out.pop_back();
@@ -116,7 +118,8 @@ void AddSlurmCommand(CLI::App& root) {
       "slurm",
       "write (and with --submit submit) a Slurm job array running a suite as N shards, and a merge job "
       "that joins them once all have succeeded (docs/scale-out.md)");
-  slurm->add_option("SUITE", args->suite, "suite file")->required()->check(CLI::ExistingFile);
+  slurm->add_option("SUITE", args->suite, "suite file, or the name of a shipped suite (smoke → suites/smoke.json)")
+      ->required();
   slurm->add_option("--shards", args->shards, "number of shards: one array task each")
       ->required()
       ->check(CLI::PositiveNumber);

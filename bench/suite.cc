@@ -1,6 +1,7 @@
 #include "bench/suite.h"
 
 #include <cmath>
+#include <tuple>
 #include <filesystem>
 #include <set>
 
@@ -193,12 +194,51 @@ void Serialize(Archive* a, PhysicsSection* p) {
 }
 
 
+// A robot path's name in results: robot.json or a directory → the folder's name; a URDF → its file stem.
+std::string RobotLabel(const std::string& robot) {
+  const fs::path path(robot);
+  if (robot.find('/') == std::string::npos && path.extension().empty()) return robot;  // a shipped robot
+  const fs::path normal = path.lexically_normal();
+  if (normal.extension() == ".urdf" || normal.extension() == ".xml") return normal.stem().string();
+  const fs::path folder = normal.filename() == "robot.json" ? normal.parent_path() : normal;
+  const std::string name = (folder.filename().empty() ? folder.parent_path() : folder).filename().string();
+  return name.empty() || name == "." || name == ".." ? robot : name;
+}
+
+// See suite.h (CommandReach): grows default-sized tiles to fit the commands, refuses set sizes that do not.
+void FitTilesToCommands(const JsonFields& f, Suite* suite) {
+  constexpr double kBodyMargin_m = 0.5;  // a Go1-sized body reaches this far beyond its base origin
+  const auto [reach_m, farthest] = CommandReach(*suite);
+  const double needed_m = std::ceil(2.0 * (reach_m + kBodyMargin_m + suite->init.base_xy_noise_m));
+  for (size_t t = 0; t < suite->terrains.size(); ++t) {
+    TerrainEntry& entry = suite->terrains[t];
+    if (IsPlainFlat(entry)) continue;
+    const terrains::TerrainTypeInfo& type = terrains::FindTerrainType(entry.spec.type);
+    if (type.directional) continue;
+    for (auto [size_m, default_m, name] :
+         {std::tuple{&entry.spec.length_m, type.default_geometry.length_m, "length_m"},
+          std::tuple{&entry.spec.width_m, type.default_geometry.width_m, "width_m"}}) {
+      if (*size_m <= 0.0) {
+        *size_m = std::max(default_m, needed_m);
+      } else if (*size_m < needed_m) {
+        f.Fail(FieldPath(IndexedPath("terrains", t), name),
+               FormatNumber(*size_m) + " m is too small: command '" + farthest + "' can carry the base " +
+                   FormatNumber(std::round(reach_m * 100) / 100) + " m from the spawn in " +
+                   FormatNumber(suite->episode_length_s) + " s, so the tile needs at least " +
+                   FormatNumber(needed_m) + " m (2 × (reach + " + FormatNumber(kBodyMargin_m) +
+                   " m body + spawn noise)); leave it out for a tile that fits, or shorten the episode");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Suite ParseSuite(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
            {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
-            "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces"});
+            "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces",
+            "trace_rate_hz", "plots"});
   if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
   Suite suite;
   suite.file = file;
@@ -214,7 +254,11 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   // Episode ids are built from these names: each must be unique, or two variants' results would merge.
   std::set<std::string> robot_names, policy_labels;
   for (size_t i = 0; i < suite.robots.size(); ++i) {
-    if (!robot_names.insert(suite.robots[i]).second) f.Fail(IndexedPath("robots", i), "is listed twice");
+    suite.robot_labels.push_back(RobotLabel(suite.robots[i]));
+    if (!robot_names.insert(suite.robot_labels[i]).second) {
+      f.Fail(IndexedPath("robots", i), "'" + suite.robot_labels[i] + "' is listed twice (robots given by path are named "
+                                       "by their folder or URDF file)");
+    }
   }
   const json& policies = ArrayField(f, "policies", true);
   for (size_t i = 0; i < policies.size(); ++i) {
@@ -275,6 +319,24 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   } else {
     f.Fail("traces", "must be none, first_seed or all, got '" + traces + "'");
   }
+  suite.artifacts.trace_rate_hz = f.Number("trace_rate_hz", 0.0, 0.0, 10000.0);
+  // The figures of a kept episode (the trace is always written).
+  json plots = json::array({"velocity", "feet", "terrain"});
+  if (f.Has("plots")) {
+    plots = ArrayField(f, "plots", false);
+    suite.artifacts.velocity_plot = suite.artifacts.foot_plot = suite.artifacts.terrain_plot = false;
+    for (size_t i = 0; i < plots.size(); ++i) {
+      const std::string name = plots[i].is_string() ? plots[i].get<std::string>() : "";
+      bool* wanted = name == "velocity" ? &suite.artifacts.velocity_plot
+                     : name == "feet"   ? &suite.artifacts.foot_plot
+                     : name == "terrain" ? &suite.artifacts.terrain_plot
+                                         : nullptr;
+      if (wanted == nullptr) f.Fail(IndexedPath("plots", i), "must be \"velocity\", \"feet\" or \"terrain\"");
+      *wanted = true;
+    }
+  }
+
+  FitTilesToCommands(f, &suite);
 
   // The resolved suite, as results.json records it.
   json& r = suite.resolved;
@@ -288,9 +350,15 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["randomisation"] = WriteJsonObject(randomisation);
   r["gait"] = WriteJsonObject(suite.gait);
   r["traces"] = traces;
+  r["trace_rate_hz"] = suite.artifacts.trace_rate_hz;
+  r["plots"] = plots;
   // Which ground each terrain had (stepped types: exact unless the suite asked for the heightfield).
-  for (size_t i = 0; i < suite.terrains.size(); ++i)
-    r["terrains"][i]["ground"] = terrains::ResolveTerrain(suite.terrains[i].spec).ground;
+  for (size_t i = 0; i < suite.terrains.size(); ++i) {
+    const TerrainEntry& entry = suite.terrains[i];
+    r["terrains"][i]["ground"] = terrains::ResolveTerrain(entry.spec).ground;
+    if (entry.spec.length_m > 0) r["terrains"][i]["length_m"] = entry.spec.length_m;
+    if (entry.spec.width_m > 0) r["terrains"][i]["width_m"] = entry.spec.width_m;
+  }
   return suite;
 }
 
@@ -298,10 +366,8 @@ Suite LoadSuite(const std::string& path) { return ParseSuite(ReadJsonFile(path, 
 
 bool IsPlainFlat(const TerrainEntry& entry) { return entry.spec.type == "flat" && entry.spec.params.empty(); }
 
-std::vector<std::string> TileReachWarnings(const Suite& suite) {
-  constexpr double kBodyMargin_m = 0.5;  // a Go1-sized body reaches this far beyond its base origin
-  double reach_m = 0.0;
-  std::string farthest;
+std::pair<double, std::string> CommandReach(const Suite& suite) {
+  std::pair<double, std::string> farthest{0.0, ""};
   for (const CommandSchedule& schedule : suite.commands) {
     double distance_m = 0.0;
     for (size_t k = 0; k < schedule.segments.size(); ++k) {
@@ -310,32 +376,9 @@ std::vector<std::string> TileReachWarnings(const Suite& suite) {
       const VelocityCommand& c = schedule.segments[k].command;
       distance_m += std::hypot(c.vx_mps, c.vy_mps) * duration_s;
     }
-    if (distance_m > reach_m) {
-      reach_m = distance_m;
-      farthest = schedule.name;
-    }
+    if (distance_m > farthest.first) farthest = {distance_m, schedule.name};
   }
-  std::vector<std::string> warnings;
-  for (size_t t = 0; t < suite.terrains.size(); ++t) {
-    const TerrainEntry& entry = suite.terrains[t];
-    if (IsPlainFlat(entry)) continue;
-    const terrains::TerrainTypeInfo& type = terrains::FindTerrainType(entry.spec.type);
-    if (type.directional) continue;
-    const double length_m = entry.spec.length_m > 0 ? entry.spec.length_m : type.default_geometry.length_m;
-    const double width_m = entry.spec.width_m > 0 ? entry.spec.width_m : type.default_geometry.width_m;
-    const double edge_m = 0.5 * std::min(length_m, width_m) - suite.init.base_xy_noise_m;
-    if (reach_m + kBodyMargin_m > edge_m) {
-      warnings.push_back(suite.file + ": " + IndexedPath("terrains", t) + " (" + entry.label + "): its " +
-                         FormatNumber(length_m) + " × " + FormatNumber(width_m) + " m tile ends " +
-                         FormatNumber(edge_m) + " m from the spawn, and command '" + farthest + "' can carry the base " +
-                         FormatNumber(std::round(reach_m * 100) / 100) + " m in " +
-                         FormatNumber(suite.episode_length_s) +
-                         " s: a robot that walks off the tile falls, and the fall counts against the policy. Set "
-                         "length_m and width_m to at least " +
-                         FormatNumber(std::ceil(2 * (reach_m + kBodyMargin_m + suite.init.base_xy_noise_m))) + ".");
-    }
-  }
-  return warnings;
+  return farthest;
 }
 
 std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
@@ -354,7 +397,7 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
               e.command = c;
               e.difficulty = difficulty;
               e.seed = suite.seeds[s];
-              e.id = suite.robots[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
+              e.id = suite.robot_labels[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
                      FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
                      std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations

@@ -12,6 +12,7 @@
 
 #include "common/velocity_command.h"
 #include "episodes/episode_setup.h"
+#include "reports/results_dir.h"
 #include "terrains/terrain_registry.h"
 
 namespace locobench::bench {
@@ -44,7 +45,9 @@ struct Suite {
   std::string file;
   std::string name;
   std::string description;
-  std::vector<std::string> robots;
+  std::vector<std::string> robots;        // as the suite writes them: a shipped robot's name or a path
+  std::vector<std::string> robot_labels;  // how ids and results name them: the name, or a path's robot folder or
+                                          // URDF stem ("../corpus/a1/robot.json" → "a1"); unique in a suite
   std::vector<PolicyRef> policies;
   std::vector<TerrainEntry> terrains;
   std::vector<CommandSchedule> commands;
@@ -57,17 +60,20 @@ struct Suite {
   episodes::Randomisation randomisation;
   policies::GaitCommand gait;
   TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
+  reports::EpisodeArtifactOptions artifacts;  // "trace_rate_hz" and "plots": what a kept episode writes
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
 };
 
 // The flat type with nothing set directly is Bullet's exact ground plane (unbounded); everything else is a heightfield.
 bool IsPlainFlat(const TerrainEntry& entry);
 
-// Terrain tiles a commanded robot can walk off before the episode ends: for each non-directional heightfield tile,
-// the farthest any command takes the base from the spawn (Σ |v_xy| × duration, a straight-line bound) against the
-// distance to the tile's nearest edge. Leaving the tile ends an episode as a fall, which would be charged to the
-// policy; `locobench run` prints these as warnings. Directional tiles (stairs_straight) are laid out along the goal.
-std::vector<std::string> TileReachWarnings(const Suite& suite);
+// Tiles are made large enough for the commands (ParseSuite): for each bounded, non-directional tile, the farthest any
+// command takes the base from the spawn (Σ |v_xy| × duration, a straight-line bound) plus a body margin and the spawn
+// noise must fit between the spawn and the nearest edge. A tile whose size the suite leaves to the type's default
+// grows to fit; a size the suite sets that is too small is an error naming the field. Directional tiles
+// (stairs_straight) are laid out along their goal. An episode that still walks off a tile ends as left_terrain.
+// Distance [m] the farthest-reaching command can carry the base in one episode, and that command's name.
+std::pair<double, std::string> CommandReach(const Suite& suite);
 
 // One episode of a suite, before anything is loaded.
 struct EpisodeSpec {

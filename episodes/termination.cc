@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "episodes/observe.h"
+#include "metrics/foot_contact.h"
+#include "terrains/heightfield.h"
 
 namespace locobench::episodes {
 
@@ -27,6 +29,24 @@ Termination TerminationRules::Check(const robots::RobotState& s, const terrains:
     if (std::find(terminal_links_.begin(), terminal_links_.end(), link) != terminal_links_.end()) {
       *detail = model_->links()[static_cast<size_t>(link)].name + " touched the ground";
       return Termination::kContact;
+    }
+  }
+  if (terrain) {
+    // Past the last sample there is no ground: a foot over the edge is a step into the void, not a fall.
+    const Eigen::Vector2d low = terrain->origin_m(), high = low + terrain->size_m();
+    const auto outside = [&](const Eigen::Vector3d& p) {
+      return p.x() < low.x() || p.y() < low.y() || p.x() > high.x() || p.y() > high.y();
+    };
+    for (size_t foot = 0; foot < 4; ++foot) {
+      if (!outside(s.p_WF[foot])) continue;
+      *detail = "foot " + std::string(metrics::kFootNames[foot]) + " left the terrain tile at (" + std::to_string(s.p_WF[foot].x()) +
+                ", " + std::to_string(s.p_WF[foot].y()) + ") m";
+      return Termination::kLeftTerrain;
+    }
+    if (outside(s.p_WB)) {
+      *detail = "the base left the terrain tile at (" + std::to_string(s.p_WB.x()) + ", " +
+                std::to_string(s.p_WB.y()) + ") m";
+      return Termination::kLeftTerrain;
     }
   }
   const auto& rules = model_->config().termination;

@@ -30,7 +30,9 @@ struct EpisodeSample {
                                         std::numeric_limits<double>::quiet_NaN()};
 };
 
-enum class Termination { kNone, kContact, kTilt, kBaseHeight, kDiverged, kError };
+// kLeftTerrain: the base or a foot went past the edge of a bounded terrain tile: the harness ran out of ground, the
+// robot did not fall (not charged as a fall, not scored for success).
+enum class Termination { kNone, kContact, kTilt, kBaseHeight, kLeftTerrain, kDiverged, kError };
 
 struct EpisodeRecord {
   std::string robot;

@@ -19,6 +19,7 @@ MetricValue TimeToFallS(const EpisodeRecord& record) {
   switch (record.termination) {
     case Termination::kDiverged: return MetricValue::Missing("diverged");
     case Termination::kError: return MetricValue::Missing("error");
+    case Termination::kLeftTerrain: return MetricValue::Missing("left the terrain");
     default: return MetricValue::Missing("no fall");
   }
 }
@@ -26,10 +27,12 @@ MetricValue TimeToFallS(const EpisodeRecord& record) {
 MetricValue Fell(const EpisodeRecord& record) {
   if (record.termination == Termination::kDiverged) return MetricValue::Missing("diverged");
   if (record.termination == Termination::kError) return MetricValue::Missing("error");
+  if (record.termination == Termination::kLeftTerrain) return MetricValue::Missing("left the terrain");
   return MetricValue::Of(IsFall(record.termination) ? 1.0 : 0.0);
 }
 
 MetricValue Success(const EpisodeRecord& record) {
+  if (record.termination == Termination::kLeftTerrain) return MetricValue::Missing("left the terrain");
   if (record.termination != Termination::kNone) return MetricValue::Of(0.0);
   if (record.goal_yaw_rad) {
     if (record.samples.empty()) return MetricValue::Of(0.0);

@@ -9,6 +9,8 @@
 //     (EpisodeRecord::goal_yaw_rad set) the goal replaces progress: the base must end at least goal_distance_m from
 //     its start along the goal heading (a straight staircase: onto the landing). Diverged and error
 //     episodes are failures (0): a benchmark that crashes the simulation has not walked.
+//   An episode that left its terrain tile (Termination::kLeftTerrain) has none of the three (status "left the
+//     terrain"): it ran out of ground, which says nothing about the policy; the suite's tile was too small.
 #pragma once
 
 #include "metrics/episode_record.h"

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -19,7 +20,9 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   if (ec) throw InputError(path, "", "cannot create directory: " + ec.message());
-  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+  // Unique per process and per call: two threads writing one path must not share a temporary file.
+  static std::atomic<unsigned long> calls{0};
+  const fs::path tmp = target.string() + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(++calls);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path, "", std::string("cannot write: ") + std::strerror(errno));

@@ -6,7 +6,7 @@
 
 namespace locobench::reports {
 
-// Writes contents to "<path>.tmp-<pid>" in the same directory (so rename stays within one file system), flushes,
+// Writes contents to "<path>.tmp-<pid>-<n>" (n counts calls, so threads never share one) in the same directory (so rename stays within one file system), flushes,
 // then renames it over path. Creates missing parent directories. Throws InputError(path, "", why) on failure and
 // removes the temporary file.
 void WriteFileAtomically(const std::string& path, const std::string& contents);

@@ -311,7 +311,11 @@ Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
 
 void WritePng(const cv::Mat& img, const std::string& path) {
   std::vector<uchar> bytes;
-  if (!cv::imencode(".png", img, bytes)) throw InputError(path, "", "PNG encoding failed");
+  // zlib level 9 with its default strategy instead of OpenCV's defaults (level 1, run-length strategy): plots are
+  // flat colours and thin antialiased lines, where that more than halves them (the nightly's 598 plots: 263 → 113 MB).
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 9, cv::IMWRITE_PNG_STRATEGY,
+                                cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  if (!cv::imencode(".png", img, bytes, params)) throw InputError(path, "", "PNG encoding failed");
   WriteFileAtomically(path, std::string(bytes.begin(), bytes.end()));
 }
 

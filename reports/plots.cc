@@ -9,7 +9,9 @@
 
 #include "common/error.h"
 #include "metrics/foot_contact.h"
+#include "reports/aggregation.h"
 #include "reports/plot_canvas.h"
+#include "reports/summary_md.h"
 
 namespace locobench::reports {
 namespace {
@@ -139,6 +141,34 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
   plot::WritePng(img, png_path);
 }
 
+namespace {
+
+// What the difficulty axis means physically: "; step_height_m = 0.05 + 0.18·d" for a linear map (every shipped
+// type's), else the swept range "; step_height_m 0.05 … 0.23".
+std::string SweptParamsNote(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type) {
+  std::string note;
+  for (const std::string& name : SweptParams(aggregates, terrain_type)) {
+    std::map<double, double> by_difficulty;
+    for (const AggregateRow& a : aggregates) {
+      if (a.key.terrain_type != terrain_type) continue;
+      for (const auto& [n, v] : a.terrain_params) {
+        if (n == name) by_difficulty[a.key.difficulty] = v;
+      }
+    }
+    const auto [d0, v0] = *by_difficulty.begin();
+    const auto [d1, v1] = *by_difficulty.rbegin();
+    const double slope = (v1 - v0) / (d1 - d0), offset = v0 - slope * d0;
+    bool linear = true;
+    for (const auto& [d, v] : by_difficulty) linear = linear && std::abs(offset + slope * d - v) <= 1e-9 * (1 + std::abs(v));
+    note += "; " + name + (linear ? " = " + FormatSignificant(offset, 3) + (slope < 0 ? " - " : " + ") +
+                                        FormatSignificant(std::abs(slope), 3) + " d"
+                                  : " " + FormatSignificant(v0, 3) + " ... " + FormatSignificant(v1, 3));
+  }
+  return note;
+}
+
+}  // namespace
+
 void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const std::vector<ThresholdRow>& thresholds,
                              const std::string& terrain_type, const std::string& command, const std::string& png_path) {
   // Curves keyed by label, points in difficulty order (aggregates come sorted by key, but do not rely on it).
@@ -161,7 +191,7 @@ void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const 
   cv::Mat img = BlankFigure(kWidth, kHeight, title);
   Panel p;
   p.title = "95 % Wilson intervals";
-  p.x_label = "terrain difficulty [0-1]";
+  p.x_label = "terrain difficulty d [0-1]" + SweptParamsNote(aggregates, terrain_type);
   p.y_label = "success rate";
   p.x_range = plot::Range{-0.04, 1.04};
   p.y_range = plot::Range{0.0, 1.0};

@@ -1,5 +1,7 @@
 #include "reports/results_dir.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -24,27 +26,33 @@ std::string SafeFileStem(std::string_view id) {
   return out;
 }
 
-std::string TraceRelativePath(std::string_view id) { return "traces/" + SafeFileStem(id) + ".csv"; }
+std::string TraceRelativePath(std::string_view id) { return "traces/" + SafeFileStem(id) + ".csv.gz"; }
 std::string VelocityPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_velocity.png"; }
 std::string FootPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_feet.png"; }
 std::string TerrainPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_terrain.png"; }
 std::string SuccessPlotRelativePath(std::string_view terrain) { return "plots/success_" + SafeFileStem(terrain) + ".png"; }
 
 void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord& record, EpisodeRow* row,
-                           const std::optional<HeightGrid>& terrain) {
+                           const std::optional<HeightGrid>& terrain, const EpisodeArtifactOptions& options) {
   LOCO_DEMAND(row != nullptr, "WriteEpisodeArtifacts: null row");
   const Trace trace = MakeTrace(record);
   row->trace = TraceRelativePath(row->id);
-  WriteTraceCsv(trace, dir + "/" + row->trace);
+  const size_t stride =
+      options.trace_rate_hz > 0.0
+          ? std::max<size_t>(1, std::lround(1.0 / (options.trace_rate_hz * record.control_dt_s)))
+          : 1;
+  WriteTraceCsv(stride > 1 ? EveryKthRow(trace, stride) : trace, dir + "/" + row->trace);
   if (trace.rows.empty()) return;  // an episode that failed before its first step has nothing to draw
   char difficulty[16];
   std::snprintf(difficulty, sizeof(difficulty), "%.2f", row->difficulty);
   const std::string title = row->robot + " / " + row->policy + " / " + row->terrain_type + " " + difficulty + " / " +
                             row->command.name + " / seed " + std::to_string(row->seed) + " (" +
                             std::string(ToString(row->status)) + ")";
-  PlotVelocityTracking(trace, title, dir + "/" + VelocityPlotRelativePath(row->id));
-  PlotFootHeights(trace, title, dir + "/" + FootPlotRelativePath(row->id));
-  if (terrain) PlotTerrainTopView(*terrain, trace, title, dir + "/" + TerrainPlotRelativePath(row->id));
+  if (options.velocity_plot) PlotVelocityTracking(trace, title, dir + "/" + VelocityPlotRelativePath(row->id));
+  if (options.foot_plot) PlotFootHeights(trace, title, dir + "/" + FootPlotRelativePath(row->id));
+  if (terrain && options.terrain_plot) {
+    PlotTerrainTopView(*terrain, trace, title, dir + "/" + TerrainPlotRelativePath(row->id));
+  }
 }
 
 void WriteResultsDirectory(const std::string& dir, Results* results) {

@@ -25,16 +25,27 @@ namespace locobench::reports {
 // should stay distinct after this mapping (bench/ chooses them).
 std::string SafeFileStem(std::string_view id);
 
-std::string TraceRelativePath(std::string_view episode_id);          // "traces/<stem>.csv"
+std::string TraceRelativePath(std::string_view episode_id);          // "traces/<stem>.csv.gz"
 std::string VelocityPlotRelativePath(std::string_view episode_id);   // "plots/<stem>_velocity.png"
 std::string FootPlotRelativePath(std::string_view episode_id);       // "plots/<stem>_feet.png"
 std::string TerrainPlotRelativePath(std::string_view episode_id);    // "plots/<stem>_terrain.png"
 std::string SuccessPlotRelativePath(std::string_view terrain_type);  // "plots/success_<terrain>.png"
 
-// For one episode the suite marks: writes its trace CSV and its velocity and foot plots (and the terrain top view
-// when a grid is given) under dir, and sets row->trace to the trace's relative path. Call before WriteResultsDirectory.
+// What a marked episode gets besides its trace (a suite's "plots" and "trace_rate_hz", docs/suites.md).
+struct EpisodeArtifactOptions {
+  // > 0: about that many trace rows per second (every k-th control step, the last one always); plots are drawn from
+  // every step either way. 0: every control step.
+  double trace_rate_hz = 0.0;
+  bool velocity_plot = true;
+  bool foot_plot = true;
+  bool terrain_plot = true;  // drawn only when a height grid is given
+};
+
+// For one episode the suite marks: writes its trace and the plots the options ask for under dir, and sets row->trace
+// to the trace's relative path. Call before WriteResultsDirectory.
 void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord& record, EpisodeRow* row,
-                           const std::optional<HeightGrid>& terrain = std::nullopt);
+                           const std::optional<HeightGrid>& terrain = std::nullopt,
+                           const EpisodeArtifactOptions& options = {});
 
 // Fills results->aggregates and results->thresholds from the episodes, then writes results.json, summary.md and a
 // success-vs-difficulty plot per terrain type with two or more difficulties. Every file is written atomically.

@@ -31,6 +31,7 @@ ojson ContextToJson(const Context& c) {
   // The suite arrives as a sorted nlohmann::json; re-parsing keeps its (sorted) order and makes it ordered_json.
   j["suite"] = ojson::parse(c.suite.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   j["seeds"] = c.seeds;
+  if (!c.inputs.empty()) j["inputs"] = ojson::parse(c.inputs.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (c.shard) {
     j["shard"] = {{"index", c.shard->index},
                   {"count", c.shard->count},
@@ -60,6 +61,12 @@ ojson CommandToJson(const Command& c) {
   return j;
 }
 
+ojson ParamsToJson(const TerrainParams& params) {
+  ojson j = ojson::object();
+  for (const auto& [name, value] : params) j[name] = Num(value);
+  return j;
+}
+
 ojson EpisodeToJson(const EpisodeRow& e) {
   ojson j;
   j["id"] = e.id;
@@ -67,6 +74,7 @@ ojson EpisodeToJson(const EpisodeRow& e) {
   j["policy"] = e.policy;
   j["terrain_type"] = e.terrain_type;
   j["difficulty"] = Num(e.difficulty);
+  if (!e.terrain_params.empty()) j["terrain_params"] = ParamsToJson(e.terrain_params);
   j["command"] = CommandToJson(e.command);
   j["seed"] = e.seed;
   j["status"] = std::string(ToString(e.status));
@@ -93,6 +101,7 @@ ojson AggregateToJson(const AggregateRow& a) {
   j["policy"] = a.key.policy;
   j["terrain_type"] = a.key.terrain_type;
   j["difficulty"] = Num(a.key.difficulty);
+  if (!a.terrain_params.empty()) j["terrain_params"] = ParamsToJson(a.terrain_params);
   j["command"] = a.key.command;
   j["n_episodes"] = a.n_episodes;
   j["status_counts"] = ojson::object();
@@ -117,6 +126,12 @@ ojson ThresholdToJson(const ThresholdRow& t) {
   j["difficulty"] = Num(t.threshold.difficulty);
   j["lower"] = Num(t.threshold.lower);
   j["upper"] = Num(t.threshold.upper);
+  if (!t.params.empty()) {
+    j["params"] = ojson::object();
+    for (const SweptParamAtThreshold& p : t.params) {
+      j["params"][p.name] = {{"value", Num(p.value)}, {"lower", Num(p.lower)}, {"upper", Num(p.upper)}};
+    }
+  }
   return j;
 }
 
@@ -150,6 +165,7 @@ Context ReadContext(const JsonValue& value) {
   c.created_utc = OptString(f, "created_utc");
   if (const auto v = f.Optional("jobs")) c.jobs = Int(*v);
   if (const auto v = f.Optional("suite")) c.suite = Object(*v).object();
+  if (const auto v = f.Optional("inputs")) c.inputs = Object(*v).object();
   if (const auto v = f.Optional("seeds")) {
     for (size_t i = 0; i < v->ArraySize(); ++i) c.seeds.push_back(v->Element(i).Unsigned());
   }
@@ -188,6 +204,13 @@ Command ReadCommand(const JsonValue& value) {
   return c;
 }
 
+TerrainParams ReadParams(const JsonValue& value) {
+  const JsonFields f = Object(value);
+  TerrainParams params;
+  for (const auto& [name, unused] : f.object().items()) params.emplace_back(name, f.Required(name).Number());
+  return params;
+}
+
 EpisodeRow ReadEpisode(const JsonValue& value) {
   const JsonFields f = Object(value);
   EpisodeRow e;
@@ -196,11 +219,12 @@ EpisodeRow ReadEpisode(const JsonValue& value) {
   e.policy = f.Required("policy").String();
   e.terrain_type = f.Required("terrain_type").String();
   e.difficulty = f.Required("difficulty").Number();
+  if (const auto v = f.Optional("terrain_params")) e.terrain_params = ReadParams(*v);
   if (const auto v = f.Optional("command")) e.command = ReadCommand(*v);
   e.seed = f.Required("seed").Unsigned();
   const std::string status = f.Required("status").String();
   const std::optional<EpisodeStatus> parsed = ParseEpisodeStatus(status);
-  if (!parsed) f.Fail("status", "must be one of completed, fell, diverged, error (got \"" + status + "\")");
+  if (!parsed) f.Fail("status", "must be one of completed, fell, left_terrain, diverged, error (got \"" + status + "\")");
   e.status = *parsed;
   e.message = OptString(f, "message");
   e.trace = OptString(f, "trace");
@@ -240,6 +264,7 @@ AggregateRow ReadAggregate(const JsonValue& value) {
   a.key.terrain_type = f.Required("terrain_type").String();
   a.key.difficulty = f.Required("difficulty").Number();
   a.key.command = f.Required("command").String();
+  if (const auto v = f.Optional("terrain_params")) a.terrain_params = ReadParams(*v);
   a.n_episodes = Int(f.Required("n_episodes"));
   if (const auto v = f.Optional("status_counts")) {
     const JsonFields counts = Object(*v);
@@ -280,6 +305,14 @@ ThresholdRow ReadThreshold(const JsonValue& value) {
   t.threshold.difficulty = f.Required("difficulty").NumberOrNull();
   t.threshold.lower = OptNumberOrNull(f, "lower");
   t.threshold.upper = OptNumberOrNull(f, "upper");
+  if (const auto v = f.Optional("params")) {
+    const JsonFields p = Object(*v);
+    for (const auto& [name, unused] : p.object().items()) {
+      const JsonFields e = Object(p.Required(name));
+      t.params.push_back({name, e.Required("value").NumberOrNull(), OptNumberOrNull(e, "lower"),
+                          OptNumberOrNull(e, "upper")});
+    }
+  }
   return t;
 }
 

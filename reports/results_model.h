@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "metrics/aggregate.h"
@@ -51,16 +52,29 @@ struct Context {
   std::string created_utc;        // ISO 8601, e.g. "2026-12-13T13:40:00Z"
   int jobs = 1;                   // worker threads (does not change episodes)
   nlohmann::json suite = nlohmann::json::object();  // the suite as resolved (defaults filled in)
+  nlohmann::json inputs = nlohmann::json::object();  // the files the run read, with SHA-256 (bench/provenance.h)
   std::vector<std::uint64_t> seeds;
   std::optional<ShardInfo> shard;        // set in a shard's results
   std::vector<MergedShard> merged_from;  // set in results merged from shards, in shard order
 };
 
-enum class EpisodeStatus { kCompleted, kFell, kDiverged, kError };
-std::string_view ToString(EpisodeStatus status);  // "completed", "fell", "diverged", "error"
+// left_terrain: the robot walked past the edge of its tile (the suite's tile was too small for the command): neither a
+// fall nor a success; excluded from success rates like error.
+enum class EpisodeStatus { kCompleted, kFell, kLeftTerrain, kDiverged, kError };
+inline constexpr EpisodeStatus kEpisodeStatuses[] = {EpisodeStatus::kCompleted, EpisodeStatus::kFell,
+                                                     EpisodeStatus::kLeftTerrain, EpisodeStatus::kDiverged,
+                                                     EpisodeStatus::kError};
+std::string_view ToString(EpisodeStatus status);  // "completed", "fell", "left_terrain", "diverged", "error"
 std::optional<EpisodeStatus> ParseEpisodeStatus(std::string_view text);
-// kNone → completed; a fall (metrics::IsFall) → fell; kDiverged → diverged; kError → error.
+// Whether the episode counts towards success rates (not error, not left_terrain).
+bool IsScoredForSuccess(EpisodeStatus status);
+// kNone → completed; a fall (metrics::IsFall) → fell; kLeftTerrain → left_terrain; kDiverged → diverged;
+// kError → error.
 EpisodeStatus StatusFromTermination(metrics::Termination termination);
+
+// A terrain's physical parameters at one difficulty ({"step_height_m", 0.14}, ...), sorted by name
+// (terrains::ResolveTerrain's): what a difficulty means in metres and slopes. Empty for the plain flat plane.
+using TerrainParams = std::vector<std::pair<std::string, double>>;
 
 struct Command {
   std::string name;                      // the suite's name for the schedule ("forward_0.5")
@@ -73,6 +87,7 @@ struct EpisodeRow {
   std::string policy;
   std::string terrain_type;
   double difficulty = 0.0;  // [0, 1]
+  TerrainParams terrain_params;  // the terrain's parameters at this difficulty
   Command command;
   std::uint64_t seed = 0;
   EpisodeStatus status = EpisodeStatus::kCompleted;
@@ -93,19 +108,28 @@ struct AggregateKey {
 
 struct AggregateRow {
   AggregateKey key;
+  TerrainParams terrain_params;  // of the cell's terrain at its difficulty (its episodes')
   int n_episodes = 0;
   std::map<std::string, int> status_counts;                 // "completed" → n, … (every status, zeros included)
-  metrics::SuccessRate success_rate;                        // over episodes whose status is not "error"
+  metrics::SuccessRate success_rate;                        // over episodes scored for success (IsScoredForSuccess)
   std::map<std::string, metrics::MetricSummary> metrics;    // name → n, mean, std, median, 95 % t-interval
 };
 
 // Per robot × policy × terrain type × command: where success falls through `level` as difficulty grows.
+// A swept terrain parameter (one that changes with difficulty along a curve) at the threshold and its interval ends:
+// linear interpolation between the sweep points, exact for the linear difficulty maps of every shipped type.
+struct SweptParamAtThreshold {
+  std::string name;
+  std::optional<double> value, lower, upper;
+};
+
 struct ThresholdRow {
   std::string robot;
   std::string policy;
   std::string terrain_type;
   std::string command;
   metrics::Threshold threshold;
+  std::vector<SweptParamAtThreshold> params;  // the threshold in physical units
 };
 
 struct Results {

@@ -1,8 +1,11 @@
 #include "reports/summary_md.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
+#include "reports/aggregation.h"
 #include "reports/atomic_file.h"
 
 namespace locobench::reports {
@@ -26,7 +29,7 @@ std::string SuccessCell(const metrics::SuccessRate& r) {
 
 std::string StatusCell(const AggregateRow& a) {
   std::string out;
-  for (const char* s : {"fell", "diverged", "error"}) {
+  for (const char* s : {"fell", "left_terrain", "diverged", "error"}) {
     const auto it = a.status_counts.find(s);
     if (it == a.status_counts.end() || it->second == 0) continue;
     if (!out.empty()) out += ", ";
@@ -77,9 +80,22 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   md += "\n|---|---|---|---:|---|---:|---|---|";
   for (size_t i = 0; i < options.metric_columns.size(); ++i) md += "---|";
   md += "\n";
+  std::map<std::string, std::vector<std::string>> swept;  // per terrain: the parameters its difficulty sweeps
   for (const AggregateRow& a : results.aggregates) {
+    if (!swept.count(a.key.terrain_type)) swept[a.key.terrain_type] = SweptParams(results.aggregates, a.key.terrain_type);
+  }
+  for (const AggregateRow& a : results.aggregates) {
+    // The difficulty with what it means: "0.5 (step_height_m 0.14)".
+    std::string difficulty = FormatSignificant(a.key.difficulty, 2);
+    std::string physical;
+    for (const auto& [name, value] : a.terrain_params) {
+      const std::vector<std::string>& names = swept[a.key.terrain_type];
+      if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+      physical += (physical.empty() ? "" : ", ") + Escape(name) + " " + FormatSignificant(value, 3);
+    }
+    if (!physical.empty()) difficulty += " (" + physical + ")";
     md += "| " + Escape(a.key.robot) + " | " + Escape(a.key.policy) + " | " + Escape(a.key.terrain_type) + " | " +
-          FormatSignificant(a.key.difficulty, 2) + " | " + Escape(a.key.command) + " | " +
+          difficulty + " | " + Escape(a.key.command) + " | " +
           std::to_string(a.n_episodes) + " | " + StatusCell(a) + " | " + SuccessCell(a.success_rate) + " |";
     for (const std::string& m : options.metric_columns) {
       const auto it = a.metrics.find(m);
@@ -93,12 +109,18 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
 
   if (!results.thresholds.empty()) {
     md += "\n## Difficulty at which success falls through 50 %\n\n";
-    md += "| robot | policy | terrain | command | difficulty | interval | status |\n|---|---|---|---|---:|---|---|\n";
+    md += "| robot | policy | terrain | command | difficulty | interval | in terrain units | status |\n"
+          "|---|---|---|---|---:|---|---|---|\n";
     for (const ThresholdRow& t : results.thresholds) {
+      std::string physical;
+      for (const SweptParamAtThreshold& p : t.params) {
+        physical += (physical.empty() ? "" : "; ") + Escape(p.name) + " " + OptionalCell(p.value) + " [" +
+                    OptionalCell(p.lower) + ", " + OptionalCell(p.upper) + "]";
+      }
       md += "| " + Escape(t.robot) + " | " + Escape(t.policy) + " | " + Escape(t.terrain_type) + " | " +
             Escape(t.command) + " | " + OptionalCell(t.threshold.difficulty) + " | [" +
             OptionalCell(t.threshold.lower) + ", " + OptionalCell(t.threshold.upper) + "] | " +
-            metrics::ToString(t.threshold.status) + " |\n";
+            (physical.empty() ? std::string("–") : physical) + " | " + metrics::ToString(t.threshold.status) + " |\n";
     }
     md += "\n\"–\" in an interval: beyond the tested difficulties on that side.\n";
   }

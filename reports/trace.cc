@@ -10,6 +10,7 @@
 #include "metrics/base_frames.h"
 #include "metrics/foot_contact.h"
 #include "reports/atomic_file.h"
+#include "reports/gzip.h"
 
 namespace locobench::reports {
 
@@ -85,6 +86,15 @@ Trace MakeTrace(const metrics::EpisodeRecord& record) {
   return t;
 }
 
+Trace EveryKthRow(const Trace& trace, size_t k) {
+  LOCO_DEMAND(k >= 1, "EveryKthRow: k must be at least 1");
+  Trace out;
+  out.columns = trace.columns;
+  for (size_t i = 0; i < trace.rows.size(); i += k) out.rows.push_back(trace.rows[i]);
+  if (!trace.rows.empty() && (trace.rows.size() - 1) % k != 0) out.rows.push_back(trace.rows.back());
+  return out;
+}
+
 std::string TraceToCsv(const Trace& trace) {
   std::string out;
   for (size_t c = 0; c < trace.columns.size(); ++c) {
@@ -92,21 +102,27 @@ std::string TraceToCsv(const Trace& trace) {
     out += trace.columns[c];
   }
   out += '\n';
-  // Shortest text that reads back as the same double (std::to_chars): exact like %.17g, but "0.005" instead of
-  // "0.0050000000000000001", and several times faster to write, which matters at 4000 rows of ~100 columns per trace.
+  // Shortest text that reads back as the same float (std::to_chars): a trace is for plots and replays, where 7
+  // significant digits are more than a pixel; the metrics come from the full-precision record. Doubles' 17 digits
+  // are noise that gzip cannot compress (a trot trace: 5.0 MB as doubles, 2.6 MB as floats, before gzip).
   char buf[32];
   for (const std::vector<double>& row : trace.rows) {
     LOCO_DEMAND(row.size() == trace.columns.size(), "trace row width differs from the header");
     for (size_t c = 0; c < row.size(); ++c) {
       if (c > 0) out += ',';
-      if (std::isfinite(row[c])) out.append(buf, std::to_chars(buf, buf + sizeof(buf), row[c]).ptr);
+      if (std::isfinite(row[c])) {
+        out.append(buf, std::to_chars(buf, buf + sizeof(buf), static_cast<float>(row[c])).ptr);
+      }
     }
     out += '\n';
   }
   return out;
 }
 
-void WriteTraceCsv(const Trace& trace, const std::string& path) { WriteFileAtomically(path, TraceToCsv(trace)); }
+void WriteTraceCsv(const Trace& trace, const std::string& path) {
+  const std::string csv = TraceToCsv(trace);
+  WriteFileAtomically(path, path.ends_with(".gz") ? GzipCompress(csv) : csv);
+}
 
 Trace TraceFromCsv(const std::string& text, const std::string& source) {
   Trace t;
@@ -159,6 +175,9 @@ Trace TraceFromCsv(const std::string& text, const std::string& source) {
   return t;
 }
 
-Trace ReadTraceCsv(const std::string& path) { return TraceFromCsv(ReadFileToString(path), path); }
+Trace ReadTraceCsv(const std::string& path) {
+  const std::string bytes = ReadFileToString(path);
+  return TraceFromCsv(IsGzip(bytes) ? GzipDecompress(bytes, path) : bytes, path);
+}
 
 }  // namespace locobench::reports

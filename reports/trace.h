@@ -8,8 +8,9 @@
 //   per foot F in FL, FR, RL, RR: F_x_m, F_y_m, F_z_m (foot frame in W), F_terrain_m (terrain z under the foot),
 //     F_force_N (normal contact force), F_desired_contact (blank without a gait)
 //   per joint J (EpisodeRecord::joint_names, else j0, j1, …): J_q_rad, J_qd_radps, J_tau_nm
-// CSV: one header line, then one line per control step; numbers at 17 significant digits; a non-finite value is an
-// empty field (read back as NaN in memory).
+// CSV: one header line, then one line per control step; numbers as the shortest text of the nearest float (about 7
+// significant digits; metrics are computed from the full-precision record, never from a trace); a non-finite value
+// is an empty field (read back as NaN in memory). Results directories keep traces gzip-compressed (.csv.gz).
 #pragma once
 
 #include <string>
@@ -33,9 +34,14 @@ struct Trace {
 
 Trace MakeTrace(const metrics::EpisodeRecord& record);
 
+// Rows 0, k, 2k, … and the last row (so the episode's end is kept); k ≥ 1.
+Trace EveryKthRow(const Trace& trace, size_t k);
+
 std::string TraceToCsv(const Trace& trace);
-void WriteTraceCsv(const Trace& trace, const std::string& path);  // atomic
-// Throws InputError(path, "line N", what) on a malformed file.
+// Atomic; gzip-compressed when the path ends in ".gz".
+void WriteTraceCsv(const Trace& trace, const std::string& path);
+// Plain or gzip-compressed CSV (told by the content, not the name). Throws InputError(path, "line N", what) on a
+// malformed file.
 Trace ReadTraceCsv(const std::string& path);
 Trace TraceFromCsv(const std::string& text, const std::string& source);
 

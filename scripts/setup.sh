@@ -16,7 +16,7 @@ jobs="$(nproc)"
 packages=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev liburdfdom-dev libassimp-dev nlohmann-json3-dev libopencv-dev libcli11-dev
-  libonnx-dev libprotobuf-dev protobuf-compiler libopenblas-dev
+  libonnx-dev libprotobuf-dev protobuf-compiler libopenblas-dev zlib1g-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema
   slurm-wlm munge
@@ -57,9 +57,4 @@ if [[ "$mode" == test ]]; then
   exec ctest --output-on-failure -j"$jobs" --timeout 900
 fi
 
-if [[ -f "$root/suites/smoke.json" ]] && "$locobench" run --help >/dev/null 2>&1; then
-  exec "$locobench" run "$root/suites/smoke.json" --out "${LOCOBENCH_OUT:-$root/results/smoke}"
-fi
-# Until `locobench run` exists, the main job is standing both robots.
-"$locobench" robot stand go1
-"$locobench" robot stand ask1
+exec "$locobench" run "$root/suites/smoke.json" --out "${LOCOBENCH_OUT:-$root/results/smoke}"

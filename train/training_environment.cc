@@ -201,7 +201,9 @@ StepOutcome TrainingEnvironment::Step(const float* student_output) {
   const bool time_up = episode_steps_ >= c.control_steps_per_episode();
   if (episode_->done() || time_up) {
     outcome.done = true;
-    outcome.time_out = episode_->record().termination == metrics::Termination::kNone;
+    // Running out of tile is a time-out for the value target, not a failure of the policy.
+    const metrics::Termination termination = episode_->record().termination;
+    outcome.time_out = termination == metrics::Termination::kNone || termination == metrics::Termination::kLeftTerrain;
     outcome.episode_return = episode_return_;
     outcome.episode_steps = episode_steps_;
     outcome.student_drove = student_drives_;

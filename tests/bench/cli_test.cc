@@ -96,9 +96,9 @@ TEST(CliTest, BadShardsExitTwoNamingTheFlag) {
   EXPECT_NE(r.output.find("error: --shard: must be I/N with 1 <= I <= N (shard I of N), got '4/3'"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "never"));
-  r = Locobench("slurm " + smoke + " --shards 19 --out " + (dir / "never").string());
+  r = Locobench("slurm " + smoke + " --shards 37 --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("error: --shards: 19 shards for 18 episodes: some would be empty"), std::string::npos)
+  EXPECT_NE(r.output.find("error: --shards: 37 shards for 36 episodes: some would be empty"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "never"));
 }
@@ -117,6 +117,71 @@ TEST(CliTest, SlurmWritesBothScriptsAndHowToSubmitThem) {
   EXPECT_NE(script.find("#SBATCH --partition=cpu\n#SBATCH --time=10\n"), std::string::npos) << script;
   EXPECT_NE(script.find("/suites/smoke.json' --shard \"${SLURM_ARRAY_TASK_ID}/3\""), std::string::npos) << script;
   EXPECT_TRUE(std::filesystem::exists(merge));
+}
+
+// One 1 s episode of builtin:stand: the smallest suite a CLI test can run.
+std::filesystem::path TinySuite(const std::filesystem::path& dir, const std::string& robot) {
+  const auto path = dir / "tiny.json";
+  std::ofstream(path) << R"({"name": "tiny", "robots": [")" << robot << R"("], "policies": ["builtin:stand"],
+    "terrains": [{"type": "flat"}], "commands": [{"name": "still"}], "seeds": 1, "episode_length_s": 1})";
+  return path;
+}
+
+TEST(CliTest, SuiteByNameAndUnknownNamesListTheShippedOnes) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-suite-name");
+  const Result r = Locobench("run smok --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("error: smok: no such suite file or shipped suite (shipped: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("smoke"), std::string::npos) << r.output;
+  // A shipped name resolves (the shard check runs after loading the suite: nothing is simulated).
+  const Result named = Locobench("run smoke --shard 4/3 --out " + (dir / "never").string());
+  EXPECT_NE(named.output.find("--shard: must be I/N"), std::string::npos) << named.output;
+}
+
+TEST(CliTest, NegativeJobsIsAClearError) {
+  const Result r = Locobench("run smoke --jobs -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("must be a whole number from 0 (all cores) to 1024, got '-1'"), std::string::npos)
+      << r.output;
+  EXPECT_LT(r.output.size(), 400u) << r.output;
+}
+
+// Off a terminal (this pipe), progress comes as plain lines without carriage returns; the last episode always prints.
+TEST(CliTest, ProgressOffATerminalIsPlainLines) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-progress");
+  const Result r = Locobench("run " + TinySuite(dir, "go1").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("  1/1 episodes (100 %), "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
+
+  // `--version` names the version and commit results.json records.
+  std::ifstream in(dir / "out" / "results.json");
+  const std::string results((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Result version = Locobench("--version");
+  const auto field = [&](const std::string& key) {
+    const size_t at = results.find("\"" + key + "\": \"") + key.size() + 5;
+    return results.substr(at, results.find('"', at) - at);
+  };
+  EXPECT_NE(version.output.find("locobench " + field("locobench_version") + " (commit "), std::string::npos)
+      << version.output;
+  const std::string commit = field("git_commit");
+  EXPECT_NE(version.output.find(commit.empty() ? "unknown" : commit), std::string::npos) << version.output;
+}
+
+// A robot given by path is named by its folder in ids and tables; one that does not exist names the suite field.
+TEST(CliTest, RobotsByPathAreNamedByTheirFolder) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-robot-path");
+  const std::string go1 = std::string(LOCOBENCH_SOURCE_DIR) + "/robots/go1/robot.json";
+  Result r = Locobench("run " + TinySuite(dir, go1).string() + " --out " + (dir / "out").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "out" / "results.json");
+  const std::string results((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(results.find("\"id\": \"go1/builtin:stand/flat@0/still/seed0\""), std::string::npos);
+  EXPECT_EQ(results.find("\"robot\": \"" + go1), std::string::npos);
+
+  r = Locobench("run " + TinySuite(dir, "go2").string() + " --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("tiny.json: robots[0]: go2: no such robot"), std::string::npos) << r.output;
 }
 
 TEST(CliTest, PolicyInspectShowsTheTensors) {

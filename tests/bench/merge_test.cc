@@ -69,8 +69,8 @@ TEST(MergeTest, MergedShardsEqualTheUnshardedRun) {
     if (relative == "journal.jsonl") continue;
     EXPECT_TRUE(fs::exists(dir / "merged" / relative)) << relative;
   }
-  EXPECT_EQ(ReadText(dir / "merged" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv"),
-            ReadText(dir / "plain" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv"));
+  EXPECT_EQ(ReadText(dir / "merged" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"),
+            ReadText(dir / "plain" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"));
 
   // Each shard says what it is; the merged context lists the shards and is no shard itself.
   std::ifstream schema_file(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json");

@@ -132,7 +132,7 @@ TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
   EXPECT_FALSE(results["aggregates"].empty());
   EXPECT_TRUE(fs::exists(dir / "summary.md"));
   // First seed of each combination keeps a trace and its plots.
-  EXPECT_TRUE(fs::exists(dir / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv"));
+  EXPECT_TRUE(fs::exists(dir / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_flat_0_forward_seed3_velocity.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_random_uniform_0.5_forward_seed3_terrain.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "success_random_uniform.png"));

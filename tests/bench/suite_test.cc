@@ -49,34 +49,44 @@ TEST(SuiteTest, ErrorsNameTheFieldPath) {
   EXPECT_EQ(SuiteError(bad), "suite.json: commands[0].segments[1].start_s: must be later than the segment before");
 
   bad = SmallSuite();
+  bad["plots"] = {"velocity", "map"};
+  EXPECT_EQ(SuiteError(bad), "suite.json: plots[1]: must be \"velocity\", \"feet\" or \"terrain\"");
+  bad = SmallSuite();
+  bad["trace_rate_hz"] = -5;
+  EXPECT_NE(SuiteError(bad).find("suite.json: trace_rate_hz: "), std::string::npos) << SuiteError(bad);
+
+  bad = SmallSuite();
   bad["randomisation"]["friction"] = {1.2, 0.5};
   EXPECT_EQ(SuiteError(bad), "suite.json: randomisation.friction: must be [min, max] with min ≤ max");
 }
 
-// A command that can carry the base past a tile's edge is warned about (not an error: a policy that does not walk
-// that far is fine); flat ground, directional tiles and large enough tiles are not.
-TEST(SuiteTest, WarnsAboutTilesACommandCanWalkOff) {
+// Tiles fit the commands: a default-sized tile grows, a set size that is too small is refused naming the field; flat
+// ground (a plane) and directional tiles (laid out along their goal) are left alone.
+TEST(SuiteTest, TilesFitTheCommandsOrTheSuiteIsRefused) {
   json doc = SmallSuite();  // 2 s at 0.4 m/s: 0.8 m, well inside the default 24 × 8 m tile
-  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+  Suite suite = ParseSuite(doc, "suite.json");
+  EXPECT_EQ(suite.terrains[1].spec.length_m, 24.0);
+  EXPECT_EQ(suite.terrains[1].spec.width_m, 8.0);
 
   doc["episode_length_s"] = 10;
   doc["commands"].push_back(
       {{"name", "schedule"},
        {"segments", {{{"start_s", 0}, {"vx_mps", 0.3}}, {{"start_s", 5}, {"vx_mps", 0.6}, {"vy_mps", 0.8}}}}});
   doc["terrains"].push_back({{"type", "stairs_straight"}});
-  const std::vector<std::string> warnings = TileReachWarnings(ParseSuite(doc, "suite.json"));
-  ASSERT_EQ(warnings.size(), 1u);  // random_uniform only: flat is a plane, stairs_straight runs along its goal
-  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m, past the nearer edge at 4 m (the default tile is 24 × 8 m); 2 · (6.5 +
-  // 0.5) = 14 m would do.
-  EXPECT_NE(warnings[0].find("terrains[1] (random_uniform): its 24 × 8 m tile ends 4 m from the spawn, and command "
-                             "'schedule' can carry the base 6.5 m in 10 s"),
-            std::string::npos)
-      << warnings[0];
-  EXPECT_NE(warnings[0].find("at least 14."), std::string::npos) << warnings[0];
+  // The schedule goes 0.3 · 5 + 1.0 · 5 = 6.5 m; 2 · (6.5 + 0.5) = 14 m fits it.
+  suite = ParseSuite(doc, "suite.json");
+  EXPECT_EQ(suite.terrains[1].spec.length_m, 24.0);  // the default is longer already
+  EXPECT_EQ(suite.terrains[1].spec.width_m, 14.0);
+  EXPECT_EQ(suite.resolved["terrains"][1]["width_m"], 14.0);
+  EXPECT_EQ(suite.terrains[2].spec.width_m, 0.0);  // stairs_straight: its own layout
 
-  doc["terrains"][1]["length_m"] = 14;
+  doc["terrains"][1]["width_m"] = 13;
+  EXPECT_EQ(SuiteError(doc),
+            "suite.json: terrains[1].width_m: 13 m is too small: command 'schedule' can carry the base 6.5 m from the "
+            "spawn in 10 s, so the tile needs at least 14 m (2 × (reach + 0.5 m body + spawn noise)); leave it out "
+            "for a tile that fits, or shorten the episode");
   doc["terrains"][1]["width_m"] = 14;
-  EXPECT_TRUE(TileReachWarnings(ParseSuite(doc, "suite.json")).empty());
+  EXPECT_EQ(ParseSuite(doc, "suite.json").terrains[1].spec.width_m, 14.0);
 }
 
 TEST(SuiteTest, ExpandsTheCrossProductWithStableIdsAndPairedSeeds) {
@@ -117,7 +127,9 @@ TEST(SuiteTest, RepeatedNamesAndSeedsAreErrors) {
   EXPECT_EQ(SuiteError(bad), "(no error)");
   bad = SmallSuite();
   bad["robots"] = {"go1", "go1"};
-  EXPECT_EQ(SuiteError(bad), "suite.json: robots[1]: is listed twice");
+  EXPECT_EQ(SuiteError(bad),
+            "suite.json: robots[1]: 'go1' is listed twice (robots given by path are named by their folder or URDF "
+            "file)");
 }
 
 // Wrong types anywhere are input errors naming the field, never a raw JSON exception (exit 3).

@@ -1,1 +1,2 @@
 locobench_test(room_dependencies_test.cc LIBS locobench_common)
+locobench_test(sha256_test.cc LIBS locobench_common)

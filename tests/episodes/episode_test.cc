@@ -188,5 +188,32 @@ TEST(EpisodeTest, AnUnusableActionEndsTheEpisodeAsDiverged) {
   EXPECT_EQ(episode.record().termination_detail, "the policy's action is not finite");
 }
 
+// A robot that trots past the edge of a small tile ends as left_terrain when its first foot is over the edge, before
+// it can fall off (which would be charged to the policy as a fall).
+TEST(EpisodeTest, WalkingOffASmallTileEndsAsLeftTerrainNotAFall) {
+  const robots::RobotModel& robot = Robot("go1");
+  terrains::TerrainSpec spec;
+  spec.type = "random_uniform";
+  spec.difficulty = 0.0;
+  spec.length_m = spec.width_m = 2.0;  // edge 1 m from the spawn: 0.5 m/s reaches it in about 1.6 s
+  const terrains::Heightfield terrain = terrains::MakeTerrain(spec, 3);
+  EpisodeSetup setup = Walk(robot, &terrain, 6.0);
+  setup.commands = {{0.0, {0.5, 0.0, 0.0}}};
+  setup.randomisation.push_interval_s = 0.0;
+  const auto trot = policies::builtin::MakeBuiltinPolicy("trot", robot, Tuning("go1"));
+  const metrics::EpisodeRecord record = RunEpisode(setup, *trot);
+  ASSERT_EQ(record.termination, metrics::Termination::kLeftTerrain) << record.termination_detail;
+  EXPECT_NE(record.termination_detail.find("left the terrain tile at"), std::string::npos) << record.termination_detail;
+  EXPECT_LT(record.termination_time_s, 6.0);
+  // The foot that left is past the edge; the base is still over the tile and upright.
+  const robots::RobotState& last = record.samples.back().state;
+  const double edge_m = terrain.origin_m().x() + terrain.size_m().x();
+  EXPECT_LT(last.p_WB.x(), edge_m);
+  double front_x = -1e9;
+  for (const auto& p : last.p_WF) front_x = std::max(front_x, p.x());
+  EXPECT_GT(front_x, edge_m);
+  EXPECT_LT(last.tilt_rad(), 0.3);
+}
+
 }  // namespace
 }  // namespace locobench::episodes

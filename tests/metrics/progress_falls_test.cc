@@ -55,6 +55,18 @@ TEST(Falls, NoFallIsMissingWithAStatus) {
   EXPECT_EQ(*Fell(r).value, 0.0);
 }
 
+TEST(Falls, LeavingTheTerrainIsNeitherAFallNorScored) {
+  EpisodeRecord r = MakeConstantRecord(6.0, 0.02, {0.5, 0.0, 0.0}, Eigen::Vector3d(0.5, 0.0, 0.0));
+  r.termination = Termination::kLeftTerrain;
+  r.termination_time_s = 6.0;
+  EXPECT_FALSE(IsFall(r.termination));
+  EXPECT_EQ(TimeToFallS(r).status, "left the terrain");
+  EXPECT_EQ(Fell(r).status, "left the terrain");
+  EXPECT_FALSE(Fell(r).has_value());
+  EXPECT_FALSE(Success(r).has_value());
+  EXPECT_EQ(Success(r).status, "left the terrain");
+}
+
 TEST(Falls, DivergedIsNeitherAFallNorASuccess) {
   EpisodeRecord r = MakeConstantRecord(2.0, 0.02, {0.5, 0.0, 0.0}, Eigen::Vector3d(0.5, 0.0, 0.0));
   r.termination = Termination::kDiverged;

@@ -50,5 +50,40 @@ TEST(Aggregation, NoThresholdForASingleDifficulty) {
   EXPECT_TRUE(r.thresholds.empty());
 }
 
+// A sweep's points carry what the difficulty means: the swept parameter (the one that changes) is found, and the
+// threshold is given in it by linear interpolation. Stairs as the shipped map: step_height_m = 0.05 + 0.18 d, with a
+// fixed step_width_m that is not swept.
+TEST(Aggregation, ThresholdInTerrainUnits) {
+  Results r = testing::MakeSweepResults();
+  for (EpisodeRow& e : r.episodes) {
+    e.terrain_params = {{"step_height_m", 0.05 + 0.18 * e.difficulty}, {"step_width_m", 0.31}};
+  }
+  FillAggregatesAndThresholds(&r);
+  EXPECT_EQ(SweptParams(r.aggregates, "stairs"), std::vector<std::string>{"step_height_m"});
+  EXPECT_EQ(r.aggregates[1].terrain_params, (TerrainParams{{"step_height_m", 0.05 + 0.18 * 0.5}, {"step_width_m", 0.31}}));
+  ASSERT_EQ(r.thresholds.size(), 1u);
+  const ThresholdRow& t = r.thresholds[0];
+  ASSERT_EQ(t.params.size(), 1u);
+  EXPECT_EQ(t.params[0].name, "step_height_m");
+  // d* = 0.5 → 0.05 + 0.09 = 0.14 m; the interval ends map the same way.
+  EXPECT_NEAR(*t.params[0].value, 0.14, 1e-12);
+  EXPECT_NEAR(*t.params[0].lower, 0.05 + 0.18 * *t.threshold.lower, 1e-12);
+  EXPECT_EQ(t.params[0].upper.has_value(), t.threshold.upper.has_value());
+}
+
+// An episode that walked off its tile counts in the metrics up to where it left, not in the success rate.
+TEST(Aggregation, LeftTerrainIsNotScoredForSuccess) {
+  Results r = testing::MakeSweepResults();
+  std::erase_if(r.episodes, [](const EpisodeRow& e) { return e.difficulty != 0.0; });  // 4 successes
+  r.episodes[0].status = EpisodeStatus::kLeftTerrain;
+  r.episodes[0].metrics["success"] = metrics::MetricValue::Missing("left the terrain");
+  FillAggregatesAndThresholds(&r);
+  const AggregateRow& a = r.aggregates.at(0);
+  EXPECT_EQ(a.status_counts.at("left_terrain"), 1);
+  EXPECT_EQ(a.success_rate.n, 3);
+  EXPECT_EQ(a.success_rate.successes, 3);
+  EXPECT_EQ(a.metrics.at("lin_vel_error_mps").n + a.metrics.at("lin_vel_error_mps").n_missing, 4);
+}
+
 }  // namespace
 }  // namespace locobench::reports

@@ -6,6 +6,7 @@
 
 #include "reports/plots.h"
 #include "reports/results_json.h"
+#include "reports/trace.h"
 #include "sample_results.h"
 
 namespace locobench::reports {
@@ -15,7 +16,7 @@ TEST(ResultsDir, SafeFileStems) {
   EXPECT_EQ(SafeFileStem("go1/builtin:trot/stairs/0.50/seed3"), "go1_builtin_trot_stairs_0.50_seed3");
   EXPECT_EQ(SafeFileStem(".."), "_..");
   EXPECT_EQ(SafeFileStem(""), "_");
-  EXPECT_EQ(TraceRelativePath("a/b"), "traces/a_b.csv");
+  EXPECT_EQ(TraceRelativePath("a/b"), "traces/a_b.csv.gz");
   EXPECT_EQ(SuccessPlotRelativePath("rough slope"), "plots/success_rough_slope.png");
 }
 
@@ -40,6 +41,27 @@ TEST(ResultsDir, RunnerCallsProduceEveryFile) {
   const Results back = ReadResultsJson(dir + "/results.json");
   EXPECT_EQ(back.aggregates.size(), 3u);
   EXPECT_EQ(back.episodes[0].trace, marked.trace);
+}
+
+// trace_rate_hz thins the trace file, not the plots; a plot left out of the set is not drawn: 10 s at 50 Hz kept at 10 Hz is every 5th row, and the last row.
+TEST(ResultsDir, TraceRateKeepsEveryKthRowAndTheLast) {
+  const std::string dir = testing::TestOutputDir("trace_rate");
+  const metrics::EpisodeRecord record = testing::MakeWalkingRecord(0.02, 10.0);
+  ASSERT_DOUBLE_EQ(record.control_dt_s, 0.02);
+  const Trace full = MakeTrace(record);
+  EpisodeRow row;
+  row.id = "a";
+  EpisodeArtifactOptions options;
+  options.trace_rate_hz = 10.0;
+  options.foot_plot = false;
+  WriteEpisodeArtifacts(dir, record, &row, std::nullopt, options);
+  const Trace thin = ReadTraceCsv(dir + "/" + row.trace);
+  const size_t n = full.rows.size();
+  ASSERT_EQ(thin.rows.size(), (n - 1) / 5 + 1 + ((n - 1) % 5 != 0 ? 1 : 0));
+  EXPECT_EQ(static_cast<float>(thin.rows[1][0]), static_cast<float>(full.rows[5][0]));  // time_s
+  EXPECT_EQ(static_cast<float>(thin.rows.back()[0]), static_cast<float>(full.rows.back()[0]));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/" + VelocityPlotRelativePath("a")));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/" + FootPlotRelativePath("a")));  // not asked for
 }
 
 }  // namespace

@@ -164,7 +164,7 @@ TEST(ResultsJson, ReaderErrorsNameTheField) {
   json j = good;
   j["episodes"][3]["status"] = "crashed";
   EXPECT_NE(ReadError(j).find("episodes[3].status | "), std::string::npos) << ReadError(j);
-  EXPECT_NE(ReadError(j).find("must be one of completed, fell, diverged, error"), std::string::npos);
+  EXPECT_NE(ReadError(j).find("must be one of completed, fell, left_terrain, diverged, error"), std::string::npos);
   j = good;
   j["episodes"][0].erase("robot");
   EXPECT_NE(ReadError(j).find("episodes[0].robot | "), std::string::npos) << ReadError(j);

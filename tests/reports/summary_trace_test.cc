@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "reports/atomic_file.h"
 #include "reports/summary_md.h"
+#include "reports/gzip.h"
 #include "reports/trace.h"
 #include "sample_results.h"
 
@@ -74,9 +75,35 @@ TEST(Trace, CsvRoundTripWithBlankNonFinite) {
       if (static_cast<int>(c) == fr) {
         EXPECT_TRUE(std::isnan(b.rows[i][c]));
       } else {
-        EXPECT_EQ(b.rows[i][c], a.rows[i][c]) << a.columns[c];  // shortest round-trip text: exact
+        // The shortest text of the nearest float reads back as that float.
+        EXPECT_EQ(static_cast<float>(b.rows[i][c]), static_cast<float>(a.rows[i][c])) << a.columns[c];
       }
     }
+  }
+}
+
+// A ".gz" path is written as gzip and read back (the reader tells gzip by its magic bytes, not the name); a truncated
+// stream is an error naming the file.
+TEST(Trace, GzipRoundTripAndTruncatedStream) {
+  const Trace a = MakeTrace(testing::MakeWalkingRecord(0.05, 2.0));
+  const std::string dir = testing::TestOutputDir("trace_gz");
+  WriteTraceCsv(a, dir + "/trace.csv.gz");
+  const std::string bytes = ReadFileToString(dir + "/trace.csv.gz");
+  ASSERT_TRUE(IsGzip(bytes));
+  EXPECT_EQ(GzipDecompress(bytes, "t"), TraceToCsv(a));
+  EXPECT_LT(bytes.size(), TraceToCsv(a).size() / 2);
+  const Trace b = ReadTraceCsv(dir + "/trace.csv.gz");
+  EXPECT_EQ(b.columns, a.columns);
+  EXPECT_EQ(b.rows.size(), a.rows.size());
+  EXPECT_EQ(TraceToCsv(b), TraceToCsv(a));
+
+  WriteFileAtomically(dir + "/cut.csv.gz", bytes.substr(0, bytes.size() / 2));
+  try {
+    ReadTraceCsv(dir + "/cut.csv.gz");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), dir + "/cut.csv.gz");
+    EXPECT_NE(std::string(e.what()).find("corrupt or truncated gzip data"), std::string::npos) << e.what();
   }
 }
 
