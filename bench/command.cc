@@ -1,11 +1,13 @@
 #include "bench/command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
 #include "common/error.h"
+#include "common/json_fields.h"
 
 #ifndef LOCOBENCH_SOURCE_DIR
 #define LOCOBENCH_SOURCE_DIR "."
@@ -37,6 +39,29 @@ std::string ResolveSuiteArgument(const std::string& argument) {
   throw InputError(argument, "", "no such suite file" + (bare_name && !known.empty()
                                                             ? " or shipped suite (shipped: " + known + ")"
                                                             : std::string()));
+}
+
+CLI::Validator FiniteRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& value) -> std::string {
+        std::size_t used = 0;
+        double x = std::nan("");
+        try {
+          x = std::stod(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != value.size() || !(x >= lo && x <= hi)) {
+          return "must be a number in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got '" + value + "'";
+        }
+        return {};
+      },
+      "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+}
+
+CLI::Validator NonEmptyPath() {
+  return CLI::Validator([](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; },
+                        "PATH");
 }
 
 CLI::Validator WorkerCount() {

@@ -22,4 +22,10 @@ std::string ResolveSuiteArgument(const std::string& argument);
 // --jobs: 0 (all cores) … 1024, with a message that says so.
 CLI::Validator WorkerCount();
 
+// A finite number in [lo, hi] (CLI11's Range lets NaN through: every comparison with it is false).
+CLI::Validator FiniteRange(double lo, double hi);
+
+// --out DIR: a non-empty path (an empty one would silently mean the default).
+CLI::Validator NonEmptyPath();
+
 }  // namespace locobench::bench

@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "bench/command.h"
 #include "bench/merge.h"
 
 namespace locobench::bench {
@@ -22,7 +23,7 @@ void AddMergeCommand(CLI::App& root) {
                           "unsharded run would have written it");
   merge->add_option("DIR", args->shards, "shard results directories (every shard 1..N of one suite and build)")
       ->required();
-  merge->add_option("--out", args->out, "merged results directory")->required();
+  merge->add_option("--out", args->out, "merged results directory")->required()->check(NonEmptyPath());
   merge->add_flag("--json", args->json_output, "print the summary as JSON");
   merge->callback([args] {
     const reports::Results merged = MergeShards(args->shards, args->out);

@@ -243,6 +243,13 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   Suite suite;
   suite.file = file;
   suite.name = f.Get<std::string>("name", fs::path(file).stem().string());
+  // The name becomes results/<name>: it must stay one directory name there.
+  if (suite.name.empty() || suite.name.size() > 100 || suite.name == "." || suite.name == ".." ||
+      suite.name.find_first_of("/\\") != std::string::npos ||
+      std::any_of(suite.name.begin(), suite.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+    f.Fail("name", "must be a plain directory name (1–100 characters, no '/', '\\', control characters, '.' or "
+                   "'..'), got '" + suite.name + "'");
+  }
   suite.description = f.Get<std::string>("description", "");
   const fs::path suite_dir = fs::path(file).parent_path();
 

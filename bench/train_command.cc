@@ -60,7 +60,7 @@ void AddTrainCommand(CLI::App& root) {
   CLI::App* train = root.add_subcommand("train", "train a policy with the paper's method (docs/training.md)");
   train->add_option("CONFIG", args->config, "training config (train/configs/*.json; format in docs/training.md)")
       ->required();
-  train->add_option("--out", args->out, "output directory (default: results/train/NAME)");
+  train->add_option("--out", args->out, "output directory (default: results/train/NAME)")->check(NonEmptyPath());
   train->add_option("--jobs,-j", args->jobs, "environment threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 1024));
   train->add_flag("--quiet,-q", args->quiet, "no progress line (one is printed only on a terminal anyway)");

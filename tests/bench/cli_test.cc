@@ -184,6 +184,25 @@ TEST(CliTest, RobotsByPathAreNamedByTheirFolder) {
   EXPECT_NE(r.output.find("tiny.json: robots[0]: go2: no such robot"), std::string::npos) << r.output;
 }
 
+// Inputs that used to mean something else silently or ran for ever: exit 2 naming the flag or field.
+TEST(CliTest, EmptyOutNonFiniteTimesAndEscapingSuiteNamesAreErrors) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-bad-input");
+  Result r = Locobench("run " + TinySuite(dir, "go1").string() + " --out ''");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--out: must not be empty"), std::string::npos) << r.output;
+  for (const std::string flag : {"--dt nan", "--dt 1e-9", "--seconds nan", "--seconds inf"}) {
+    r = Locobench("robot stand go1 " + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.output.find("must be a number in ["), std::string::npos) << flag << ": " << r.output;
+  }
+  const auto path = dir / "escape.json";
+  std::ofstream(path) << R"({"name": "../../x", "robots": ["go1"], "policies": ["builtin:stand"],
+    "terrains": [{"type": "flat"}], "commands": [{"name": "still"}], "seeds": 1, "episode_length_s": 1})";
+  r = Locobench("run " + path.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("escape.json: name: must be a plain directory name"), std::string::npos) << r.output;
+}
+
 TEST(CliTest, PolicyInspectShowsTheTensors) {
   const Result r = Locobench(std::string("policy inspect ") + LOCOBENCH_SOURCE_DIR + "/policies/playground-go1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
