@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench/compare_command.h"
 #include "bench/merge_command.h"
 #include "bench/policy_command.h"
 #include "bench/report_command.h"
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
   locobench::bench::AddRobotCommand(app);
   locobench::bench::AddTerrainCommand(app);
   locobench::bench::AddPolicyCommand(app);
-  locobench::bench::AddReportCommands(app);
+  locobench::bench::AddReportCommand(app);
+  locobench::bench::AddCompareCommand(app);
   locobench::bench::AddTrainCommand(app);
   locobench::bench::AddMergeCommand(app);
   locobench::bench::AddSlurmCommand(app);

@@ -164,6 +164,12 @@ void RunSuiteCommand(const RunArgs& args) {
                 label.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
                 todo.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
   }
+  if (statuses.count("error")) {
+    std::cerr << "error: " << statuses.at("error") << " of " << episodes.size()
+              << " episodes ended in error (harness failures, listed in results.json); exit " << kExitEpisodeErrors
+              << "\n";
+    throw CLI::RuntimeError(kExitEpisodeErrors);
+  }
 }
 
 }  // namespace

@@ -1,12 +1,13 @@
 #include "metrics/aggregate.h"
 
+#include <algorithm>
 #include <set>
 
 #include "metrics/statistics.h"
 
 namespace locobench::metrics {
 
-MetricSummary SummarizeMetric(const std::vector<MetricValue>& values) {
+MetricSummary SummarizeMetric(const std::vector<MetricValue>& values, const MetricRange& range) {
   std::vector<double> x;
   MetricSummary s;
   for (const MetricValue& v : values) {
@@ -24,8 +25,8 @@ MetricSummary SummarizeMetric(const std::vector<MetricValue>& values) {
   if (s.n >= 2) {
     s.std = SampleStd(x);
     const Interval ci = MeanInterval95(x);
-    s.ci_low = ci.lower;
-    s.ci_high = ci.upper;
+    s.ci_low = std::clamp(ci.lower, range.lower, range.upper);
+    s.ci_high = std::clamp(ci.upper, range.lower, range.upper);
   }
   return s;
 }
@@ -48,6 +49,7 @@ std::map<std::string, MetricSummary> SummarizeMetricMaps(const std::vector<const
   for (const MetricMap* m : episodes) {
     for (const auto& [name, value] : *m) names.insert(name);
   }
+  const MetricRegistry registry = MakeDefaultMetricRegistry();
   std::map<std::string, MetricSummary> out;
   for (const std::string& name : names) {
     std::vector<MetricValue> values;
@@ -55,7 +57,8 @@ std::map<std::string, MetricSummary> SummarizeMetricMaps(const std::vector<const
       const auto it = m->find(name);
       values.push_back(it != m->end() ? it->second : MetricValue::Missing("not computed"));
     }
-    out[name] = SummarizeMetric(values);
+    const MetricInfo* info = registry.Find(name);
+    out[name] = SummarizeMetric(values, info ? info->range : kUnbounded);
   }
   return out;
 }

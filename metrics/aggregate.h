@@ -2,6 +2,11 @@
 // grouped by reports/): per metric n, mean, std, median and a 95 % t-interval for the mean (statistics.h); and the
 // success rate with its 95 % Wilson interval.
 //
+// The interval of a metric whose values are bounded by definition (MetricRange in metric_registry.h: errors ≥ 0,
+// fractions in [0, 1]) is clamped to those bounds: the t-interval is symmetric and with few, skewed values (3 seeds,
+// one of them far off) reaches below 0, where the mean cannot be. Clamping only removes values the mean cannot take,
+// so the coverage does not drop.
+//
 // Missing values (MetricValue without value) are not averaged: they are counted in n_missing, so a table can show
 // "time_to_fall_s: mean of 2 falls, 8 without". Fields needing more values than there are stay missing: std and the
 // interval need n ≥ 2, mean and median n ≥ 1.
@@ -12,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/metric_registry.h"
 #include "metrics/metric_value.h"
 
 namespace locobench::metrics {
@@ -23,7 +29,7 @@ struct MetricSummary {
   std::optional<double> ci_low, ci_high;  // 95 % t-interval for the mean
 };
 
-MetricSummary SummarizeMetric(const std::vector<MetricValue>& values);
+MetricSummary SummarizeMetric(const std::vector<MetricValue>& values, const MetricRange& range = kUnbounded);
 
 struct SuccessRate {
   int successes = 0;
@@ -35,7 +41,8 @@ struct SuccessRate {
 // successes of n; n == 0 gives missing rate and bounds.
 SuccessRate MakeSuccessRate(int successes, int n);
 
-// Summaries of every metric name that appears in any of the maps (a name absent from a map counts as missing).
+// Summaries of every metric name that appears in any of the maps (a name absent from a map counts as missing), each
+// clamped to its range in the default registry (names it does not know are unbounded).
 std::map<std::string, MetricSummary> SummarizeMetricMaps(const std::vector<const MetricMap*>& episodes);
 
 }  // namespace locobench::metrics

@@ -45,58 +45,61 @@ MetricMap MetricRegistry::ComputeAll(const EpisodeRecord& record) const {
 
 MetricRegistry MakeDefaultMetricRegistry() {
   MetricRegistry r;
-  const auto add = [&r](std::string name, std::string unit, std::string description, Better better,
+  const auto add = [&r](std::string name, std::string unit, std::string description, Better better, MetricRange range,
                         std::function<MetricValue(const EpisodeRecord&)> f) {
-    r.Add(MetricInfo{std::move(name), std::move(unit), std::move(description), better, std::move(f)});
+    r.Add(MetricInfo{std::move(name), std::move(unit), std::move(description), better, range, std::move(f)});
   };
   // Tracking (tracking.h).
-  add("lin_vel_error_mps", "m/s", "mean planar velocity error, yaw-aligned frame", Better::kLower,
+  add("lin_vel_error_mps", "m/s", "mean planar velocity error, yaw-aligned frame", Better::kLower, kNonNegative,
       [](const EpisodeRecord& e) { return ComputeTracking(e).lin_vel_error_mps; });
-  add("lin_vel_error_rms_mps", "m/s", "RMS planar velocity error, yaw-aligned frame", Better::kLower,
+  add("lin_vel_error_rms_mps", "m/s", "RMS planar velocity error, yaw-aligned frame", Better::kLower, kNonNegative,
       [](const EpisodeRecord& e) { return ComputeTracking(e).lin_vel_error_rms_mps; });
-  add("yaw_rate_error_radps", "rad/s", "mean absolute yaw-rate error", Better::kLower,
+  add("yaw_rate_error_radps", "rad/s", "mean absolute yaw-rate error", Better::kLower, kNonNegative,
       [](const EpisodeRecord& e) { return ComputeTracking(e).yaw_rate_error_radps; });
-  add("yaw_rate_error_rms_radps", "rad/s", "RMS yaw-rate error", Better::kLower,
+  add("yaw_rate_error_rms_radps", "rad/s", "RMS yaw-rate error", Better::kLower, kNonNegative,
       [](const EpisodeRecord& e) { return ComputeTracking(e).yaw_rate_error_rms_radps; });
   // Progress, falls, success (progress.h, falls.h).
-  add("distance_m", "m", "net horizontal base displacement", Better::kNeither, DistanceM);
-  add("progress_ratio", "-", "distance along the command / commanded distance", Better::kHigher, ProgressRatio);
-  add("time_to_fall_s", "s", "time of the fall; null without one", Better::kHigher, TimeToFallS);
-  add("fell", "-", "1 if the episode ended by a fall", Better::kLower, Fell);
-  add("success", "-", "1 if no termination and progress_ratio >= 0.5", Better::kHigher, Success);
+  add("distance_m", "m", "net horizontal base displacement", Better::kNeither, kNonNegative, DistanceM);
+  add("progress_ratio", "-", "distance along the command / commanded distance", Better::kHigher, kUnbounded,
+      ProgressRatio);
+  add("time_to_fall_s", "s", "time of the fall; null without one", Better::kHigher, kNonNegative, TimeToFallS);
+  add("fell", "-", "1 if the episode ended by a fall", Better::kLower, kFraction, Fell);
+  add("success", "-", "1 if no termination and progress_ratio >= 0.5", Better::kHigher, kFraction, Success);
   // Feet (foot_swing.h, foot_contact.h).
-  add("swing_apex_height_m", "m", "mean swing apex over the terrain, all feet", Better::kNeither,
+  add("swing_apex_height_m", "m", "mean swing apex over the terrain, all feet", Better::kNeither, kUnbounded,
       [](const EpisodeRecord& e) { return SwingApexHeightM(e, kAllFeet); });
-  add("foot_clearance_m", "m", "mean mid-swing minimum height over the terrain, all feet", Better::kHigher,
+  add("foot_clearance_m", "m", "mean mid-swing minimum height over the terrain, all feet", Better::kHigher, kUnbounded,
       [](const EpisodeRecord& e) { return FootClearanceM(e, kAllFeet); });
   for (int f = 0; f < 4; ++f) {
     const std::string foot(kFootNames[static_cast<size_t>(f)]);
-    add("swing_apex_height_m." + foot, "m", "mean swing apex over the terrain, " + foot, Better::kNeither,
+    add("swing_apex_height_m." + foot, "m", "mean swing apex over the terrain, " + foot, Better::kNeither, kUnbounded,
         [f](const EpisodeRecord& e) { return SwingApexHeightM(e, f); });
     add("foot_clearance_m." + foot, "m", "mean mid-swing minimum height over the terrain, " + foot, Better::kHigher,
-        [f](const EpisodeRecord& e) { return FootClearanceM(e, f); });
+        kUnbounded, [f](const EpisodeRecord& e) { return FootClearanceM(e, f); });
   }
-  add("foot_slip_mps", "m/s", "mean horizontal speed of feet in contact", Better::kLower, FootSlipMps);
-  add("duty_factor", "-", "fraction of time in contact, mean over feet", Better::kNeither,
+  add("foot_slip_mps", "m/s", "mean horizontal speed of feet in contact", Better::kLower, kNonNegative, FootSlipMps);
+  add("duty_factor", "-", "fraction of time in contact, mean over feet", Better::kNeither, kFraction,
       [](const EpisodeRecord& e) { return DutyFactor(e, kAllFeet); });
   for (int f = 0; f < 4; ++f) {
     const std::string foot(kFootNames[static_cast<size_t>(f)]);
-    add("duty_factor." + foot, "-", "fraction of time in contact, " + foot, Better::kNeither,
+    add("duty_factor." + foot, "-", "fraction of time in contact, " + foot, Better::kNeither, kFraction,
         [f](const EpisodeRecord& e) { return DutyFactor(e, f); });
   }
   add("contact_schedule_agreement", "-", "1 - |desired - actual contact|, mean; null without a gait", Better::kHigher,
-      ContactScheduleAgreement);
+      kFraction, ContactScheduleAgreement);
   // Energy and actuation (energy.h, torques.h).
-  add("mech_power_w", "W", "mean sum over joints of |tau * qdot|", Better::kLower, MechPowerW);
-  add("cost_of_transport", "-", "mech_power_w / (m g v)", Better::kLower, CostOfTransport);
-  add("torque_peak_nm", "N m", "largest |tau| of any joint", Better::kLower, TorquePeakNm);
-  add("torque_rms_nm", "N m", "RMS torque over samples and joints", Better::kLower, TorqueRmsNm);
+  add("mech_power_w", "W", "mean sum over joints of |tau * qdot|", Better::kLower, kNonNegative, MechPowerW);
+  add("cost_of_transport", "-", "mech_power_w / (m g v)", Better::kLower, kNonNegative, CostOfTransport);
+  add("torque_peak_nm", "N m", "largest |tau| of any joint", Better::kLower, kNonNegative, TorquePeakNm);
+  add("torque_rms_nm", "N m", "RMS torque over samples and joints", Better::kLower, kNonNegative, TorqueRmsNm);
   add("torque_saturation_ratio", "-", "fraction of joint-samples at >= 99 % of the effort limit", Better::kLower,
-      TorqueSaturationRatio);
-  add("joint_limit_margin_rad", "rad", "closest approach to a joint limit", Better::kHigher, JointLimitMarginRad);
+      kFraction, TorqueSaturationRatio);
+  add("joint_limit_margin_rad", "rad", "closest approach to a joint limit", Better::kHigher, kUnbounded,
+      JointLimitMarginRad);
   // Base (base_posture.h).
-  add("base_roll_pitch_rms_rad", "rad", "RMS of roll and pitch", Better::kLower, BaseRollPitchRmsRad);
-  add("base_height_error_m", "m", "RMS base height error over the terrain", Better::kLower, BaseHeightErrorM);
+  add("base_roll_pitch_rms_rad", "rad", "RMS of roll and pitch", Better::kLower, kNonNegative, BaseRollPitchRmsRad);
+  add("base_height_error_m", "m", "RMS base height error over the terrain", Better::kLower, kNonNegative,
+      BaseHeightErrorM);
   return r;
 }
 

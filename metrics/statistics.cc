@@ -59,4 +59,17 @@ Interval WilsonInterval(int successes, int n, double z) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
+double McNemarExactPValue(int b, int c) {
+  LOCO_DEMAND(b >= 0 && c >= 0, "McNemarExactPValue: negative count");
+  const int n = b + c;
+  if (n == 0) return 1.0;
+  // P(X = k) = C(n, k) / 2^n in logarithms: 2^n underflows a double beyond n = 1074.
+  const auto log_pmf = [n](int k) {
+    return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0);
+  };
+  double tail = 0.0;
+  for (int k = 0; k <= std::min(b, c); ++k) tail += std::exp(log_pmf(k));
+  return std::min(1.0, 2.0 * tail);
+}
+
 }  // namespace locobench::metrics

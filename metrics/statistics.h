@@ -33,4 +33,11 @@ inline constexpr double kZ975 = 1.959963984540054;  // standard normal 97.5 % qu
 // Stays inside [0, 1] and is informative at p̂ = 0 or 1, unlike the Wald interval.
 Interval WilsonInterval(int successes, int n, double z = kZ975);
 
+// Exact McNemar test for paired binary outcomes (e.g. success of one seed under two policies): of the discordant
+// pairs, `b` changed one way and `c` the other; under no change each discordant pair goes either way with
+// probability 1/2, so the two-sided p-value is min(1, 2 · P(X ≤ min(b, c))), X ~ Binomial(b + c, 1/2). Concordant
+// pairs carry no information about the difference and do not enter. b + c = 0 gives 1. Exact rather than the χ²
+// approximation because cells hold few pairs (3–20 seeds), where the approximation is poor.
+double McNemarExactPValue(int b, int c);
+
 }  // namespace locobench::metrics

@@ -2,97 +2,247 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <set>
+#include <tuple>
 
-#include "metrics/metric_registry.h"
-#include "reports/summary_md.h"
+#include "common/error.h"
+#include "common/json_fields.h"
+#include "metrics/statistics.h"
+#include "reports/aggregation.h"
 
 namespace locobench::reports {
 namespace {
 
-struct Estimate {
-  std::optional<double> mean, low, high;
-};
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-MetricDelta Delta(const AggregateKey& key, const std::string& name, const Estimate& a, const Estimate& b,
-                  metrics::Better better) {
-  MetricDelta d;
-  d.key = key;
-  d.metric = name;
-  d.mean_a = a.mean;
-  d.mean_b = b.mean;
-  if (a.mean && b.mean) {
-    d.delta = *b.mean - *a.mean;
-    if (*a.mean != 0.0) d.relative = *d.delta / std::abs(*a.mean);
-  }
-  if (!(a.low && a.high && b.low && b.high && d.delta)) {
-    d.verdict = "n/a";
-  } else if (*b.low > *a.high || *b.high < *a.low) {
-    const bool up = *d.delta > 0.0;
-    if (better == metrics::Better::kNeither) d.verdict = "changed";
-    else d.verdict = (up == (better == metrics::Better::kHigher)) ? "better" : "worse";
-  } else {
-    d.verdict = "same";
-  }
-  return d;
+// What an episode pairs by: its id, or, across policies, everything in the id but the policy.
+std::string PairingKey(const EpisodeRow& e, bool across_policies) {
+  if (!across_policies) return e.id;
+  return e.robot + "\n" + e.terrain_type + "\n" + FormatNumber(e.difficulty) + "\n" + e.command.name + "\n" +
+         std::to_string(e.seed);
 }
 
-}  // namespace
+bool Scored(EpisodeStatus s) {
+  return s == EpisodeStatus::kCompleted || s == EpisodeStatus::kFell || s == EpisodeStatus::kDiverged;
+}
 
-Comparison CompareResults(const Results& a, const Results& b, const std::vector<std::string>& metric_names) {
-  const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
-  std::map<AggregateKey, const AggregateRow*> cells_a, cells_b;
-  for (const AggregateRow& r : a.aggregates) cells_a[r.key] = &r;
-  for (const AggregateRow& r : b.aggregates) cells_b[r.key] = &r;
-  Comparison out;
-  for (const auto& [key, ra] : cells_a) {
-    const auto it = cells_b.find(key);
-    if (it == cells_b.end()) {
-      out.only_in_a.push_back(key);
-      continue;
-    }
-    const AggregateRow* rb = it->second;
-    const auto wanted = [&](const std::string& name) {
-      return metric_names.empty() || std::find(metric_names.begin(), metric_names.end(), name) != metric_names.end();
-    };
-    if (wanted("success_rate")) {
-      out.rows.push_back(Delta(key, "success_rate", {ra->success_rate.rate, ra->success_rate.lower, ra->success_rate.upper},
-                               {rb->success_rate.rate, rb->success_rate.lower, rb->success_rate.upper},
-                               metrics::Better::kHigher));
-    }
-    for (const auto& [name, sa] : ra->metrics) {
-      const auto sb = rb->metrics.find(name);
-      if (sb == rb->metrics.end() || !wanted(name)) continue;
-      const metrics::MetricInfo* info = registry.Find(name);
-      out.rows.push_back(Delta(key, name, {sa.mean, sa.ci_low, sa.ci_high},
-                               {sb->second.mean, sb->second.ci_low, sb->second.ci_high},
-                               info ? info->better : metrics::Better::kNeither));
+bool Succeeded(const EpisodeRow& e) {
+  const auto it = e.metrics.find("success");
+  return it != e.metrics.end() && it->second.value && *it->second.value >= 0.5;
+}
+
+struct Pair {
+  const EpisodeRow* a;
+  const EpisodeRow* b;
+};
+
+SuccessComparison CompareSuccess(const std::vector<Pair>& scored) {
+  SuccessComparison s;
+  s.n = static_cast<int>(scored.size());
+  for (const Pair& p : scored) {
+    const bool a = Succeeded(*p.a), b = Succeeded(*p.b);
+    s.successes_a += a;
+    s.successes_b += b;
+    s.a_only += a && !b;
+    s.b_only += b && !a;
+  }
+  if (s.n > 0) {
+    s.rate_a = static_cast<double>(s.successes_a) / s.n;
+    s.rate_b = static_cast<double>(s.successes_b) / s.n;
+    s.drop = *s.rate_a - *s.rate_b;
+  }
+  s.p_value = metrics::McNemarExactPValue(s.a_only, s.b_only);
+  return s;
+}
+
+MetricComparison CompareMetric(const std::string& name, const std::vector<Pair>& scored,
+                               const metrics::MetricRegistry& registry) {
+  MetricComparison m;
+  m.metric = name;
+  if (const metrics::MetricInfo* info = registry.Find(name)) m.better = info->better;
+  std::vector<double> a, b, d;
+  for (const Pair& p : scored) {
+    const auto ia = p.a->metrics.find(name), ib = p.b->metrics.find(name);
+    if (ia == p.a->metrics.end() || ib == p.b->metrics.end() || !ia->second.value || !ib->second.value) continue;
+    a.push_back(*ia->second.value);
+    b.push_back(*ib->second.value);
+    d.push_back(*ib->second.value - *ia->second.value);
+  }
+  m.n = static_cast<int>(d.size());
+  if (m.n >= 1) {
+    m.mean_a = metrics::Mean(a);
+    m.mean_b = metrics::Mean(b);
+    m.mean_difference = metrics::Mean(d);
+  }
+  if (m.n < 2) {
+    m.verdict = "n/a";
+    return m;
+  }
+  const metrics::Interval ci = metrics::MeanInterval95(d);
+  m.ci_low = ci.lower;
+  m.ci_high = ci.upper;
+  if (ci.lower <= 0.0 && ci.upper >= 0.0) {
+    m.verdict = "same";
+  } else if (m.better == metrics::Better::kNeither) {
+    m.verdict = "changed";
+  } else {
+    m.verdict = (ci.lower > 0.0) == (m.better == metrics::Better::kHigher) ? "better" : "worse";
+  }
+  return m;
+}
+
+// The episodes of one side that take part, by pairing key; a repeated key is an input error.
+std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool across_policies) {
+  LOCO_DEMAND(side.episodes != nullptr, "CompareEpisodes: a side without episodes");
+  std::map<std::string, const EpisodeRow*> index;
+  for (const EpisodeRow& e : *side.episodes) {
+    if (!side.policy.empty() && e.policy != side.policy) continue;
+    if (!index.emplace(PairingKey(e, across_policies), &e).second) {
+      throw InputError(side.label, "episodes",
+                       across_policies ? "two episodes of policy " + side.policy + " share robot, terrain, difficulty, "
+                                             "command and seed (" + e.id + "): they cannot be paired"
+                                       : "episode id " + e.id + " appears twice: the results cannot be paired");
     }
   }
-  for (const auto& [key, rb] : cells_b) {
-    if (!cells_a.count(key)) out.only_in_b.push_back(key);
+  return index;
+}
+
+AggregateKey CellOf(const EpisodeRow& e, const std::string& policy_label) {
+  return AggregateKey{e.robot, policy_label.empty() ? e.policy : policy_label, e.terrain_type, e.difficulty,
+                      e.command.name};
+}
+
+// The threshold curves of one side's scored episodes, the policy field set to the cell's label.
+std::vector<AggregateRow> SideAggregates(const std::vector<const EpisodeRow*>& episodes, const std::string& label) {
+  std::vector<EpisodeRow> rows;
+  for (const EpisodeRow* e : episodes) {
+    rows.push_back(*e);
+    if (!label.empty()) rows.back().policy = label;
+  }
+  return BuildAggregates(rows);
+}
+
+std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRow>& agg_a,
+                                                   const std::vector<AggregateRow>& agg_b) {
+  using CurveKey = std::tuple<std::string, std::string, std::string, std::string>;
+  const auto curves = [](const std::vector<AggregateRow>& aggregates) {
+    std::map<CurveKey, std::vector<AggregateRow>> out;
+    for (const AggregateRow& r : aggregates) {
+      out[{r.key.robot, r.key.policy, r.key.terrain_type, r.key.command}].push_back(r);
+    }
+    return out;
+  };
+  const auto curves_a = curves(agg_a), curves_b = curves(agg_b);
+  std::map<CurveKey, metrics::Threshold> thresholds_b;
+  for (const ThresholdRow& t : BuildThresholds(agg_b)) {
+    thresholds_b[{t.robot, t.policy, t.terrain_type, t.command}] = t.threshold;
+  }
+  std::vector<ThresholdComparison> out;
+  for (const ThresholdRow& t : BuildThresholds(agg_a)) {
+    const CurveKey key{t.robot, t.policy, t.terrain_type, t.command};
+    const auto tb = thresholds_b.find(key);
+    if (tb == thresholds_b.end() || t.threshold.status == metrics::ThresholdStatus::kNoData ||
+        tb->second.status == metrics::ThresholdStatus::kNoData) {
+      continue;
+    }
+    ThresholdComparison c{t.robot, t.policy, t.terrain_type, t.command, BoundThreshold(t.threshold, curves_a.at(key)),
+                          BoundThreshold(tb->second, curves_b.at(key))};
+    c.drop = c.a.point - c.b.point;
+    c.significant = c.b.upper < c.a.lower;
+    out.push_back(std::move(c));
   }
   return out;
 }
 
-std::string ComparisonMarkdown(const Comparison& c) {
-  const auto opt = [](const std::optional<double>& v) { return v ? FormatSignificant(*v) : std::string("–"); };
-  const auto cell = [](const AggregateKey& k) {
-    return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + " | " +
-           k.command;
-  };
-  std::string md = "| robot | policy | terrain | difficulty | command | metric | A | B | B − A | relative | verdict |\n"
-                   "|---|---|---|---:|---|---|---:|---:|---:|---:|---|\n";
-  for (const MetricDelta& d : c.rows) {
-    std::string rel = "–";
-    if (d.relative) rel = FormatSignificant(100.0 * *d.relative) + " %";
-    md += "| " + cell(d.key) + " | " + d.metric + " | " + opt(d.mean_a) + " | " + opt(d.mean_b) + " | " +
-          opt(d.delta) + " | " + rel + " | " + d.verdict + " |\n";
+}  // namespace
+
+int Comparison::pairs() const {
+  int n = 0;
+  for (const CellComparison& c : cells) n += c.pairs;
+  return n;
+}
+
+ThresholdBounds BoundThreshold(const metrics::Threshold& threshold, const std::vector<AggregateRow>& curve) {
+  std::vector<const AggregateRow*> points;
+  for (const AggregateRow& r : curve) {
+    if (r.success_rate.n > 0) points.push_back(&r);
   }
-  for (const AggregateKey& k : c.only_in_a) md += "\nonly in A: " + cell(k);
-  for (const AggregateKey& k : c.only_in_b) md += "\nonly in B: " + cell(k);
-  if (!c.only_in_a.empty() || !c.only_in_b.empty()) md += "\n";
-  return md;
+  LOCO_DEMAND(!points.empty(), "BoundThreshold: a curve without data");
+  std::sort(points.begin(), points.end(),
+            [](const AggregateRow* x, const AggregateRow* y) { return x->key.difficulty < y->key.difficulty; });
+  const double d_min = points.front()->key.difficulty, d_max = points.back()->key.difficulty;
+  const metrics::Interval first = metrics::WilsonInterval(points.front()->success_rate.successes,
+                                                          points.front()->success_rate.n);
+  ThresholdBounds b;
+  b.threshold = threshold;
+  if (threshold.difficulty) {
+    b.point = *threshold.difficulty;
+  } else {
+    b.point = threshold.status == metrics::ThresholdStatus::kBelowRange ? d_min : d_max;
+  }
+  b.lower = threshold.lower ? *threshold.lower : (first.lower < threshold.level ? -kInf : d_max);
+  b.upper = threshold.upper ? *threshold.upper : (first.upper < threshold.level ? d_min : kInf);
+  return b;
+}
+
+Comparison CompareEpisodes(const CompareSide& a, const CompareSide& b, const std::vector<std::string>& metric_names) {
+  const bool across_policies = !a.policy.empty() || !b.policy.empty();
+  const std::string policy_label = across_policies ? a.policy + " vs " + b.policy : "";
+  const std::map<std::string, const EpisodeRow*> index_a = IndexSide(a, across_policies);
+  const std::map<std::string, const EpisodeRow*> index_b = IndexSide(b, across_policies);
+
+  Comparison out;
+  out.a_label = a.label;
+  out.b_label = b.label;
+  std::map<AggregateKey, std::vector<Pair>> cells;
+  std::set<AggregateKey> cells_a, cells_b;  // cells with an episode on that side
+  for (const auto& [key, e] : index_a) {
+    cells_a.insert(CellOf(*e, policy_label));
+    const auto partner = index_b.find(key);
+    if (partner == index_b.end()) {
+      out.unpaired_a.push_back(e->id);
+    } else {
+      cells[CellOf(*e, policy_label)].push_back({e, partner->second});
+    }
+  }
+  for (const auto& [key, e] : index_b) {
+    cells_b.insert(CellOf(*e, policy_label));
+    if (!index_a.count(key)) out.unpaired_b.push_back(e->id);
+  }
+  for (const AggregateKey& key : cells_a) {
+    if (!cells.count(key)) out.only_in_a.push_back(key);
+  }
+  for (const AggregateKey& key : cells_b) {
+    if (!cells.count(key)) out.only_in_b.push_back(key);
+  }
+
+  const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
+  std::vector<const EpisodeRow*> scored_a, scored_b;
+  for (const auto& [key, pairs] : cells) {
+    CellComparison c;
+    c.key = key;
+    c.pairs = static_cast<int>(pairs.size());
+    std::vector<Pair> scored;
+    for (const Pair& p : pairs) {
+      c.errors_a += p.a->status == EpisodeStatus::kError;
+      c.errors_b += p.b->status == EpisodeStatus::kError;
+      if (p.a->status == EpisodeStatus::kError || p.b->status == EpisodeStatus::kError) continue;
+      if (!Scored(p.a->status) || !Scored(p.b->status)) {
+        ++c.unscored;
+        continue;
+      }
+      scored.push_back(p);
+      scored_a.push_back(p.a);
+      scored_b.push_back(p.b);
+    }
+    c.success = CompareSuccess(scored);
+    for (const std::string& name : metric_names) c.metrics.push_back(CompareMetric(name, scored, registry));
+    out.cells.push_back(std::move(c));
+  }
+  out.thresholds = CompareThresholds(SideAggregates(scored_a, policy_label), SideAggregates(scored_b, policy_label));
+  return out;
 }
 
 }  // namespace locobench::reports

@@ -18,7 +18,7 @@ packages=(
   libbullet-dev libeigen3-dev liburdfdom-dev libassimp-dev nlohmann-json3-dev libopencv-dev libcli11-dev
   libonnx-dev libprotobuf-dev protobuf-compiler libopenblas-dev zlib1g-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-jsonschema
+  python3 python3-jsonschema libxml2-utils
   slurm-wlm munge
 )
 missing=()

@@ -31,7 +31,7 @@ TEST(MetricRegistry, ListsEveryIssueMetricByName) {
 
 TEST(MetricRegistry, RejectsDuplicates) {
   MetricRegistry r = MakeDefaultMetricRegistry();
-  EXPECT_THROW(r.Add(MetricInfo{"distance_m", "m", "again", Better::kNeither,
+  EXPECT_THROW(r.Add(MetricInfo{"distance_m", "m", "again", Better::kNeither, kNonNegative,
                                 [](const EpisodeRecord&) { return MetricValue::Of(0.0); }}),
                InternalError);
 }
@@ -47,10 +47,14 @@ TEST(MetricRegistry, ComputeAllGivesValuesOrStatusesNeverNaN) {
   EXPECT_NEAR(*m.at("lin_vel_error_mps").value, 0.1, 1e-12);
   EXPECT_NEAR(*m.at("lin_vel_error_mps.seg1").value, 0.1, 1e-12);
   EXPECT_FALSE(m.at("time_to_fall_s").has_value());
+  const MetricRegistry registry = MakeDefaultMetricRegistry();
   for (const auto& [name, v] : m) {
     if (v.has_value()) {
       EXPECT_TRUE(std::isfinite(*v.value)) << name;
       EXPECT_TRUE(v.status.empty()) << name;
+      // Within the range the registry declares (aggregate intervals are clamped to it).
+      EXPECT_GE(*v.value, registry.Find(name)->range.lower) << name;
+      EXPECT_LE(*v.value, registry.Find(name)->range.upper) << name;
     } else {
       EXPECT_FALSE(v.status.empty()) << name;
     }

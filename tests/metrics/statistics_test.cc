@@ -49,6 +49,39 @@ TEST(Statistics, WilsonInterval) {
   EXPECT_DOUBLE_EQ(a.upper, 1.0);
 }
 
+TEST(Statistics, McNemarExact) {
+  // By hand: 6 discordant pairs all one way: 2 · (1/2)^6 = 0.03125; five: 2 · (1/2)^5 = 0.0625.
+  EXPECT_DOUBLE_EQ(McNemarExactPValue(6, 0), 0.03125);
+  EXPECT_DOUBLE_EQ(McNemarExactPValue(0, 5), 0.0625);
+  // 7 against 2: 2 · (C(9,0) + C(9,1) + C(9,2)) / 2^9 = 2 · 46/512.
+  EXPECT_NEAR(McNemarExactPValue(7, 2), 0.1796875, 1e-12);
+  EXPECT_DOUBLE_EQ(McNemarExactPValue(1, 1), 1.0);  // 2 · 3/4 capped at 1
+  EXPECT_DOUBLE_EQ(McNemarExactPValue(0, 0), 1.0);
+  // Beyond where 2^n underflows a double; exact value from Python's fractions (sum of comb(1100, k), k ≤ 500).
+  EXPECT_NEAR(McNemarExactPValue(600, 500), 0.0028195449914364275, 1e-12);
+}
+
+TEST(Aggregate, BoundedMetricIntervalIsClampedToItsRange) {
+  // Three velocity errors, one far off: mean 0.21, t-interval 0.21 ± 4.3027 · s/√3 = [−0.6291, 1.0491] (by hand,
+  // s = stdev(0.01, 0.02, 0.60)); an error is ≥ 0, so the interval starts at 0.
+  const std::vector<MetricValue> v{MetricValue::Of(0.01), MetricValue::Of(0.02), MetricValue::Of(0.60)};
+  const MetricSummary unbounded = SummarizeMetric(v);
+  EXPECT_NEAR(*unbounded.ci_low, -0.6291, 1e-4);
+  const MetricSummary clamped = SummarizeMetric(v, kNonNegative);
+  EXPECT_DOUBLE_EQ(*clamped.ci_low, 0.0);
+  EXPECT_NEAR(*clamped.ci_high, 1.0491, 1e-4);
+  // The same values as fractions: the upper end stops at 1.
+  EXPECT_DOUBLE_EQ(*SummarizeMetric(v, kFraction).ci_high, 1.0);
+  // SummarizeMetricMaps takes each metric's range from the registry: lin_vel_error_mps is ≥ 0, joint_limit_margin_rad
+  // is unbounded (negative when a limit was passed).
+  MetricMap a{{"lin_vel_error_mps", MetricValue::Of(0.01)}, {"joint_limit_margin_rad", MetricValue::Of(0.01)}};
+  MetricMap b{{"lin_vel_error_mps", MetricValue::Of(0.02)}, {"joint_limit_margin_rad", MetricValue::Of(0.02)}};
+  MetricMap c{{"lin_vel_error_mps", MetricValue::Of(0.60)}, {"joint_limit_margin_rad", MetricValue::Of(0.60)}};
+  const auto maps = SummarizeMetricMaps({&a, &b, &c});
+  EXPECT_DOUBLE_EQ(*maps.at("lin_vel_error_mps").ci_low, 0.0);
+  EXPECT_NEAR(*maps.at("joint_limit_margin_rad").ci_low, -0.6291, 1e-4);
+}
+
 TEST(Aggregate, MissingValuesAreCountedNotAveraged) {
   const std::vector<MetricValue> v{MetricValue::Of(3.2), MetricValue::Missing("no fall"), MetricValue::Of(4.8),
                                    MetricValue::Missing("no fall")};

@@ -1,0 +1,129 @@
+#include "reports/compare_markdown.h"
+
+#include <cmath>
+#include <map>
+
+#include "reports/summary_md.h"
+
+namespace locobench::reports {
+namespace {
+
+std::string Opt(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
+
+std::string Cell(const AggregateKey& k) {
+  return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + " | " +
+         k.command;
+}
+
+std::string End(double v) { return std::isfinite(v) ? FormatSignificant(v) : (v < 0 ? "−∞" : "∞"); }
+
+std::string Threshold(const ThresholdBounds& b) {
+  const std::string point = b.threshold.difficulty ? FormatSignificant(b.point)
+                                                   : std::string(ToString(b.threshold.status));
+  return point + " [" + End(b.lower) + ", " + End(b.upper) + "]";
+}
+
+// At most `limit` ids, then how many more.
+std::string IdList(const std::vector<std::string>& ids, size_t limit = 5) {
+  std::string out;
+  for (size_t i = 0; i < ids.size() && i < limit; ++i) out += (i ? ", " : "") + std::string("`") + ids[i] + "`";
+  if (ids.size() > limit) out += " and " + std::to_string(ids.size() - limit) + " more";
+  return out;
+}
+
+std::string GateSection(const std::vector<GateCheck>& checks) {
+  std::map<std::string, std::map<CheckResult, int>> counts;  // rule → result → n
+  for (const GateCheck& c : checks) ++counts[c.rule][c.result];
+  int failed = 0;
+  for (const GateCheck& c : checks) failed += c.result == CheckResult::kFail;
+  std::string md = failed == 0 ? "**Verdict: pass** (" + std::to_string(checks.size()) + " checks, none failed)\n\n"
+                               : "**Verdict: regression** (" + std::to_string(failed) + " of " +
+                                     std::to_string(checks.size()) + " checks failed)\n\n";
+  md += "| rule | pass | fail | n/a |\n|---|---:|---:|---:|\n";
+  for (const auto& [rule, n] : counts) {
+    const auto get = [&n](CheckResult r) { return n.count(r) ? n.at(r) : 0; };
+    md += "| " + rule + " | " + std::to_string(get(CheckResult::kPass)) + " | " +
+          std::to_string(get(CheckResult::kFail)) + " | " + std::to_string(get(CheckResult::kNotApplicable)) + " |\n";
+  }
+  if (failed > 0) {
+    md += "\nFailed:\n\n| rule | cell | measured |\n|---|---|---|\n";
+    for (const GateCheck& c : checks) {
+      if (c.result == CheckResult::kFail) md += "| " + c.rule + " | " + c.subject + " | " + c.message + " |\n";
+    }
+  }
+  return md;
+}
+
+std::string SuccessSection(const Comparison& c) {
+  std::string md =
+      "\n## Success (paired, exact McNemar)\n\n"
+      "| robot | policy | terrain | difficulty | command | pairs | A | B | A only | B only | drop | p | errors A/B |\n"
+      "|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const CellComparison& cell : c.cells) {
+    const SuccessComparison& s = cell.success;
+    md += "| " + Cell(cell.key) + " | " + std::to_string(s.n) + " | " + Opt(s.rate_a) + " | " + Opt(s.rate_b) +
+          " | " + std::to_string(s.a_only) + " | " + std::to_string(s.b_only) + " | " + Opt(s.drop) + " | " +
+          FormatSignificant(s.p_value) + " | " + std::to_string(cell.errors_a) + "/" + std::to_string(cell.errors_b) +
+          (cell.unscored ? ", " + std::to_string(cell.unscored) + " unscored" : "") + " |\n";
+  }
+  return md;
+}
+
+std::string MetricSection(const Comparison& c) {
+  std::string md =
+      "\n## Metrics (paired differences B − A, 95 % t-interval)\n\n"
+      "| robot | policy | terrain | difficulty | command | metric | n | A | B | B − A [95 %] | verdict |\n"
+      "|---|---|---|---:|---|---|---:|---:|---:|---|---|\n";
+  bool any = false;
+  for (const CellComparison& cell : c.cells) {
+    for (const MetricComparison& m : cell.metrics) {
+      any = true;
+      std::string diff = Opt(m.mean_difference);
+      if (m.ci_low && m.ci_high) diff += " [" + FormatSignificant(*m.ci_low) + ", " + FormatSignificant(*m.ci_high) + "]";
+      md += "| " + Cell(cell.key) + " | " + m.metric + " | " + std::to_string(m.n) + " | " + Opt(m.mean_a) + " | " +
+            Opt(m.mean_b) + " | " + diff + " | " + m.verdict + " |\n";
+    }
+  }
+  return any ? md : "";
+}
+
+std::string ThresholdSection(const Comparison& c) {
+  if (c.thresholds.empty()) return "";
+  std::string md =
+      "\n## Thresholds (difficulty at 50 % success [interval])\n\n"
+      "| robot | policy | terrain | command | A | B | drop | intervals |\n|---|---|---|---|---|---|---:|---|\n";
+  for (const ThresholdComparison& t : c.thresholds) {
+    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + " | " + t.command + " | " + Threshold(t.a) +
+          " | " + Threshold(t.b) + " | " + FormatSignificant(t.drop) + " | " +
+          (t.significant ? "B below A" : "overlap") + " |\n";
+  }
+  return md;
+}
+
+std::string UnpairedSection(const Comparison& c) {
+  std::string md;
+  for (const AggregateKey& k : c.only_in_a) md += "- cell only in A: " + CellLabel(k) + "\n";
+  for (const AggregateKey& k : c.only_in_b) md += "- cell only in B: " + CellLabel(k) + "\n";
+  if (!c.unpaired_a.empty()) {
+    md += "- " + std::to_string(c.unpaired_a.size()) + " episodes of A without a partner: " + IdList(c.unpaired_a) + "\n";
+  }
+  if (!c.unpaired_b.empty()) {
+    md += "- " + std::to_string(c.unpaired_b.size()) + " episodes of B without a partner: " + IdList(c.unpaired_b) + "\n";
+  }
+  return md.empty() ? "" : "\n## Not compared\n\n" + md;
+}
+
+}  // namespace
+
+std::string ComparisonMarkdown(const Comparison& c, const std::vector<GateCheck>& checks) {
+  std::string md = "# locobench compare\n\nA (baseline): `" + c.a_label + "`, B (candidate): `" + c.b_label + "`; " +
+                   std::to_string(c.pairs()) + " episode pairs in " + std::to_string(c.cells.size()) + " cells.\n\n";
+  md += GateSection(checks);
+  md += SuccessSection(c);
+  md += MetricSection(c);
+  md += ThresholdSection(c);
+  md += UnpairedSection(c);
+  return md;
+}
+
+}  // namespace locobench::reports

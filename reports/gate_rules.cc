@@ -1,0 +1,203 @@
+#include "reports/gate_rules.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "common/error.h"
+#include "common/json_fields.h"
+#include "reports/summary_md.h"
+
+namespace locobench::reports {
+namespace {
+
+constexpr double kAlpha = 0.05;  // McNemar's level; the metric and threshold tests use 95 % intervals to match
+
+[[noreturn]] void BadRule(std::string_view text, const std::string& what) {
+  throw InputError("", "--fail-on", "'" + std::string(text) + "': " + what);
+}
+
+double ParseMagnitude(std::string_view text, std::string_view value) {
+  double v = 0.0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), v);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+    // A unit after the number ("0.01 m"): thresholds are in difficulty units until results.json carries physical ones.
+    if (error == std::errc() && end != value.data()) {
+      BadRule(text, "the magnitude must be a plain number (threshold_drop is in difficulty units, metric_worse in "
+                    "the metric's unit), got '" + std::string(value) + "'");
+    }
+    BadRule(text, "the magnitude must be a number, got '" + std::string(value) + "'");
+  }
+  if (!std::isfinite(v) || v < 0.0) BadRule(text, "the magnitude must be a finite number >= 0, got " + std::string(value));
+  return v;
+}
+
+std::string Signed(double v) { return (v >= 0.0 ? "+" : "") + FormatSignificant(v); }
+
+GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
+  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, ""};
+  const SuccessComparison& s = c.success;
+  if (!s.drop) {
+    check.result = CheckResult::kNotApplicable;
+    check.message = "no scored pair";
+    return check;
+  }
+  const bool large = *s.drop > rule.magnitude, significant = s.p_value < kAlpha;
+  check.result = large && significant ? CheckResult::kFail : CheckResult::kPass;
+  check.message = "success " + FormatSignificant(*s.rate_a) + " -> " + FormatSignificant(*s.rate_b) + " over " +
+                  std::to_string(s.n) + " pairs (drop " + FormatSignificant(*s.drop) + (large ? " > " : " <= ") +
+                  FormatSignificant(rule.magnitude) + "), McNemar p = " + FormatSignificant(s.p_value) + " on " +
+                  std::to_string(s.a_only) + "/" + std::to_string(s.b_only) + " discordant pairs" +
+                  (significant ? "" : " (not significant)");
+  return check;
+}
+
+GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
+  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, ""};
+  const MetricComparison* m = nullptr;
+  for (const MetricComparison& candidate : c.metrics) {
+    if (candidate.metric == rule.metric) m = &candidate;
+  }
+  LOCO_DEMAND(m != nullptr, "metric_worse: " + rule.metric + " was not compared");
+  if (!m->ci_low || !m->ci_high) {
+    check.result = CheckResult::kNotApplicable;
+    check.message = rule.metric + ": " + std::to_string(m->n) + " pairs with values, the test needs 2";
+    return check;
+  }
+  // Worsening in the metric's direction: the difference itself for lower-is-better metrics, its negative otherwise.
+  const double sign = m->better == metrics::Better::kLower ? 1.0 : -1.0;
+  const double worse_by = sign * *m->mean_difference;
+  const bool large = worse_by > rule.magnitude, significant = m->verdict == "worse";
+  check.result = large && significant ? CheckResult::kFail : CheckResult::kPass;
+  check.message = rule.metric + " " + FormatSignificant(*m->mean_a) + " -> " + FormatSignificant(*m->mean_b) +
+                  " over " + std::to_string(m->n) + " pairs: B - A = " + Signed(*m->mean_difference) + " [" +
+                  Signed(*m->ci_low) + ", " + Signed(*m->ci_high) + "], worse by " + Signed(worse_by) +
+                  (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) +
+                  (significant ? "" : " (not significantly worse)");
+  return check;
+}
+
+std::string Bounds(const ThresholdBounds& b) {
+  const auto end = [](double v) { return std::isfinite(v) ? FormatSignificant(v) : std::string(v < 0 ? "-inf" : "inf"); };
+  const std::string point = b.threshold.difficulty ? FormatSignificant(b.point)
+                                                   : std::string(ToString(b.threshold.status)) + " " +
+                                                         FormatSignificant(b.point);
+  return point + " [" + end(b.lower) + ", " + end(b.upper) + "]";
+}
+
+GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
+  GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + "/" + t.command,
+                  CheckResult::kPass, ""};
+  const bool large = t.drop > rule.magnitude;
+  check.result = large && t.significant ? CheckResult::kFail : CheckResult::kPass;
+  check.message = "50 % threshold " + Bounds(t.a) + " -> " + Bounds(t.b) + " (drop " + Signed(t.drop) +
+                  (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
+                  (t.significant ? "" : ", intervals overlap");
+  return check;
+}
+
+GateCheck ErrorCheck(const CellComparison& c) {
+  GateCheck check{"no_errors", RuleKind::kNoErrors, CellLabel(c.key), CheckResult::kPass, ""};
+  const bool errors = c.errors_a > 0 || c.errors_b > 0;
+  check.result = errors ? CheckResult::kFail : CheckResult::kPass;
+  check.message = std::to_string(c.errors_a) + " error episodes in A, " + std::to_string(c.errors_b) + " in B" +
+                  (errors ? ": their pairs were left out, the comparison of this cell is incomplete" : "");
+  return check;
+}
+
+}  // namespace
+
+std::string_view ToString(RuleKind kind) {
+  switch (kind) {
+    case RuleKind::kSuccessDrop: return "success_drop";
+    case RuleKind::kThresholdDrop: return "threshold_drop";
+    case RuleKind::kMetricWorse: return "metric_worse";
+    case RuleKind::kNoErrors: return "no_errors";
+  }
+  return "no_errors";
+}
+
+std::string_view ToString(CheckResult result) {
+  switch (result) {
+    case CheckResult::kPass: return "pass";
+    case CheckResult::kFail: return "fail";
+    case CheckResult::kNotApplicable: return "n/a";
+  }
+  return "n/a";
+}
+
+std::string KnownMetricNames(const metrics::MetricRegistry& registry) {
+  std::string names;
+  for (const metrics::MetricInfo& m : registry.metrics()) names += (names.empty() ? "" : ", ") + m.name;
+  return names + " (tracking errors also per command segment, NAME.seg<k>)";
+}
+
+std::string CellLabel(const AggregateKey& key) {
+  return key.robot + "/" + key.policy + "/" + key.terrain_type + "@" + FormatNumber(key.difficulty) + "/" + key.command;
+}
+
+GateRule ParseGateRule(std::string_view text, const metrics::MetricRegistry& registry) {
+  const size_t eq = text.find('=');
+  if (eq == std::string_view::npos) {
+    BadRule(text, "expected KIND=MAGNITUDE (success_drop=0.1, threshold_drop=0.1, metric_worse:METRIC=0.05)");
+  }
+  const std::string_view head = text.substr(0, eq);
+  GateRule rule;
+  rule.text = std::string(text);
+  const size_t colon = head.find(':');
+  const std::string_view kind = head.substr(0, colon);
+  if (kind == "success_drop") {
+    rule.kind = RuleKind::kSuccessDrop;
+  } else if (kind == "threshold_drop") {
+    rule.kind = RuleKind::kThresholdDrop;
+  } else if (kind == "metric_worse") {
+    rule.kind = RuleKind::kMetricWorse;
+  } else {
+    BadRule(text, "unknown rule '" + std::string(kind) + "'; rules: success_drop, threshold_drop, metric_worse:METRIC");
+  }
+  if (rule.kind == RuleKind::kMetricWorse) {
+    if (colon == std::string_view::npos || colon + 1 == head.size()) BadRule(text, "metric_worse needs a metric: metric_worse:METRIC=X");
+    rule.metric = std::string(head.substr(colon + 1));
+    const metrics::MetricInfo* info = registry.Find(rule.metric);
+    if (info == nullptr) BadRule(text, "unknown metric '" + rule.metric + "'; known: " + KnownMetricNames(registry));
+    if (info->better == metrics::Better::kNeither) {
+      BadRule(text, rule.metric + " has no better direction; compare it with --metric instead");
+    }
+  } else if (colon != std::string_view::npos) {
+    BadRule(text, std::string(kind) + " takes no metric");
+  }
+  rule.magnitude = ParseMagnitude(text, text.substr(eq + 1));
+  return rule;
+}
+
+std::vector<GateRule> DefaultGateRules(const metrics::MetricRegistry& registry) {
+  std::vector<GateRule> rules;
+  for (const char* text : {"success_drop=0.1", "threshold_drop=0.1", "metric_worse:lin_vel_error_mps=0.05",
+                           "metric_worse:yaw_rate_error_radps=0.1"}) {
+    rules.push_back(ParseGateRule(text, registry));
+  }
+  return rules;
+}
+
+bool GatePassed(const std::vector<GateCheck>& checks) {
+  for (const GateCheck& c : checks) {
+    if (c.result == CheckResult::kFail) return false;
+  }
+  return true;
+}
+
+std::vector<GateCheck> EvaluateGate(const Comparison& comparison, const std::vector<GateRule>& rules) {
+  std::vector<GateCheck> checks;
+  for (const CellComparison& c : comparison.cells) checks.push_back(ErrorCheck(c));
+  for (const GateRule& rule : rules) {
+    if (rule.kind == RuleKind::kThresholdDrop) {
+      for (const ThresholdComparison& t : comparison.thresholds) checks.push_back(ThresholdCheck(rule, t));
+      continue;
+    }
+    for (const CellComparison& c : comparison.cells) {
+      checks.push_back(rule.kind == RuleKind::kSuccessDrop ? SuccessCheck(rule, c) : MetricCheck(rule, c));
+    }
+  }
+  return checks;
+}
+
+}  // namespace locobench::reports

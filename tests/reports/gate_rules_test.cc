@@ -1,0 +1,191 @@
+// The gate's rules (reports/gate_rules.h): parsing, validation, and each rule on both sides of its magnitude.
+#include "reports/gate_rules.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "paired_episodes.h"
+
+namespace locobench::reports {
+namespace {
+
+using testing::EpisodeSketch;
+using testing::MakeCell;
+using testing::MakeEpisode;
+using testing::MakeSweep;
+
+const metrics::MetricRegistry& Registry() {
+  static const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
+  return registry;
+}
+
+GateRule Rule(const std::string& text) { return ParseGateRule(text, Registry()); }
+
+std::string ParseError(const std::string& text) {
+  try {
+    Rule(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The results of the checks of one rule, in cell order.
+std::vector<CheckResult> Results(const std::vector<GateCheck>& checks, const std::string& rule) {
+  std::vector<CheckResult> out;
+  for (const GateCheck& c : checks) {
+    if (c.rule == rule) out.push_back(c.result);
+  }
+  return out;
+}
+
+using R = CheckResult;
+
+TEST(GateRules, ParsesTheThreeKinds) {
+  const GateRule s = Rule("success_drop=0.1");
+  EXPECT_EQ(s.kind, RuleKind::kSuccessDrop);
+  EXPECT_DOUBLE_EQ(s.magnitude, 0.1);
+  const GateRule t = Rule("threshold_drop=0");
+  EXPECT_EQ(t.kind, RuleKind::kThresholdDrop);
+  EXPECT_DOUBLE_EQ(t.magnitude, 0.0);
+  const GateRule m = Rule("metric_worse:foot_clearance_m.FL=0.005");
+  EXPECT_EQ(m.kind, RuleKind::kMetricWorse);
+  EXPECT_EQ(m.metric, "foot_clearance_m.FL");
+  EXPECT_DOUBLE_EQ(m.magnitude, 0.005);
+  EXPECT_EQ(m.text, "metric_worse:foot_clearance_m.FL=0.005");
+  EXPECT_EQ(Rule("metric_worse:lin_vel_error_mps.seg2=1e-2").metric, "lin_vel_error_mps.seg2");
+  EXPECT_EQ(DefaultGateRules(Registry()).size(), 4u);
+}
+
+TEST(GateRules, BadRulesNameWhatIsWrong) {
+  EXPECT_EQ(ParseError("succes_drop=0.1"),
+            "--fail-on: 'succes_drop=0.1': unknown rule 'succes_drop'; rules: success_drop, threshold_drop, "
+            "metric_worse:METRIC");
+  EXPECT_EQ(ParseError("success_drop"), "--fail-on: 'success_drop': expected KIND=MAGNITUDE (success_drop=0.1, "
+                                        "threshold_drop=0.1, metric_worse:METRIC=0.05)");
+  EXPECT_EQ(ParseError("success_drop=ten"), "--fail-on: 'success_drop=ten': the magnitude must be a number, got 'ten'");
+  EXPECT_EQ(ParseError("success_drop="), "--fail-on: 'success_drop=': the magnitude must be a number, got ''");
+  EXPECT_EQ(ParseError("success_drop=-0.1"),
+            "--fail-on: 'success_drop=-0.1': the magnitude must be a finite number >= 0, got -0.1");
+  EXPECT_EQ(ParseError("success_drop=inf"),
+            "--fail-on: 'success_drop=inf': the magnitude must be a finite number >= 0, got inf");
+  EXPECT_NE(ParseError("threshold_drop=0.01 m").find("the magnitude must be a plain number (threshold_drop is in "
+                                                     "difficulty units"),
+            std::string::npos);
+  EXPECT_EQ(ParseError("success_drop:fell=0.1"), "--fail-on: 'success_drop:fell=0.1': success_drop takes no metric");
+  EXPECT_EQ(ParseError("metric_worse=0.1"),
+            "--fail-on: 'metric_worse=0.1': metric_worse needs a metric: metric_worse:METRIC=X");
+  const std::string unknown = ParseError("metric_worse:vel_error_xy=0.02");
+  EXPECT_EQ(unknown.rfind("--fail-on: 'metric_worse:vel_error_xy=0.02': unknown metric 'vel_error_xy'; known: "
+                          "lin_vel_error_mps, lin_vel_error_rms_mps,",
+                          0),
+            0u)
+      << unknown;
+  EXPECT_EQ(ParseError("metric_worse:distance_m=1"),
+            "--fail-on: 'metric_worse:distance_m=1': distance_m has no better direction; compare it with --metric "
+            "instead");
+}
+
+TEST(GateRules, SuccessDropOnBothSidesOfItsMagnitude) {
+  // Cell flat: 10 → 4 of 10 (drop 0.6, p = 0.03125). Cell rough: 10 → 5 of 10 (drop 0.5, p = 0.0625: not
+  // significant at 5 %, whatever the magnitude).
+  std::vector<EpisodeRow> a = MakeCell(10, 0), b = MakeCell(10, 6);
+  testing::Append(&a, MakeCell(10, 0, "builtin:trot", 0.0, "rough"));
+  testing::Append(&b, MakeCell(10, 5, "builtin:trot", 0.0, "rough"));
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {});
+  ASSERT_EQ(c.cells.size(), 2u);  // flat, rough (key order)
+  const std::vector<GateCheck> checks =
+      EvaluateGate(c, {Rule("success_drop=0.5"), Rule("success_drop=0.6"), Rule("success_drop=0")});
+  EXPECT_EQ(Results(checks, "success_drop=0.5"), (std::vector<R>{R::kFail, R::kPass}));
+  EXPECT_EQ(Results(checks, "success_drop=0.6"), (std::vector<R>{R::kPass, R::kPass}));  // 0.6 is not > 0.6
+  EXPECT_EQ(Results(checks, "success_drop=0"), (std::vector<R>{R::kFail, R::kPass}));
+  EXPECT_FALSE(GatePassed(checks));
+  EXPECT_EQ(checks[2].message,
+            "success 1.00 -> 0.400 over 10 pairs (drop 0.600 > 0.500), McNemar p = 0.0313 on 6/0 discordant pairs");
+  EXPECT_TRUE(GatePassed(EvaluateGate(c, {Rule("success_drop=0.6")})));
+}
+
+TEST(GateRules, MetricWorseOnBothSidesOfItsMagnitude) {
+  // Velocity error up by 0.10, 0.12, 0.14, 0.16 (mean 0.13, 95 % interval [0.0889, 0.1711]: significant);
+  // foot_clearance_m (higher is better) down by 0.01 on each seed: worse by 0.01 exactly, interval [0.01, 0.01].
+  const double added[] = {0.10, 0.12, 0.14, 0.16};
+  std::vector<EpisodeRow> a, b;
+  for (int s = 0; s < 4; ++s) {
+    EpisodeSketch e{.seed = static_cast<std::uint64_t>(s)};
+    e.metrics = {{"lin_vel_error_mps", 0.2 + 0.1 * s}, {"foot_clearance_m", 0.05}};
+    a.push_back(MakeEpisode(e));
+    e.metrics = {{"lin_vel_error_mps", 0.2 + 0.1 * s + added[s]}, {"foot_clearance_m", 0.04}};
+    b.push_back(MakeEpisode(e));
+  }
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps", "foot_clearance_m"});
+  const std::vector<GateCheck> checks =
+      EvaluateGate(c, {Rule("metric_worse:lin_vel_error_mps=0.12"), Rule("metric_worse:lin_vel_error_mps=0.14"),
+                       Rule("metric_worse:foot_clearance_m=0.005"), Rule("metric_worse:foot_clearance_m=0.02")});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0.12"), std::vector<R>{R::kFail});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0.14"), std::vector<R>{R::kPass});
+  EXPECT_EQ(Results(checks, "metric_worse:foot_clearance_m=0.005"), std::vector<R>{R::kFail});
+  EXPECT_EQ(Results(checks, "metric_worse:foot_clearance_m=0.02"), std::vector<R>{R::kPass});
+  // Better is never a regression: the reverse comparison passes at magnitude 0.
+  const Comparison reverse = CompareEpisodes({"B", &b, ""}, {"A", &a, ""}, {"lin_vel_error_mps"});
+  EXPECT_TRUE(GatePassed(EvaluateGate(reverse, {Rule("metric_worse:lin_vel_error_mps=0")})));
+}
+
+TEST(GateRules, MetricWorseNeedsSignificance) {
+  // Differences +0.3, −0.1, +0.2: mean 0.1333, but the interval (±0.52) contains 0: not a regression at any magnitude.
+  const double da[] = {0.3, -0.1, 0.2};
+  std::vector<EpisodeRow> a, b;
+  for (int s = 0; s < 3; ++s) {
+    EpisodeSketch e{.seed = static_cast<std::uint64_t>(s)};
+    e.metrics = {{"lin_vel_error_mps", 0.5}};
+    a.push_back(MakeEpisode(e));
+    e.metrics = {{"lin_vel_error_mps", 0.5 + da[s]}};
+    b.push_back(MakeEpisode(e));
+  }
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"});
+  const std::vector<GateCheck> checks = EvaluateGate(c, {Rule("metric_worse:lin_vel_error_mps=0")});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kPass});
+  EXPECT_NE(checks.back().message.find("(not significantly worse)"), std::string::npos) << checks.back().message;
+}
+
+TEST(GateRules, ThresholdDropOnBothSidesOfItsMagnitude) {
+  // compare_test.cc works these out: 0.75 [0.654, 0.846] → 0.25 [0.154, 0.346] (drop 0.5, significant);
+  // → 0.643 [0.342, 0.819] (drop 0.107, overlapping: never a failure).
+  const std::vector<EpisodeRow> a = MakeSweep({0, 0, 10}), b = MakeSweep({0, 10, 10}), c = MakeSweep({0, 3, 10});
+  const Comparison ab = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {});
+  EXPECT_EQ(Results(EvaluateGate(ab, {Rule("threshold_drop=0.4")}), "threshold_drop=0.4"), std::vector<R>{R::kFail});
+  EXPECT_EQ(Results(EvaluateGate(ab, {Rule("threshold_drop=0.6")}), "threshold_drop=0.6"), std::vector<R>{R::kPass});
+  const Comparison ac = CompareEpisodes({"A", &a, ""}, {"C", &c, ""}, {});
+  const std::vector<GateCheck> checks = EvaluateGate(ac, {Rule("threshold_drop=0")});
+  EXPECT_EQ(Results(checks, "threshold_drop=0"), std::vector<R>{R::kPass});
+  EXPECT_EQ(checks.back().subject, "go1/builtin:trot/stairs/forward");
+  EXPECT_NE(checks.back().message.find("intervals overlap"), std::string::npos) << checks.back().message;
+}
+
+TEST(GateRules, ErrorEpisodesFailTheirCell) {
+  std::vector<EpisodeRow> b = MakeCell(3, 0);
+  b[2] = MakeEpisode(EpisodeSketch{.seed = 2, .status = EpisodeStatus::kError});
+  const std::vector<EpisodeRow> a = MakeCell(3, 0);
+  const std::vector<GateCheck> checks = EvaluateGate(CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {}), {});
+  ASSERT_EQ(checks.size(), 1u);  // no rules: only no_errors
+  EXPECT_EQ(checks[0].rule, "no_errors");
+  EXPECT_EQ(checks[0].result, R::kFail);
+  EXPECT_EQ(checks[0].subject, "go1/builtin:trot/flat@0/forward");
+  EXPECT_FALSE(GatePassed(checks));
+  EXPECT_TRUE(GatePassed(EvaluateGate(CompareEpisodes({"A", &a, ""}, {"A", &a, ""}, {}), {})));
+}
+
+TEST(GateRules, ChecksWithoutDataAreNotApplicable) {
+  // One seed: a metric test needs two pairs.
+  EpisodeSketch e;
+  e.metrics = {{"lin_vel_error_mps", 0.1}};
+  const std::vector<EpisodeRow> a{MakeEpisode(e)};
+  e.metrics = {{"lin_vel_error_mps", 0.9}};
+  const std::vector<EpisodeRow> b{MakeEpisode(e)};
+  const std::vector<GateCheck> checks =
+      EvaluateGate(CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"}), {Rule("metric_worse:lin_vel_error_mps=0")});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kNotApplicable});
+  EXPECT_TRUE(GatePassed(checks));
+}
+
+}  // namespace
+}  // namespace locobench::reports
