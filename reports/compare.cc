@@ -61,7 +61,11 @@ MetricComparison CompareMetric(const std::string& name, const std::vector<Pair>&
                                const metrics::MetricRegistry& registry) {
   MetricComparison m;
   m.metric = name;
-  if (const metrics::MetricInfo* info = registry.Find(name)) m.better = info->better;
+  metrics::MetricRange range = metrics::kUnbounded;
+  if (const metrics::MetricInfo* info = registry.Find(name)) {
+    m.better = info->better;
+    range = info->range;
+  }
   std::vector<double> a, b, d;
   for (const Pair& p : scored) {
     const auto ia = p.a->metrics.find(name), ib = p.b->metrics.find(name);
@@ -80,9 +84,11 @@ MetricComparison CompareMetric(const std::string& name, const std::vector<Pair>&
     m.verdict = "n/a";
     return m;
   }
+  // A difference of a bounded metric lies within ±(upper − lower): a fraction's within [−1, 1].
+  const double span = range.upper - range.lower;
   const metrics::Interval ci = metrics::MeanInterval95(d);
-  m.ci_low = ci.lower;
-  m.ci_high = ci.upper;
+  m.ci_low = std::max(ci.lower, -span);
+  m.ci_high = std::min(ci.upper, span);
   if (ci.lower <= 0.0 && ci.upper >= 0.0) {
     m.verdict = "same";
   } else if (m.better == metrics::Better::kNeither) {
@@ -101,8 +107,10 @@ std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool
     if (!side.policy.empty() && e.policy != side.policy) continue;
     if (!index.emplace(PairingKey(e, across_policies), &e).second) {
       throw InputError(side.label, "episodes",
-                       across_policies ? "two episodes of policy " + side.policy + " share robot, terrain, difficulty, "
-                                             "command and seed (" + e.id + "): they cannot be paired"
+                       across_policies ? "two episodes of policy " + side.policy +
+                                             " share robot, terrain, difficulty, "
+                                             "command and seed (" +
+                                             e.id + "): they cannot be paired"
                                        : "episode id " + e.id + " appears twice: the results cannot be paired");
     }
   }
@@ -147,7 +155,11 @@ std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRo
         tb->second.status == metrics::ThresholdStatus::kNoData) {
       continue;
     }
-    ThresholdComparison c{t.robot, t.policy, t.terrain_type, t.command, BoundThreshold(t.threshold, curves_a.at(key)),
+    ThresholdComparison c{t.robot,
+                          t.policy,
+                          t.terrain_type,
+                          t.command,
+                          BoundThreshold(t.threshold, curves_a.at(key)),
                           BoundThreshold(tb->second, curves_b.at(key))};
     c.drop = c.a.point - c.b.point;
     c.significant = c.b.upper < c.a.lower;
@@ -173,8 +185,8 @@ ThresholdBounds BoundThreshold(const metrics::Threshold& threshold, const std::v
   std::sort(points.begin(), points.end(),
             [](const AggregateRow* x, const AggregateRow* y) { return x->key.difficulty < y->key.difficulty; });
   const double d_min = points.front()->key.difficulty, d_max = points.back()->key.difficulty;
-  const metrics::Interval first = metrics::WilsonInterval(points.front()->success_rate.successes,
-                                                          points.front()->success_rate.n);
+  const metrics::Interval first =
+      metrics::WilsonInterval(points.front()->success_rate.successes, points.front()->success_rate.n);
   ThresholdBounds b;
   b.threshold = threshold;
   if (threshold.difficulty) {

@@ -16,7 +16,8 @@
 //   success: success = the episode's "success" metric ≥ 0.5 (as the aggregates count it); rates of A and B, drop =
 //     rate_A − rate_B, and the exact McNemar p-value of the discordant pairs (metrics/statistics.h).
 //   each metric: the pairs where both have a value; mean_A, mean_B, and the mean of the differences d = B − A with
-//     its 95 % Student-t interval (the paired t-interval: MeanInterval95 of the d's). "better"/"worse" when the
+//     its 95 % Student-t interval (the paired t-interval: MeanInterval95 of the d's; for a metric bounded to
+//     [lo, hi] by its MetricRange, cut to ±(hi − lo), the values a difference can take). "better"/"worse" when the
 //     interval excludes 0 and the metric has a direction (metrics::Better), "changed" when it has none, "same" when
 //     the interval contains 0, "n/a" with fewer than two pairs.
 // Thresholds: per robot × policy × terrain × command curve, the 50 % success threshold of each side recomputed from
@@ -35,24 +36,24 @@ namespace locobench::reports {
 
 // One side of a comparison: the episodes and how to name them.
 struct CompareSide {
-  std::string label;                    // the results path, shown in reports
+  std::string label;  // the results path, shown in reports
   const std::vector<EpisodeRow>* episodes = nullptr;
-  std::string policy;                   // two-policy comparisons: only this policy's episodes; "" = every episode
+  std::string policy;  // two-policy comparisons: only this policy's episodes; "" = every episode
 };
 
 struct SuccessComparison {
-  int n = 0;                // scored pairs
+  int n = 0;  // scored pairs
   int successes_a = 0, successes_b = 0;
-  int a_only = 0;           // pairs where A succeeded and B did not (McNemar's b)
-  int b_only = 0;           // … and the other way (c)
+  int a_only = 0;                              // pairs where A succeeded and B did not (McNemar's b)
+  int b_only = 0;                              // … and the other way (c)
   std::optional<double> rate_a, rate_b, drop;  // drop = rate_a − rate_b; missing when n = 0
-  double p_value = 1.0;     // exact two-sided McNemar
+  double p_value = 1.0;                        // exact two-sided McNemar
 };
 
 struct MetricComparison {
   std::string metric;
   metrics::Better better = metrics::Better::kNeither;
-  int n = 0;  // scored pairs where both episodes have a value
+  int n = 0;                                              // scored pairs where both episodes have a value
   std::optional<double> mean_a, mean_b, mean_difference;  // difference: B − A
   std::optional<double> ci_low, ci_high;                  // 95 % paired t-interval of the difference; n ≥ 2
   std::string verdict;                                    // "better", "worse", "changed", "same", "n/a"

@@ -19,9 +19,15 @@ Json CellJson(const AggregateKey& k) {
 }
 
 Json SuccessJson(const SuccessComparison& s) {
-  return Json{{"n", s.n},         {"successes_a", s.successes_a}, {"successes_b", s.successes_b},
-              {"a_only", s.a_only}, {"b_only", s.b_only},         {"rate_a", Number(s.rate_a)},
-              {"rate_b", Number(s.rate_b)}, {"drop", Number(s.drop)}, {"p_value", s.p_value}};
+  return Json{{"n", s.n},
+              {"successes_a", s.successes_a},
+              {"successes_b", s.successes_b},
+              {"a_only", s.a_only},
+              {"b_only", s.b_only},
+              {"rate_a", Number(s.rate_a)},
+              {"rate_b", Number(s.rate_b)},
+              {"drop", Number(s.drop)},
+              {"p_value", s.p_value}};
 }
 
 Json MetricJson(const MetricComparison& m) {

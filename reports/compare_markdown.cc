@@ -18,8 +18,8 @@ std::string Cell(const AggregateKey& k) {
 std::string End(double v) { return std::isfinite(v) ? FormatSignificant(v) : (v < 0 ? "−∞" : "∞"); }
 
 std::string Threshold(const ThresholdBounds& b) {
-  const std::string point = b.threshold.difficulty ? FormatSignificant(b.point)
-                                                   : std::string(ToString(b.threshold.status));
+  const std::string point =
+      b.threshold.difficulty ? FormatSignificant(b.point) : std::string(ToString(b.threshold.status));
   return point + " [" + End(b.lower) + ", " + End(b.upper) + "]";
 }
 
@@ -32,15 +32,20 @@ std::string IdList(const std::vector<std::string>& ids, size_t limit = 5) {
 }
 
 std::string GateSection(const std::vector<GateCheck>& checks) {
+  std::vector<std::string> rules;                            // in the checks' order: no_errors, then the rules as given
   std::map<std::string, std::map<CheckResult, int>> counts;  // rule → result → n
-  for (const GateCheck& c : checks) ++counts[c.rule][c.result];
+  for (const GateCheck& c : checks) {
+    if (!counts.count(c.rule)) rules.push_back(c.rule);
+    ++counts[c.rule][c.result];
+  }
   int failed = 0;
   for (const GateCheck& c : checks) failed += c.result == CheckResult::kFail;
   std::string md = failed == 0 ? "**Verdict: pass** (" + std::to_string(checks.size()) + " checks, none failed)\n\n"
                                : "**Verdict: regression** (" + std::to_string(failed) + " of " +
                                      std::to_string(checks.size()) + " checks failed)\n\n";
   md += "| rule | pass | fail | n/a |\n|---|---:|---:|---:|\n";
-  for (const auto& [rule, n] : counts) {
+  for (const std::string& rule : rules) {
+    const std::map<CheckResult, int>& n = counts.at(rule);
     const auto get = [&n](CheckResult r) { return n.count(r) ? n.at(r) : 0; };
     md += "| " + rule + " | " + std::to_string(get(CheckResult::kPass)) + " | " +
           std::to_string(get(CheckResult::kFail)) + " | " + std::to_string(get(CheckResult::kNotApplicable)) + " |\n";
@@ -61,8 +66,8 @@ std::string SuccessSection(const Comparison& c) {
       "|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const CellComparison& cell : c.cells) {
     const SuccessComparison& s = cell.success;
-    md += "| " + Cell(cell.key) + " | " + std::to_string(s.n) + " | " + Opt(s.rate_a) + " | " + Opt(s.rate_b) +
-          " | " + std::to_string(s.a_only) + " | " + std::to_string(s.b_only) + " | " + Opt(s.drop) + " | " +
+    md += "| " + Cell(cell.key) + " | " + std::to_string(s.n) + " | " + Opt(s.rate_a) + " | " + Opt(s.rate_b) + " | " +
+          std::to_string(s.a_only) + " | " + std::to_string(s.b_only) + " | " + Opt(s.drop) + " | " +
           FormatSignificant(s.p_value) + " | " + std::to_string(cell.errors_a) + "/" + std::to_string(cell.errors_b) +
           (cell.unscored ? ", " + std::to_string(cell.unscored) + " unscored" : "") + " |\n";
   }
@@ -79,7 +84,8 @@ std::string MetricSection(const Comparison& c) {
     for (const MetricComparison& m : cell.metrics) {
       any = true;
       std::string diff = Opt(m.mean_difference);
-      if (m.ci_low && m.ci_high) diff += " [" + FormatSignificant(*m.ci_low) + ", " + FormatSignificant(*m.ci_high) + "]";
+      if (m.ci_low && m.ci_high)
+        diff += " [" + FormatSignificant(*m.ci_low) + ", " + FormatSignificant(*m.ci_high) + "]";
       md += "| " + Cell(cell.key) + " | " + m.metric + " | " + std::to_string(m.n) + " | " + Opt(m.mean_a) + " | " +
             Opt(m.mean_b) + " | " + diff + " | " + m.verdict + " |\n";
     }
@@ -105,10 +111,12 @@ std::string UnpairedSection(const Comparison& c) {
   for (const AggregateKey& k : c.only_in_a) md += "- cell only in A: " + CellLabel(k) + "\n";
   for (const AggregateKey& k : c.only_in_b) md += "- cell only in B: " + CellLabel(k) + "\n";
   if (!c.unpaired_a.empty()) {
-    md += "- " + std::to_string(c.unpaired_a.size()) + " episodes of A without a partner: " + IdList(c.unpaired_a) + "\n";
+    md +=
+        "- " + std::to_string(c.unpaired_a.size()) + " episodes of A without a partner: " + IdList(c.unpaired_a) + "\n";
   }
   if (!c.unpaired_b.empty()) {
-    md += "- " + std::to_string(c.unpaired_b.size()) + " episodes of B without a partner: " + IdList(c.unpaired_b) + "\n";
+    md +=
+        "- " + std::to_string(c.unpaired_b.size()) + " episodes of B without a partner: " + IdList(c.unpaired_b) + "\n";
   }
   return md.empty() ? "" : "\n## Not compared\n\n" + md;
 }

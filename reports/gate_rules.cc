@@ -22,16 +22,23 @@ double ParseMagnitude(std::string_view text, std::string_view value) {
   if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
     // A unit after the number ("0.01 m"): thresholds are in difficulty units until results.json carries physical ones.
     if (error == std::errc() && end != value.data()) {
-      BadRule(text, "the magnitude must be a plain number (threshold_drop is in difficulty units, metric_worse in "
-                    "the metric's unit), got '" + std::string(value) + "'");
+      BadRule(text,
+              "the magnitude must be a plain number (threshold_drop is in difficulty units, metric_worse in "
+              "the metric's unit), got '" +
+                  std::string(value) + "'");
     }
     BadRule(text, "the magnitude must be a number, got '" + std::string(value) + "'");
   }
-  if (!std::isfinite(v) || v < 0.0) BadRule(text, "the magnitude must be a finite number >= 0, got " + std::string(value));
+  if (!std::isfinite(v) || v < 0.0)
+    BadRule(text, "the magnitude must be a finite number >= 0, got " + std::string(value));
   return v;
 }
 
-std::string Signed(double v) { return (v >= 0.0 ? "+" : "") + FormatSignificant(v); }
+std::string Signed(double v) {
+  std::string text = FormatSignificant(v);
+  if (v >= 0.0) text.insert(text.begin(), '+');
+  return text;
+}
 
 GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
   GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, ""};
@@ -77,10 +84,12 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
 }
 
 std::string Bounds(const ThresholdBounds& b) {
-  const auto end = [](double v) { return std::isfinite(v) ? FormatSignificant(v) : std::string(v < 0 ? "-inf" : "inf"); };
-  const std::string point = b.threshold.difficulty ? FormatSignificant(b.point)
-                                                   : std::string(ToString(b.threshold.status)) + " " +
-                                                         FormatSignificant(b.point);
+  const auto end = [](double v) {
+    return std::isfinite(v) ? FormatSignificant(v) : std::string(v < 0 ? "-inf" : "inf");
+  };
+  const std::string point = b.threshold.difficulty
+                                ? FormatSignificant(b.point)
+                                : std::string(ToString(b.threshold.status)) + " " + FormatSignificant(b.point);
   return point + " [" + end(b.lower) + ", " + end(b.upper) + "]";
 }
 
@@ -108,19 +117,26 @@ GateCheck ErrorCheck(const CellComparison& c) {
 
 std::string_view ToString(RuleKind kind) {
   switch (kind) {
-    case RuleKind::kSuccessDrop: return "success_drop";
-    case RuleKind::kThresholdDrop: return "threshold_drop";
-    case RuleKind::kMetricWorse: return "metric_worse";
-    case RuleKind::kNoErrors: return "no_errors";
+    case RuleKind::kSuccessDrop:
+      return "success_drop";
+    case RuleKind::kThresholdDrop:
+      return "threshold_drop";
+    case RuleKind::kMetricWorse:
+      return "metric_worse";
+    case RuleKind::kNoErrors:
+      return "no_errors";
   }
   return "no_errors";
 }
 
 std::string_view ToString(CheckResult result) {
   switch (result) {
-    case CheckResult::kPass: return "pass";
-    case CheckResult::kFail: return "fail";
-    case CheckResult::kNotApplicable: return "n/a";
+    case CheckResult::kPass:
+      return "pass";
+    case CheckResult::kFail:
+      return "fail";
+    case CheckResult::kNotApplicable:
+      return "n/a";
   }
   return "n/a";
 }
@@ -155,7 +171,8 @@ GateRule ParseGateRule(std::string_view text, const metrics::MetricRegistry& reg
     BadRule(text, "unknown rule '" + std::string(kind) + "'; rules: success_drop, threshold_drop, metric_worse:METRIC");
   }
   if (rule.kind == RuleKind::kMetricWorse) {
-    if (colon == std::string_view::npos || colon + 1 == head.size()) BadRule(text, "metric_worse needs a metric: metric_worse:METRIC=X");
+    if (colon == std::string_view::npos || colon + 1 == head.size())
+      BadRule(text, "metric_worse needs a metric: metric_worse:METRIC=X");
     rule.metric = std::string(head.substr(colon + 1));
     const metrics::MetricInfo* info = registry.Find(rule.metric);
     if (info == nullptr) BadRule(text, "unknown metric '" + rule.metric + "'; known: " + KnownMetricNames(registry));

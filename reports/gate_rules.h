@@ -48,7 +48,7 @@ enum class CheckResult { kPass, kFail, kNotApplicable };
 std::string_view ToString(CheckResult result);  // "pass", "fail", "n/a"
 
 struct GateCheck {
-  std::string rule;     // GateRule::text, or "no_errors"
+  std::string rule;  // GateRule::text, or "no_errors"
   RuleKind kind = RuleKind::kNoErrors;
   std::string subject;  // the cell ("go1/builtin:trot/flat@0/forward_0.5") or curve ("go1/builtin:trot/stairs/fwd")
   CheckResult result = CheckResult::kPass;

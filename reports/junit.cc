@@ -32,15 +32,31 @@ std::string EscapeXml(std::string_view text) {
   for (const char ch : text) {
     const auto byte = static_cast<unsigned char>(ch);
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       // Kept as references so that attribute values keep them (a parser normalises literal ones to spaces).
-      case '\n': out += "&#10;"; break;
-      case '\t': out += "&#9;"; break;
-      case '\r': out += "&#13;"; break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
       default:
         if (byte < 0x20) {
           out += "\xEF\xBF\xBD";  // U+FFFD: XML 1.0 has no way to write the other control characters
@@ -61,8 +77,8 @@ std::string JunitXml(const std::vector<GateCheck>& checks) {
     by_rule[c.rule].push_back(&c);
     all.push_back(&c);
   }
-  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" +
-                    Attributes("locobench compare", Count(all)) + ">\n";
+  std::string xml =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" + Attributes("locobench compare", Count(all)) + ">\n";
   for (const std::string& rule : rules) {
     const std::vector<const GateCheck*>& cases = by_rule.at(rule);
     xml += "  <testsuite" + Attributes(rule, Count(cases)) + ">\n";

@@ -66,8 +66,8 @@ TEST(CompareCli, WritesJunitAndJson) {
   const ShellResult r =
       Locobench("compare " + f.base + " " + f.regressed + " --junit " + junit + " --json " + json_path);
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  const ShellResult lint =
-      testing::Shell("xmllint --noout --schema " + std::string(LOCOBENCH_SOURCE_DIR) + "/tests/fixtures/junit.xsd " + junit);
+  const ShellResult lint = testing::Shell("xmllint --noout --schema " + std::string(LOCOBENCH_SOURCE_DIR) +
+                                          "/tests/fixtures/junit.xsd " + junit);
   EXPECT_EQ(lint.exit_code, 0) << lint.output;
   const std::string xml = testing::ReadText(junit);
   EXPECT_NE(xml.find("<testsuite name=\"success_drop=0.1\" tests=\"1\" failures=\"1\""), std::string::npos) << xml;
@@ -84,8 +84,7 @@ TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
   const Fixture f = MakeFixture("compare-bad");
   ShellResult r = Locobench("compare " + f.base + " " + (f.dir / "nothing").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("error: " + (f.dir / "nothing").string() + ": no such results file"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("error: " + (f.dir / "nothing").string() + ": no such results file"), std::string::npos)
       << r.output;
   std::ofstream(f.dir / "broken.json") << "{\"episodes\": [";
   r = Locobench("compare " + f.base + " " + (f.dir / "broken.json").string());
@@ -109,7 +108,8 @@ TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
       WriteResults(f.dir / "rough", reports::testing::MakeCell(3, 0, "builtin:trot", 0.0, "rough"));
   r = Locobench("compare " + f.base + " " + rough);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("no episode pairs in common with " + f.base + "/results.json (A has 10 episodes, B 3; "
+  EXPECT_NE(r.output.find("no episode pairs in common with " + f.base +
+                          "/results.json (A has 10 episodes, B 3; "
                           "pairs need the same episode id)"),
             std::string::npos)
       << r.output;
@@ -143,8 +143,8 @@ TEST(CompareCli, TwoPoliciesOfOneRealRun) {
   std::ofstream(dir / "two.json") << R"({"schema_version": 1, "name": "two", "robots": ["go1"],
     "policies": ["builtin:trot", "builtin:stand"], "terrains": [{"type": "flat"}],
     "commands": [{"name": "forward", "vx_mps": 0.5}], "seeds": [0, 1, 2], "episode_length_s": 3})";
-  const ShellResult run = Locobench("run " + (dir / "two.json").string() + " --out " + (dir / "out").string() +
-                                    " --jobs 2 --quiet");
+  const ShellResult run =
+      Locobench("run " + (dir / "two.json").string() + " --out " + (dir / "out").string() + " --jobs 2 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string out = (dir / "out").string();
   ShellResult r = Locobench("compare " + out + " --policy builtin:trot --policy builtin:stand --json -");
@@ -172,7 +172,8 @@ TEST(CompareCli, TwoPoliciesOfOneRealRun) {
 TEST(RunCli, ErrorEpisodesExitFour) {
   const fs::path dir = locobench::testing::UniqueTempDir("run-errors");
   fs::create_directories(dir / "broken");
-  fs::copy_file(std::string(LOCOBENCH_SOURCE_DIR) + "/policies/playground-go1/policy.json", dir / "broken" / "policy.json");
+  fs::copy_file(std::string(LOCOBENCH_SOURCE_DIR) + "/policies/playground-go1/policy.json",
+                dir / "broken" / "policy.json");
   std::ofstream(dir / "broken" / "go1_policy.onnx") << "not an ONNX model";
   std::ofstream(dir / "wrong.json") << R"({"schema_version": 1, "name": "wrong", "robots": ["go1"],
     "policies": ["builtin:stand", {"path": "broken"}], "terrains": [{"type": "flat"}],
@@ -188,7 +189,8 @@ TEST(RunCli, ErrorEpisodesExitFour) {
   std::ofstream(dir / "fine.json") << R"({"schema_version": 1, "name": "fine", "robots": ["go1"],
     "policies": ["builtin:stand"], "terrains": [{"type": "flat"}],
     "commands": [{"name": "forward", "vx_mps": 0.5}], "seeds": [0], "episode_length_s": 1})";
-  EXPECT_EQ(Locobench("run " + (dir / "fine.json").string() + " --out " + (dir / "fine").string() + " --quiet").exit_code, 0);
+  EXPECT_EQ(
+      Locobench("run " + (dir / "fine.json").string() + " --out " + (dir / "fine").string() + " --quiet").exit_code, 0);
 }
 
 }  // namespace

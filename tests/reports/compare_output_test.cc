@@ -53,8 +53,10 @@ TEST(CompareOutput, MarkdownLeadsWithTheVerdictAndTheFailures) {
   EXPECT_NE(md.find("| go1 | builtin:trot | flat | 0.0 | forward | 10 | 1.00 | 0.400 | 6 | 0 | 0.600 | 0.0313 | 0/0 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| go1 | builtin:trot | flat | 0.0 | forward | fell | 10 | 0.00 | 0.600 | 0.600 [0.231, 0.969] | worse |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find(
+          "| go1 | builtin:trot | flat | 0.0 | forward | fell | 10 | 0.00 | 0.600 | 0.600 [0.231, 0.969] | worse |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("- 1 episodes of A without a partner: `go1/builtin:trot/rough@0/forward/seed9`"), std::string::npos)
       << md;

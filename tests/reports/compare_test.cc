@@ -41,7 +41,8 @@ TEST(Compare, PairingIsBySeedNotByRate) {
   // Both succeed 5 of 10, but on opposite seeds: A fails 0–4, B fails 5–9. Same rate, yet 10 discordant pairs 5/5:
   // p = min(1, 2 · P(X ≤ 5 | n = 10)) = 1. Pairing sees the swap; the rate alone does not.
   std::vector<EpisodeRow> b = MakeCell(10, 0);
-  for (int s = 5; s < 10; ++s) b[s] = MakeEpisode(EpisodeSketch{.seed = static_cast<std::uint64_t>(s), .success = false});
+  for (int s = 5; s < 10; ++s)
+    b[s] = MakeEpisode(EpisodeSketch{.seed = static_cast<std::uint64_t>(s), .success = false});
   const SuccessComparison s = Compare(MakeCell(10, 5), b).cells[0].success;
   EXPECT_EQ(s.a_only, 5);
   EXPECT_EQ(s.b_only, 5);
@@ -97,6 +98,17 @@ TEST(Compare, HigherIsBetterMetricsTurnTheVerdict) {
   EXPECT_EQ(c.cells[0].metrics[1].verdict, "changed");  // distance_m has no better direction
 }
 
+TEST(Compare, DifferencesOfAFractionStayWithinPlusMinusOne) {
+  // fell on 3 seeds: A 1, 1, 0; B 0, 0, 0 → d = −1, −1, 0: mean −2/3, s = 0.57735, t(0.975, 2) = 4.3027,
+  // −0.6667 ± 4.3027 · 0.57735/√3 = [−2.101, 0.768]; a difference of two fractions lies in [−1, 1].
+  std::vector<EpisodeRow> a = MakeCell(3, 2), b = MakeCell(3, 0);
+  const MetricComparison fell = Compare(a, b, {"fell"}).cells[0].metrics[0];
+  EXPECT_NEAR(*fell.mean_difference, -2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(*fell.ci_low, -1.0);
+  EXPECT_NEAR(*fell.ci_high, 0.768, 1e-3);
+  EXPECT_EQ(fell.verdict, "same");
+}
+
 TEST(Compare, ErrorEpisodesAreLeftOutAndCounted) {
   std::vector<EpisodeRow> b = MakeCell(4, 0);
   b[1] = MakeEpisode(EpisodeSketch{.seed = 1, .status = EpisodeStatus::kError});
@@ -107,13 +119,13 @@ TEST(Compare, ErrorEpisodesAreLeftOutAndCounted) {
   EXPECT_EQ(cell.pairs, 4);
   EXPECT_EQ(cell.errors_a, 0);
   EXPECT_EQ(cell.errors_b, 1);
-  EXPECT_EQ(cell.success.n, 3);  // the error pair left out
+  EXPECT_EQ(cell.success.n, 3);       // the error pair left out
   EXPECT_EQ(cell.success.a_only, 1);  // the diverged one
 }
 
 TEST(Compare, UnpairedEpisodesAndCellsAreReported) {
   std::vector<EpisodeRow> a = MakeCell(3, 0);
-  std::vector<EpisodeRow> b = MakeCell(2, 0);             // seed 2 missing in B
+  std::vector<EpisodeRow> b = MakeCell(2, 0);                // seed 2 missing in B
   Append(&a, MakeCell(2, 0, "builtin:trot", 0.0, "rough"));  // a cell only A has
   Append(&b, MakeCell(2, 0, "builtin:trot", 0.0, "slope"));  // and one only B has
   const Comparison c = Compare(a, b);
@@ -149,8 +161,9 @@ TEST(Compare, RepeatedIdsCannotBePaired) {
     Compare(a, MakeCell(2, 0));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "A: episodes: episode id go1/builtin:trot/flat@0/forward/seed0 appears twice: the results "
-                           "cannot be paired");
+    EXPECT_STREQ(e.what(),
+                 "A: episodes: episode id go1/builtin:trot/flat@0/forward/seed0 appears twice: the results "
+                 "cannot be paired");
   }
 }
 

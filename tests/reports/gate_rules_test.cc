@@ -61,16 +61,18 @@ TEST(GateRules, BadRulesNameWhatIsWrong) {
   EXPECT_EQ(ParseError("succes_drop=0.1"),
             "--fail-on: 'succes_drop=0.1': unknown rule 'succes_drop'; rules: success_drop, threshold_drop, "
             "metric_worse:METRIC");
-  EXPECT_EQ(ParseError("success_drop"), "--fail-on: 'success_drop': expected KIND=MAGNITUDE (success_drop=0.1, "
-                                        "threshold_drop=0.1, metric_worse:METRIC=0.05)");
+  EXPECT_EQ(ParseError("success_drop"),
+            "--fail-on: 'success_drop': expected KIND=MAGNITUDE (success_drop=0.1, "
+            "threshold_drop=0.1, metric_worse:METRIC=0.05)");
   EXPECT_EQ(ParseError("success_drop=ten"), "--fail-on: 'success_drop=ten': the magnitude must be a number, got 'ten'");
   EXPECT_EQ(ParseError("success_drop="), "--fail-on: 'success_drop=': the magnitude must be a number, got ''");
   EXPECT_EQ(ParseError("success_drop=-0.1"),
             "--fail-on: 'success_drop=-0.1': the magnitude must be a finite number >= 0, got -0.1");
   EXPECT_EQ(ParseError("success_drop=inf"),
             "--fail-on: 'success_drop=inf': the magnitude must be a finite number >= 0, got inf");
-  EXPECT_NE(ParseError("threshold_drop=0.01 m").find("the magnitude must be a plain number (threshold_drop is in "
-                                                     "difficulty units"),
+  EXPECT_NE(ParseError("threshold_drop=0.01 m")
+                .find("the magnitude must be a plain number (threshold_drop is in "
+                      "difficulty units"),
             std::string::npos);
   EXPECT_EQ(ParseError("success_drop:fell=0.1"), "--fail-on: 'success_drop:fell=0.1': success_drop takes no metric");
   EXPECT_EQ(ParseError("metric_worse=0.1"),
@@ -181,8 +183,8 @@ TEST(GateRules, ChecksWithoutDataAreNotApplicable) {
   const std::vector<EpisodeRow> a{MakeEpisode(e)};
   e.metrics = {{"lin_vel_error_mps", 0.9}};
   const std::vector<EpisodeRow> b{MakeEpisode(e)};
-  const std::vector<GateCheck> checks =
-      EvaluateGate(CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"}), {Rule("metric_worse:lin_vel_error_mps=0")});
+  const std::vector<GateCheck> checks = EvaluateGate(
+      CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"}), {Rule("metric_worse:lin_vel_error_mps=0")});
   EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kNotApplicable});
   EXPECT_TRUE(GatePassed(checks));
 }

@@ -40,7 +40,7 @@ TEST(Junit, EscapesEverythingXmlCannotCarryLiterally) {
   EXPECT_EQ(EscapeXml("a<b>&\"c\"'d'"), "a&lt;b&gt;&amp;&quot;c&quot;&apos;d&apos;");
   EXPECT_EQ(EscapeXml("tab\tnew\nline"), "tab&#9;new&#10;line");
   EXPECT_EQ(EscapeXml(std::string("nul\x01") + "x"), "nul\xEF\xBF\xBDx");  // U+FFFD for a forbidden control character
-  EXPECT_EQ(EscapeXml("δ → µ"), "δ → µ");                                   // UTF-8 passes through
+  EXPECT_EQ(EscapeXml("δ → µ"), "δ → µ");                                  // UTF-8 passes through
 }
 
 TEST(Junit, OneTestcasePerCheckGroupedByRule) {

@@ -67,7 +67,8 @@ inline void Append(std::vector<EpisodeRow>* to, const std::vector<EpisodeRow>& r
 inline std::vector<EpisodeRow> MakeSweep(const std::vector<int>& failures, const std::string& policy = "builtin:trot") {
   std::vector<EpisodeRow> rows;
   const double difficulties[] = {0.0, 0.5, 1.0};
-  for (size_t k = 0; k < failures.size(); ++k) Append(&rows, MakeCell(10, failures[k], policy, difficulties[k], "stairs"));
+  for (size_t k = 0; k < failures.size(); ++k)
+    Append(&rows, MakeCell(10, failures[k], policy, difficulties[k], "stairs"));
   return rows;
 }
 
