@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "metrics/metric_registry.h"
 #include "metrics/statistics.h"
 
 namespace locobench::metrics {

@@ -2,7 +2,7 @@
 // grouped by reports/): per metric n, mean, std, median and a 95 % t-interval for the mean (statistics.h); and the
 // success rate with its 95 % Wilson interval.
 //
-// The interval of a metric whose values are bounded by definition (MetricRange in metric_registry.h: errors ≥ 0,
+// The interval of a metric whose values are bounded by definition (MetricRange in metric_value.h, one per registry entry: errors ≥ 0,
 // fractions in [0, 1]) is clamped to those bounds: the t-interval is symmetric and with few, skewed values (3 seeds,
 // one of them far off) reaches below 0, where the mean cannot be. Clamping only removes values the mean cannot take,
 // so the coverage does not drop.
@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "metrics/metric_registry.h"
 #include "metrics/metric_value.h"
 
 namespace locobench::metrics {

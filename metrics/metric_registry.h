@@ -7,7 +7,6 @@
 #pragma once
 
 #include <functional>
-#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,22 +19,12 @@ namespace locobench::metrics {
 // Which direction is an improvement: used by comparisons to colour a delta, never by the metric itself.
 enum class Better { kLower, kHigher, kNeither };
 
-// The values a metric can take by its definition (a norm is ≥ 0, a fraction in [0, 1]): an interval for its mean
-// is clamped to it (aggregate.h), since the mean cannot lie outside.
-struct MetricRange {
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
-};
-inline constexpr MetricRange kUnbounded{};
-inline constexpr MetricRange kNonNegative{0.0, std::numeric_limits<double>::infinity()};
-inline constexpr MetricRange kFraction{0.0, 1.0};
-
 struct MetricInfo {
   std::string name;         // results.json key
   std::string unit;         // "m/s", "rad", "-" for ratios
   std::string description;  // one line; the formula lives in the header and docs/metrics.md
   Better better = Better::kNeither;
-  MetricRange range;
+  MetricRange range;  // metric_value.h
   std::function<MetricValue(const EpisodeRecord&)> compute;
 };
 

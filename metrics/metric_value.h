@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +22,16 @@ struct MetricValue {
   static MetricValue Missing(std::string why) { return MetricValue{std::nullopt, std::move(why)}; }
   bool has_value() const { return value.has_value(); }
 };
+
+// The values a metric can take by its definition (a norm is ≥ 0, a fraction in [0, 1]); each registry entry has one
+// (metric_registry.h). An interval for the mean is clamped to it (aggregate.h), since the mean cannot lie outside.
+struct MetricRange {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+inline constexpr MetricRange kUnbounded{};
+inline constexpr MetricRange kNonNegative{0.0, std::numeric_limits<double>::infinity()};
+inline constexpr MetricRange kFraction{0.0, 1.0};
 
 // Metrics of one episode by name (results.json "metrics"); std::map so every listing is in one deterministic order.
 using MetricMap = std::map<std::string, MetricValue>;

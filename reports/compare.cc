@@ -106,12 +106,10 @@ std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool
   for (const EpisodeRow& e : *side.episodes) {
     if (!side.policy.empty() && e.policy != side.policy) continue;
     if (!index.emplace(PairingKey(e, across_policies), &e).second) {
-      throw InputError(side.label, "episodes",
-                       across_policies ? "two episodes of policy " + side.policy +
-                                             " share robot, terrain, difficulty, "
-                                             "command and seed (" +
-                                             e.id + "): they cannot be paired"
-                                       : "episode id " + e.id + " appears twice: the results cannot be paired");
+      const std::string what = across_policies ? "two episodes of policy " + side.policy + " (" + e.id +
+                                                     ") share robot, terrain, difficulty, command and seed"
+                                               : "episode id " + e.id + " appears twice";
+      throw InputError(side.label, "episodes", what + ": the results cannot be paired");
     }
   }
   return index;
