@@ -24,10 +24,6 @@ std::string PairingKey(const EpisodeRow& e, bool across_policies) {
          std::to_string(e.seed);
 }
 
-bool Scored(EpisodeStatus s) {
-  return s == EpisodeStatus::kCompleted || s == EpisodeStatus::kFell || s == EpisodeStatus::kDiverged;
-}
-
 bool Succeeded(const EpisodeRow& e) {
   const auto it = e.metrics.find("success");
   return it != e.metrics.end() && it->second.value && *it->second.value >= 0.5;
@@ -239,7 +235,7 @@ Comparison CompareEpisodes(const CompareSide& a, const CompareSide& b, const std
       c.errors_a += p.a->status == EpisodeStatus::kError;
       c.errors_b += p.b->status == EpisodeStatus::kError;
       if (p.a->status == EpisodeStatus::kError || p.b->status == EpisodeStatus::kError) continue;
-      if (!Scored(p.a->status) || !Scored(p.b->status)) {
+      if (!IsScoredForSuccess(p.a->status) || !IsScoredForSuccess(p.b->status)) {
         ++c.unscored;
         continue;
       }

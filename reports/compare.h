@@ -7,10 +7,11 @@
 // episode seed). Pairs fall into cells (robot × policy × terrain × difficulty × command, the aggregate cells); in the
 // two-policy case the cell's policy reads "P vs Q". Episodes without a partner are listed, never tested.
 //
-// Statuses. A pair is scored when both episodes are completed, fell or diverged (diverged is a failure, as in the
-// aggregates). An `error` episode is a harness failure that says nothing about the policy: its pair is left out and
-// counted, and the gate (gate_rules.h) fails the cell. Any other status (a status this build does not score, such as
-// one a newer writer adds) leaves the pair out and is counted as unscored.
+// Statuses. A pair is scored when both episodes are scored for success (IsScoredForSuccess: completed, fell,
+// diverged; diverged is a failure, as in the aggregates). An `error` episode is a harness failure that says nothing
+// about the policy: its pair is left out and counted, and the gate (gate_rules.h) fails the cell. A pair with a
+// `left_terrain` episode (the tile was too small: neither a fall nor a success) is left out of every test and counted
+// as unscored; its metrics cover a shorter walk than its partner's.
 //
 // Per cell, over the scored pairs:
 //   success: success = the episode's "success" metric ≥ 0.5 (as the aggregates count it); rates of A and B, drop =

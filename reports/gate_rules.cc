@@ -20,7 +20,7 @@ double ParseMagnitude(std::string_view text, std::string_view value) {
   double v = 0.0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), v);
   if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-    // A unit after the number ("0.01 m"): thresholds are in difficulty units until results.json carries physical ones.
+    // A unit after the number ("0.01 m"): threshold_drop is in difficulty units (docs/compare.md).
     if (error == std::errc() && end != value.data()) {
       BadRule(text,
               "the magnitude must be a plain number (threshold_drop is in difficulty units, metric_worse in "

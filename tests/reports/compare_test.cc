@@ -109,18 +109,22 @@ TEST(Compare, DifferencesOfAFractionStayWithinPlusMinusOne) {
   EXPECT_EQ(fell.verdict, "same");
 }
 
-TEST(Compare, ErrorEpisodesAreLeftOutAndCounted) {
+TEST(Compare, ErrorAndLeftTerrainEpisodesAreLeftOutAndCounted) {
   std::vector<EpisodeRow> b = MakeCell(4, 0);
   b[1] = MakeEpisode(EpisodeSketch{.seed = 1, .status = EpisodeStatus::kError});
   b[2].status = EpisodeStatus::kDiverged;  // a failure
   b[2].metrics["success"] = metrics::MetricValue::Of(0.0);
-  const Comparison c = Compare(MakeCell(4, 0), b);
+  b[3].status = EpisodeStatus::kLeftTerrain;  // neither a fall nor a success
+  b[3].metrics["success"] = metrics::MetricValue::Of(0.0);
+  const Comparison c = Compare(MakeCell(4, 0), b, {"fell"});
   const CellComparison& cell = c.cells[0];
   EXPECT_EQ(cell.pairs, 4);
   EXPECT_EQ(cell.errors_a, 0);
   EXPECT_EQ(cell.errors_b, 1);
-  EXPECT_EQ(cell.success.n, 3);       // the error pair left out
+  EXPECT_EQ(cell.unscored, 1);
+  EXPECT_EQ(cell.success.n, 2);       // seeds 0 and 2
   EXPECT_EQ(cell.success.a_only, 1);  // the diverged one
+  EXPECT_EQ(cell.metrics[0].n, 2);    // the metrics leave out the same pairs
 }
 
 TEST(Compare, UnpairedEpisodesAndCellsAreReported) {
