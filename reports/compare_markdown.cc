@@ -1,6 +1,5 @@
 #include "reports/compare_markdown.h"
 
-#include <cmath>
 #include <map>
 
 #include "reports/summary_md.h"
@@ -13,14 +12,6 @@ std::string Opt(const std::optional<double>& v) { return v ? FormatSignificant(*
 std::string Cell(const AggregateKey& k) {
   return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + " | " +
          k.command;
-}
-
-std::string End(double v) { return std::isfinite(v) ? FormatSignificant(v) : (v < 0 ? "−∞" : "∞"); }
-
-std::string Threshold(const ThresholdBounds& b) {
-  const std::string point =
-      b.threshold.difficulty ? FormatSignificant(b.point) : std::string(ToString(b.threshold.status));
-  return point + " [" + End(b.lower) + ", " + End(b.upper) + "]";
 }
 
 // At most `limit` ids, then how many more.
@@ -99,8 +90,8 @@ std::string ThresholdSection(const Comparison& c) {
       "\n## Thresholds (difficulty at 50 % success [interval])\n\n"
       "| robot | policy | terrain | command | A | B | drop | intervals |\n|---|---|---|---|---|---|---:|---|\n";
   for (const ThresholdComparison& t : c.thresholds) {
-    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + " | " + t.command + " | " + Threshold(t.a) +
-          " | " + Threshold(t.b) + " | " + FormatSignificant(t.drop) + " | " +
+    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + " | " + t.command + " | " +
+          ThresholdBoundsText(t.a) + " | " + ThresholdBoundsText(t.b) + " | " + FormatSignificant(t.drop) + " | " +
           (t.significant ? "B below A" : "overlap") + " |\n";
   }
   return md;

@@ -83,23 +83,13 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
   return check;
 }
 
-std::string Bounds(const ThresholdBounds& b) {
-  const auto end = [](double v) {
-    return std::isfinite(v) ? FormatSignificant(v) : std::string(v < 0 ? "-inf" : "inf");
-  };
-  const std::string point = b.threshold.difficulty
-                                ? FormatSignificant(b.point)
-                                : std::string(ToString(b.threshold.status)) + " " + FormatSignificant(b.point);
-  return point + " [" + end(b.lower) + ", " + end(b.upper) + "]";
-}
-
 GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
   GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + "/" + t.command,
                   CheckResult::kPass, ""};
   const bool large = t.drop > rule.magnitude;
   check.result = large && t.significant ? CheckResult::kFail : CheckResult::kPass;
-  check.message = "50 % threshold " + Bounds(t.a) + " -> " + Bounds(t.b) + " (drop " + Signed(t.drop) +
-                  (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
+  check.message = "50 % threshold " + ThresholdBoundsText(t.a) + " -> " + ThresholdBoundsText(t.b) + " (drop " +
+                  Signed(t.drop) + (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
                   (t.significant ? "" : ", intervals overlap");
   return check;
 }
@@ -139,6 +129,15 @@ std::string_view ToString(CheckResult result) {
       return "n/a";
   }
   return "n/a";
+}
+
+std::string ThresholdBoundsText(const ThresholdBounds& b) {
+  const auto end = [](double v) {
+    return std::isfinite(v) ? FormatSignificant(v) : std::string(v < 0 ? "-inf" : "inf");
+  };
+  std::string point = FormatSignificant(b.point);
+  if (!b.threshold.difficulty) point = std::string(metrics::ToString(b.threshold.status)) + " " + point;
+  return point + " [" + end(b.lower) + ", " + end(b.upper) + "]";
 }
 
 std::string KnownMetricNames(const metrics::MetricRegistry& registry) {

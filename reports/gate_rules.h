@@ -61,6 +61,9 @@ std::vector<GateCheck> EvaluateGate(const Comparison& comparison, const std::vec
 // No check failed (n/a checks do not fail).
 bool GatePassed(const std::vector<GateCheck>& checks);
 
+// "0.0833 [0.0727, 0.094]", or beyond the range "below_range 0.00 [-inf, 0.00]" (the bounds compared).
+std::string ThresholdBoundsText(const ThresholdBounds& b);
+
 // "go1/builtin:trot/flat@0/forward_0.5"
 std::string CellLabel(const AggregateKey& key);
 
