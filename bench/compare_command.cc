@@ -72,6 +72,22 @@ void CheckPolicy(const reports::Results& results, const std::string& path, const
   throw InputError(path, "--policy", "no episodes of policy '" + policy + "'; policies there: " + names);
 }
 
+// A threshold_drop:PARAM rule whose PARAM no compared curve sweeps is a misspelling, not a pass.
+void CheckSweptParameters(const std::vector<reports::GateRule>& rules, const reports::Comparison& comparison) {
+  std::set<std::string> swept;
+  for (const reports::ThresholdComparison& t : comparison.thresholds) {
+    for (const auto& [name, per_difficulty] : t.per_difficulty) swept.insert(name);
+  }
+  for (const reports::GateRule& rule : rules) {
+    if (rule.kind != reports::RuleKind::kThresholdDrop || rule.metric.empty() || swept.count(rule.metric)) continue;
+    std::string names;
+    for (const std::string& n : swept) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("", "--fail-on",
+                     "'" + rule.text + "': no compared threshold curve sweeps " + rule.metric +
+                         (names.empty() ? " (no curve sweeps a parameter)" : "; swept: " + names));
+  }
+}
+
 void RunCompare(const CompareArgs& args) {
   const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
   const std::vector<reports::GateRule> rules = ParseRules(args.rules, registry);
@@ -105,6 +121,7 @@ void RunCompare(const CompareArgs& args) {
                          (across_policies ? "; pairs need the same robot, terrain, difficulty, command and seed)"
                                           : "; pairs need the same episode id)"));
   }
+  CheckSweptParameters(rules, comparison);
   const std::vector<reports::GateCheck> checks = reports::EvaluateGate(comparison, rules);
 
   if (args.json == "-") {
@@ -138,7 +155,8 @@ void AddCompareCommand(CLI::App& root) {
   compare->add_option(
       "--fail-on", args->rules,
       "gate rule (repeatable): success_drop=X (success rate drops by more than X, McNemar p < 0.05), "
-      "threshold_drop=X (50 % threshold falls by more than X difficulty and the intervals separate), "
+      "threshold_drop=X (50 % threshold falls by more than X difficulty and the intervals separate; "
+      "threshold_drop:PARAM=X: by X in a swept terrain parameter, e.g. step_height_m), "
       "metric_worse:METRIC=X (paired mean worse by more than X in METRIC's unit, 95 % interval excludes 0); "
       "'none': no rules. Default: success_drop=0.1 threshold_drop=0.1 metric_worse:lin_vel_error_mps=0.05 "
       "metric_worse:yaw_rate_error_radps=0.1. Cells with error episodes always fail");

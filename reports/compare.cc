@@ -126,6 +126,27 @@ std::vector<AggregateRow> SideAggregates(const std::vector<const EpisodeRow*>& e
   return BuildAggregates(rows);
 }
 
+// Each swept parameter's change per unit of difficulty between the curve's easiest and hardest points.
+std::vector<std::pair<std::string, double>> PerDifficulty(const std::vector<AggregateRow>& curve,
+                                                          const std::vector<std::string>& swept) {
+  const auto [lo, hi] = std::minmax_element(
+      curve.begin(), curve.end(),
+      [](const AggregateRow& x, const AggregateRow& y) { return x.key.difficulty < y.key.difficulty; });
+  std::vector<std::pair<std::string, double>> out;
+  if (lo == curve.end() || hi->key.difficulty <= lo->key.difficulty) return out;
+  const auto value = [](const AggregateRow& r, const std::string& name) -> std::optional<double> {
+    for (const auto& [n, v] : r.terrain_params) {
+      if (n == name) return v;
+    }
+    return std::nullopt;
+  };
+  for (const std::string& name : swept) {
+    const std::optional<double> p_lo = value(*lo, name), p_hi = value(*hi, name);
+    if (p_lo && p_hi) out.emplace_back(name, (*p_hi - *p_lo) / (hi->key.difficulty - lo->key.difficulty));
+  }
+  return out;
+}
+
 std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRow>& agg_a,
                                                    const std::vector<AggregateRow>& agg_b) {
   using CurveKey = std::tuple<std::string, std::string, std::string, std::string>;
@@ -149,14 +170,13 @@ std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRo
         tb->second.status == metrics::ThresholdStatus::kNoData) {
       continue;
     }
-    ThresholdComparison c{t.robot,
-                          t.policy,
-                          t.terrain_type,
-                          t.command,
-                          BoundThreshold(t.threshold, curves_a.at(key)),
-                          BoundThreshold(tb->second, curves_b.at(key))};
+    ThresholdComparison c;
+    std::tie(c.robot, c.policy, c.terrain_type, c.command) = key;
+    c.a = BoundThreshold(t.threshold, curves_a.at(key));
+    c.b = BoundThreshold(tb->second, curves_b.at(key));
     c.drop = c.a.point - c.b.point;
     c.significant = c.b.upper < c.a.lower;
+    c.per_difficulty = PerDifficulty(curves_a.at(key), SweptParams(agg_a, t.terrain_type));
     out.push_back(std::move(c));
   }
   return out;

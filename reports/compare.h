@@ -27,6 +27,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "metrics/metric_registry.h"
@@ -86,6 +87,10 @@ struct ThresholdComparison {
   ThresholdBounds a, b;
   double drop = 0.0;
   bool significant = false;
+  // Per terrain parameter the curve sweeps (aggregation.h SweptParams: "step_height_m"), its change per unit of
+  // difficulty between the easiest and hardest tested points: drop × this is the drop in the parameter's units
+  // (exact for the linear difficulty maps of every shipped terrain type).
+  std::vector<std::pair<std::string, double>> per_difficulty;
 };
 
 struct Comparison {

@@ -51,6 +51,12 @@ Json BoundsJson(const ThresholdBounds& b) {
               {"upper_bound", Number(b.upper)}};
 }
 
+Json PerDifficultyJson(const ThresholdComparison& t) {
+  Json out = Json::object();
+  for (const auto& [name, value] : t.per_difficulty) out[name] = value;
+  return out;
+}
+
 }  // namespace
 
 std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRule>& rules,
@@ -63,9 +69,12 @@ std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRu
   out["pairs"] = c.pairs();
   Json& rule_list = out["rules"] = Json::array();
   for (const GateRule& r : rules) {
+    const bool metric = r.kind == RuleKind::kMetricWorse;
+    const bool parameter = r.kind == RuleKind::kThresholdDrop && !r.metric.empty();
     rule_list.push_back(Json{{"rule", r.text},
                              {"kind", ToString(r.kind)},
-                             {"metric", r.metric.empty() ? Json(nullptr) : Json(r.metric)},
+                             {"metric", metric ? Json(r.metric) : Json(nullptr)},
+                             {"parameter", parameter ? Json(r.metric) : Json(nullptr)},
                              {"magnitude", r.magnitude}});
   }
   Json& check_list = out["checks"] = Json::array();
@@ -97,7 +106,8 @@ std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRu
                               {"a", BoundsJson(t.a)},
                               {"b", BoundsJson(t.b)},
                               {"drop", t.drop},
-                              {"significant", t.significant}});
+                              {"significant", t.significant},
+                              {"per_difficulty", PerDifficultyJson(t)}});
   }
   const auto keys = [](const std::vector<AggregateKey>& ks) {
     Json list = Json::array();

@@ -1,5 +1,6 @@
 #include "reports/gate_rules.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -20,11 +21,11 @@ double ParseMagnitude(std::string_view text, std::string_view value) {
   double v = 0.0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), v);
   if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-    // A unit after the number ("0.01 m"): threshold_drop is in difficulty units (docs/compare.md).
+    // A unit after the number ("0.01 m"): the unit is in the rule's name (threshold_drop:step_height_m=0.01).
     if (error == std::errc() && end != value.data()) {
       BadRule(text,
-              "the magnitude must be a plain number (threshold_drop is in difficulty units, metric_worse in "
-              "the metric's unit), got '" +
+              "the magnitude must be a plain number in the rule's unit (threshold_drop: difficulty, "
+              "threshold_drop:PARAM: PARAM's, metric_worse:METRIC: METRIC's), got '" +
                   std::string(value) + "'");
     }
     BadRule(text, "the magnitude must be a number, got '" + std::string(value) + "'");
@@ -86,10 +87,23 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
 GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
   GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + "/" + t.command,
                   CheckResult::kPass, ""};
-  const bool large = t.drop > rule.magnitude;
+  double drop = t.drop;
+  std::string unit = " difficulty";
+  if (!rule.metric.empty()) {
+    const auto swept = std::find_if(t.per_difficulty.begin(), t.per_difficulty.end(),
+                                    [&rule](const auto& p) { return p.first == rule.metric; });
+    if (swept == t.per_difficulty.end()) {
+      check.result = CheckResult::kNotApplicable;
+      check.message = t.terrain_type + " does not sweep " + rule.metric;
+      return check;
+    }
+    drop *= swept->second;
+    unit = " " + rule.metric;
+  }
+  const bool large = drop > rule.magnitude;
   check.result = large && t.significant ? CheckResult::kFail : CheckResult::kPass;
   check.message = "50 % threshold " + ThresholdBoundsText(t.a) + " -> " + ThresholdBoundsText(t.b) + " (drop " +
-                  Signed(t.drop) + (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
+                  Signed(drop) + unit + (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
                   (t.significant ? "" : ", intervals overlap");
   return check;
 }
@@ -153,7 +167,9 @@ std::string CellLabel(const AggregateKey& key) {
 GateRule ParseGateRule(std::string_view text, const metrics::MetricRegistry& registry) {
   const size_t eq = text.find('=');
   if (eq == std::string_view::npos) {
-    BadRule(text, "expected KIND=MAGNITUDE (success_drop=0.1, threshold_drop=0.1, metric_worse:METRIC=0.05)");
+    BadRule(text,
+            "expected KIND=MAGNITUDE (success_drop=0.1, threshold_drop=0.1, threshold_drop:PARAM=0.01, "
+            "metric_worse:METRIC=0.05)");
   }
   const std::string_view head = text.substr(0, eq);
   GateRule rule;
@@ -178,6 +194,10 @@ GateRule ParseGateRule(std::string_view text, const metrics::MetricRegistry& reg
     if (info->better == metrics::Better::kNeither) {
       BadRule(text, rule.metric + " has no better direction; compare it with --metric instead");
     }
+  } else if (rule.kind == RuleKind::kThresholdDrop && colon != std::string_view::npos) {
+    // A swept terrain parameter (terrains know their names; the comparison checks that a curve sweeps it).
+    rule.metric = std::string(head.substr(colon + 1));
+    if (rule.metric.empty()) BadRule(text, "threshold_drop:PARAM=X needs a terrain parameter (step_height_m)");
   } else if (colon != std::string_view::npos) {
     BadRule(text, std::string(kind) + " takes no metric");
   }

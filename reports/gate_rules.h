@@ -6,6 +6,8 @@
 //   success_drop=X          per cell: rate_A − rate_B > X and the exact McNemar p < 0.05
 //   threshold_drop=X        per curve: point_A − point_B > X (difficulty units) and B's threshold interval lies
 //                           wholly below A's (ThresholdComparison::significant)
+//   threshold_drop:PARAM=X  the same with the drop in a swept terrain parameter's units (step_height_m: metres);
+//                           curves that do not sweep PARAM are n/a
 //   metric_worse:NAME=X     per cell: the paired mean difference moved against NAME's direction (metrics::Better)
 //                           by more than X (NAME's unit) and its 95 % interval excludes 0
 //
@@ -28,7 +30,7 @@ std::string_view ToString(RuleKind kind);  // "success_drop", "threshold_drop", 
 
 struct GateRule {
   RuleKind kind = RuleKind::kSuccessDrop;
-  std::string metric;      // metric_worse only
+  std::string metric;      // metric_worse: the metric; threshold_drop: the swept terrain parameter, or "" (difficulty)
   double magnitude = 0.0;  // ≥ 0, finite
   std::string text;        // as written, e.g. "metric_worse:lin_vel_error_mps=0.05"
 };

@@ -113,6 +113,17 @@ TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
                           "pairs need the same episode id)"),
             std::string::npos)
       << r.output;
+  // A swept parameter no curve has: stairs sweeps step_height_m.
+  std::vector<reports::EpisodeRow> sweep = reports::testing::MakeSweep({0, 0, 10});
+  for (reports::EpisodeRow& e : sweep) e.terrain_params = {{"step_height_m", 0.05 + 0.18 * e.difficulty}};
+  const std::string stairs = WriteResults(f.dir / "stairs", sweep);
+  r = Locobench("compare " + stairs + " " + stairs + " --fail-on threshold_drop:step_heigth_m=0.01");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("error: --fail-on: 'threshold_drop:step_heigth_m=0.01': no compared threshold curve sweeps "
+                          "step_heigth_m; swept: step_height_m"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Locobench("compare " + stairs + " " + stairs + " --fail-on threshold_drop:step_height_m=0").exit_code, 0);
   r = Locobench("compare " + f.base + " --policy builtin:trot");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--policy: give it twice"), std::string::npos) << r.output;

@@ -48,6 +48,8 @@ TEST(GateRules, ParsesTheThreeKinds) {
   const GateRule t = Rule("threshold_drop=0");
   EXPECT_EQ(t.kind, RuleKind::kThresholdDrop);
   EXPECT_DOUBLE_EQ(t.magnitude, 0.0);
+  EXPECT_EQ(t.metric, "");
+  EXPECT_EQ(Rule("threshold_drop:step_height_m=0.01").metric, "step_height_m");
   const GateRule m = Rule("metric_worse:foot_clearance_m.FL=0.005");
   EXPECT_EQ(m.kind, RuleKind::kMetricWorse);
   EXPECT_EQ(m.metric, "foot_clearance_m.FL");
@@ -63,17 +65,18 @@ TEST(GateRules, BadRulesNameWhatIsWrong) {
             "metric_worse:METRIC");
   EXPECT_EQ(ParseError("success_drop"),
             "--fail-on: 'success_drop': expected KIND=MAGNITUDE (success_drop=0.1, "
-            "threshold_drop=0.1, metric_worse:METRIC=0.05)");
+            "threshold_drop=0.1, threshold_drop:PARAM=0.01, metric_worse:METRIC=0.05)");
   EXPECT_EQ(ParseError("success_drop=ten"), "--fail-on: 'success_drop=ten': the magnitude must be a number, got 'ten'");
   EXPECT_EQ(ParseError("success_drop="), "--fail-on: 'success_drop=': the magnitude must be a number, got ''");
   EXPECT_EQ(ParseError("success_drop=-0.1"),
             "--fail-on: 'success_drop=-0.1': the magnitude must be a finite number >= 0, got -0.1");
   EXPECT_EQ(ParseError("success_drop=inf"),
             "--fail-on: 'success_drop=inf': the magnitude must be a finite number >= 0, got inf");
-  EXPECT_NE(ParseError("threshold_drop=0.01 m")
-                .find("the magnitude must be a plain number (threshold_drop is in "
-                      "difficulty units"),
-            std::string::npos);
+  EXPECT_EQ(ParseError("threshold_drop=0.01 m"),
+            "--fail-on: 'threshold_drop=0.01 m': the magnitude must be a plain number in the rule's unit "
+            "(threshold_drop: difficulty, threshold_drop:PARAM: PARAM's, metric_worse:METRIC: METRIC's), got '0.01 m'");
+  EXPECT_EQ(ParseError("threshold_drop:=0.01"),
+            "--fail-on: 'threshold_drop:=0.01': threshold_drop:PARAM=X needs a terrain parameter (step_height_m)");
   EXPECT_EQ(ParseError("success_drop:fell=0.1"), "--fail-on: 'success_drop:fell=0.1': success_drop takes no metric");
   EXPECT_EQ(ParseError("metric_worse=0.1"),
             "--fail-on: 'metric_worse=0.1': metric_worse needs a metric: metric_worse:METRIC=X");
@@ -161,6 +164,27 @@ TEST(GateRules, ThresholdDropOnBothSidesOfItsMagnitude) {
   EXPECT_EQ(Results(checks, "threshold_drop=0"), std::vector<R>{R::kPass});
   EXPECT_EQ(checks.back().subject, "go1/builtin:trot/stairs/forward");
   EXPECT_NE(checks.back().message.find("intervals overlap"), std::string::npos) << checks.back().message;
+}
+
+TEST(GateRules, ThresholdDropInATerrainParameter) {
+  // The sweep of ThresholdDropOnBothSidesOfItsMagnitude on stairs whose risers are 0.05 + 0.18 d m (legged_gym's
+  // map): the drop of 0.5 in difficulty is 0.5 · 0.18 = 0.09 m.
+  std::vector<EpisodeRow> a = MakeSweep({0, 0, 10}), b = MakeSweep({0, 10, 10});
+  for (std::vector<EpisodeRow>* side : {&a, &b}) {
+    for (EpisodeRow& e : *side) e.terrain_params = {{"step_height_m", 0.05 + 0.18 * e.difficulty}, {"tread_m", 0.3}};
+  }
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {});
+  ASSERT_EQ(c.thresholds.size(), 1u);
+  ASSERT_EQ(c.thresholds[0].per_difficulty.size(), 1u);  // tread_m does not change: not swept
+  EXPECT_NEAR(c.thresholds[0].per_difficulty[0].second, 0.18, 1e-12);
+  const std::vector<GateCheck> checks =
+      EvaluateGate(c, {Rule("threshold_drop:step_height_m=0.08"), Rule("threshold_drop:step_height_m=0.10"),
+                       Rule("threshold_drop:roughness_m=0")});
+  EXPECT_EQ(Results(checks, "threshold_drop:step_height_m=0.08"), std::vector<R>{R::kFail});
+  EXPECT_EQ(Results(checks, "threshold_drop:step_height_m=0.10"), std::vector<R>{R::kPass});
+  EXPECT_EQ(Results(checks, "threshold_drop:roughness_m=0"), std::vector<R>{R::kNotApplicable});
+  EXPECT_NE(checks[3].message.find("(drop +0.0900 step_height_m > 0.0800)"), std::string::npos) << checks[3].message;
+  EXPECT_EQ(checks.back().message, "stairs does not sweep roughness_m");
 }
 
 TEST(GateRules, ErrorEpisodesFailTheirCell) {
