@@ -4,6 +4,7 @@
 #include <iostream>
 #include <set>
 
+#include "bench/command.h"
 #include "bench/report_command.h"
 #include "common/error.h"
 #include "reports/atomic_file.h"
@@ -160,8 +161,10 @@ void AddCompareCommand(CLI::App& root) {
       "metric_worse:METRIC=X (paired mean worse by more than X in METRIC's unit, 95 % interval excludes 0); "
       "'none': no rules. Default: success_drop=0.1 threshold_drop=0.1 metric_worse:lin_vel_error_mps=0.05 "
       "metric_worse:yaw_rate_error_radps=0.1. Cells with error episodes always fail");
-  compare->add_option("--json", args->json, "write the comparison as JSON to FILE ('-': stdout instead of Markdown)");
-  compare->add_option("--junit", args->junit, "write the checks as a JUnit XML report to FILE, for CI");
+  compare->add_option("--json", args->json, "write the comparison as JSON to FILE ('-': stdout instead of Markdown)")
+      ->check(NonEmptyPath());
+  compare->add_option("--junit", args->junit, "write the checks as a JUnit XML report to FILE, for CI")
+      ->check(NonEmptyPath());
   compare->callback([args] { RunCompare(*args); });
 }
 
