@@ -24,6 +24,7 @@ struct MetricInfo {
   std::string unit;         // "m/s", "rad", "-" for ratios
   std::string description;  // one line; the formula lives in the header and docs/metrics.md
   Better better = Better::kNeither;
+  MetricRange range;  // metric_value.h
   std::function<MetricValue(const EpisodeRecord&)> compute;
 };
 
