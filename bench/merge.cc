@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench/build_info.h"
+#include "bench/replay_sources.h"
 #include "common/error.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
@@ -198,7 +199,7 @@ reports::Results MergeShards(const std::vector<std::string>& shard_dirs, const s
     CopyEpisodeFiles(*owner[position], *rows[position], out_dir);
     merged.episodes.push_back(*rows[position]);
   }
-  reports::WriteResultsDirectory(out, &merged);
+  reports::WriteResultsDirectory(out, &merged, SuiteReplaySources(merged, out));
   return merged;
 }
 

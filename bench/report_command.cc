@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bench/replay_sources.h"
 #include "common/error.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
@@ -27,7 +28,8 @@ void AddReportCommand(CLI::App& root) {
   report->callback([dir] {
     const std::string path = ResultsJsonPath(*dir);
     reports::Results results = reports::ReadResultsJson(path);
-    reports::WriteResultsDirectory(fs::path(path).parent_path().string(), &results);
+    const std::string out = fs::path(path).parent_path().string();
+    reports::WriteResultsDirectory(out, &results, SuiteReplaySources(results, out));
     std::cout << "redrew " << fs::path(path).parent_path().string() << ": " << results.episodes.size()
               << " episodes, " << results.aggregates.size() << " aggregates\n";
   });

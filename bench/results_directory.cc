@@ -5,9 +5,9 @@
 #include <set>
 
 #include "bench/build_info.h"
+#include "bench/replay_sources.h"
 #include "bench/runner.h"
 #include "common/error.h"
-#include "reports/height_grid.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
 #include "terrains/heightfield.h"
@@ -16,17 +16,6 @@ namespace locobench::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-reports::HeightGrid ToHeightGrid(const terrains::Heightfield& hf) {
-  // Heightfield samples sit on grid vertices; the plot's cells are centred on them.
-  reports::HeightGrid grid;
-  grid.nx = hf.nx();
-  grid.ny = hf.ny();
-  grid.cell_m = hf.cell_size_m();
-  grid.origin_W = hf.origin_m() - Eigen::Vector2d::Constant(hf.cell_size_m() / 2.0);
-  grid.heights_m = hf.heights_m();
-  return grid;
-}
 
 }  // namespace
 
@@ -109,7 +98,7 @@ reports::Results ResultsDirectory::Finish(std::vector<reports::EpisodeRow> rows,
   reports::Results results;
   results.context = std::move(context);
   results.episodes = std::move(rows);
-  reports::WriteResultsDirectory(dir_, &results);
+  reports::WriteResultsDirectory(dir_, &results, SuiteReplaySources(results, dir_));
   return results;
 }
 

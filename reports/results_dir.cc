@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "reports/aggregation.h"
+#include "reports/atomic_file.h"
 #include "reports/plots.h"
 #include "reports/results_json.h"
 #include "reports/summary_md.h"
@@ -55,7 +56,7 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
   }
 }
 
-void WriteResultsDirectory(const std::string& dir, Results* results) {
+void WriteResultsDirectory(const std::string& dir, Results* results, const ReplaySources& replay) {
   LOCO_DEMAND(results != nullptr, "WriteResultsDirectory: null results");
   FillAggregatesAndThresholds(results);
   WriteResultsJson(*results, dir + "/results.json");
@@ -67,6 +68,7 @@ void WriteResultsDirectory(const std::string& dir, Results* results) {
     PlotSuccessVsDifficulty(results->aggregates, results->thresholds, terrain, "",
                             dir + "/" + SuccessPlotRelativePath(terrain));
   }
+  WriteFileAtomically(dir + "/report.html", HtmlReport(*results, dir, replay));  // last: it shows the plots
 }
 
 }  // namespace locobench::reports

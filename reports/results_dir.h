@@ -7,6 +7,7 @@
 //   DIR/plots/<stem>_feet.png             per marked episode: foot heights over the terrain (Fig. 7)
 //   DIR/plots/<stem>_terrain.png          per marked episode with a height grid: top view and base path
 //   DIR/plots/success_<terrain>.png       per terrain type with two or more difficulties: the sweep curve
+//   DIR/report.html                       HtmlReport (html_report.h): tables, curves, traced episodes, 3D replays
 // <stem> is the episode id made file-name safe (SafeFileStem).
 #pragma once
 
@@ -16,6 +17,7 @@
 
 #include "metrics/episode_record.h"
 #include "reports/height_grid.h"
+#include "reports/html_report.h"
 #include "reports/results_model.h"
 
 namespace locobench::reports {
@@ -47,8 +49,9 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
                            const std::optional<HeightGrid>& terrain = std::nullopt,
                            const EpisodeArtifactOptions& options = {});
 
-// Fills results->aggregates and results->thresholds from the episodes, then writes results.json, summary.md and a
-// success-vs-difficulty plot per terrain type with two or more difficulties. Every file is written atomically.
-void WriteResultsDirectory(const std::string& dir, Results* results);
+// Fills results->aggregates and results->thresholds from the episodes, then writes results.json, summary.md, a
+// success-vs-difficulty plot per terrain type with two or more difficulties and report.html (its replays from
+// `replay`). Every file is written atomically.
+void WriteResultsDirectory(const std::string& dir, Results* results, const ReplaySources& replay = {});
 
 }  // namespace locobench::reports

@@ -29,22 +29,30 @@ std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
 
 namespace {
 
-void CollectVertices(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_parent,
-                     std::vector<Eigen::Vector3d>* vertices) {
+// Appends every mesh under node (node transforms applied) to out; points and lines left after triangulation are
+// skipped (they have no surface to draw).
+void CollectMeshes(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_parent, TriangleMesh* out) {
   const aiMatrix4x4 X = X_parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const int first = static_cast<int>(out->vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = X * mesh.mVertices[v];
-      vertices->emplace_back(p.x, p.y, p.z);
+      out->vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out->triangles.push_back({first + static_cast<int>(face.mIndices[0]), first + static_cast<int>(face.mIndices[1]),
+                                first + static_cast<int>(face.mIndices[2])});
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) CollectVertices(scene, *node.mChildren[c], X, vertices);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) CollectMeshes(scene, *node.mChildren[c], X, out);
 }
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> LoadMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
+TriangleMesh LoadMeshTriangles(const std::string& path, const Eigen::Vector3d& scale) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("file not found: " + path);
   Assimp::Importer importer;
   // URDF meshes are in the file's own axes: Collada's up-axis conversion would rotate them away from what ROS
@@ -54,11 +62,15 @@ std::vector<Eigen::Vector3d> LoadMeshVertices(const std::string& path, const Eig
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
-  std::vector<Eigen::Vector3d> vertices;
-  CollectVertices(*scene, *scene->mRootNode, aiMatrix4x4(), &vertices);
-  if (vertices.empty()) throw std::runtime_error("mesh has no vertices: " + path);
-  for (Eigen::Vector3d& v : vertices) v = v.cwiseProduct(scale);
-  return vertices;
+  TriangleMesh mesh;
+  CollectMeshes(*scene, *scene->mRootNode, aiMatrix4x4(), &mesh);
+  if (mesh.vertices.empty()) throw std::runtime_error("mesh has no vertices: " + path);
+  for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
+  return mesh;
+}
+
+std::vector<Eigen::Vector3d> LoadMeshVertices(const std::string& path, const Eigen::Vector3d& scale) {
+  return LoadMeshTriangles(path, scale).vertices;
 }
 
 }  // namespace locobench::robots

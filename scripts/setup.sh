@@ -20,7 +20,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema libxml2-utils
   slurm-wlm munge
+  libjs-three
 )
+# The browser test of report.html (tests/browser/): only for `test`.
+if [[ "$mode" == test ]]; then
+  packages+=(chromium chromium-driver python3-selenium python3-pil)
+fi
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
@@ -54,6 +59,8 @@ fi
 locobench="$build/bench/locobench"
 if [[ "$mode" == test ]]; then
   cd "$build"
+  # Here a missing browser fails the browser test instead of skipping it.
+  export LOCOBENCH_REQUIRE_BROWSER=1
   exec ctest --output-on-failure -j"$jobs" --timeout 900
 fi
 

@@ -26,3 +26,8 @@ foreach(room IN LISTS LOCOBENCH_ROOMS)
     add_subdirectory(${room})
   endif()
 endforeach()
+
+# report.html in a real browser: needs the locobench command (tests/browser/CMakeLists.txt).
+if("bench" IN_LIST LOCOBENCH_ROOMS)
+  add_subdirectory(browser)
+endif()

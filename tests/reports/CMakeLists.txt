@@ -1,3 +1,4 @@
-foreach(test aggregation compare compare_output gate_rules junit plots results_dir results_golden results_json summary_trace)
+foreach(test aggregation compare compare_output gate_rules html_report junit markdown_html plots replay_data replay_frames
+             replay_geometry results_dir results_golden results_json summary_trace)
   locobench_test(${test}_test.cc LIBS locobench_reports)
 endforeach()

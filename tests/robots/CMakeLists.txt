@@ -1,1 +1,3 @@
-locobench_test(robot_loader_test.cc LIBS locobench_robots)
+foreach(test mesh_loader robot_loader)
+  locobench_test(${test}_test.cc LIBS locobench_robots)
+endforeach()

@@ -1,0 +1,61 @@
+#include "bench/replay_sources.h"
+
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "bench/runner.h"
+#include "bench/suite.h"
+#include "robots/robot_loader.h"
+
+namespace locobench::bench {
+
+reports::HeightGrid ToHeightGrid(const terrains::Heightfield& hf) {
+  reports::HeightGrid grid;
+  grid.nx = hf.nx();
+  grid.ny = hf.ny();
+  grid.cell_m = hf.cell_size_m();
+  grid.origin_W = hf.origin_m() - Eigen::Vector2d::Constant(hf.cell_size_m() / 2.0);
+  grid.heights_m = hf.heights_m();
+  return grid;
+}
+
+reports::ReplaySources SuiteReplaySources(const reports::Results& results, const std::string& dir) {
+  reports::ReplaySources sources;
+  const std::string file = dir + "/results.json: context.suite";
+  std::shared_ptr<const Suite> suite;
+  try {
+    nlohmann::json doc = results.context.suite;
+    // A replay needs the robots, terrains, commands and seeds. Policy packages are left out: a path relative to the
+    // suite file does not resolve from here, and no policy acts in a replay.
+    doc["policies"] = nlohmann::json::array({"builtin:stand"});
+    suite = std::make_shared<const Suite>(ParseSuite(doc, file));
+  } catch (const std::exception& error) {
+    sources.unavailable = "the suite recorded in results.json cannot be read back: " + std::string(error.what());
+    return sources;
+  }
+  // Episodes by what picks their ground (the runner's terrain key) and robot; the policy does not matter.
+  using Key = std::tuple<std::string, std::string, double, std::uint64_t, std::string>;
+  auto specs = std::make_shared<std::map<Key, EpisodeSpec>>();
+  for (const EpisodeSpec& spec : ExpandSuite(*suite)) {
+    specs->emplace(Key{suite->robots[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty, spec.seed,
+                       suite->commands[spec.command].name},
+                   spec);
+  }
+  sources.robot = [](const std::string& robot) {
+    robots::LoadOptions options;
+    options.load_visual_meshes = false;  // reports/replay_geometry.cc reads the visual meshes it draws
+    options.warn = [](const std::string&) {};  // the run has printed them already
+    return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
+  };
+  sources.terrain = [suite, specs, file](const reports::EpisodeRow& row) -> std::optional<reports::HeightGrid> {
+    const auto it = specs->find(Key{row.robot, row.terrain_type, row.difficulty, row.seed, row.command.name});
+    if (it == specs->end()) throw InputError(file, "", "has no episode like " + row.id);
+    const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(*suite, it->second);
+    if (!terrain) return std::nullopt;
+    return ToHeightGrid(*terrain);
+  };
+  return sources;
+}
+
+}  // namespace locobench::bench

@@ -1,0 +1,115 @@
+#include "reports/markdown_html.h"
+
+#include <sstream>
+#include <vector>
+
+namespace locobench::reports {
+namespace {
+
+// Text with `code` spans.
+std::string Inline(std::string_view text) {
+  std::string out;
+  bool in_code = false;
+  for (char c : text) {
+    if (c == '`') {
+      out += in_code ? "</code>" : "<code>";
+      in_code = !in_code;
+    } else {
+      out += HtmlEscape(std::string_view(&c, 1));
+    }
+  }
+  if (in_code) out += "</code>";
+  return out;
+}
+
+// "| a | b \| c |" → {"a", "b | c"}.
+std::vector<std::string> Cells(std::string_view line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  for (size_t i = 1; i < line.size(); ++i) {  // past the leading '|'
+    if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+      cell += '|';
+      ++i;
+    } else if (line[i] == '|') {
+      const size_t first = cell.find_first_not_of(' ');
+      const size_t last = cell.find_last_not_of(' ');
+      cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+      cell.clear();
+    } else {
+      cell += line[i];
+    }
+  }
+  return cells;
+}
+
+bool IsTableLine(std::string_view line) { return !line.empty() && line.front() == '|'; }
+
+}  // namespace
+
+std::string HtmlEscape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string MarkdownToHtml(std::string_view markdown) {
+  std::vector<std::string> lines;
+  std::istringstream in{std::string(markdown)};
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::string html;
+  for (size_t i = 0; i < lines.size();) {
+    const std::string& line = lines[i];
+    if (line.empty()) {
+      ++i;
+    } else if (line.rfind("## ", 0) == 0) {
+      html += "<h2>" + Inline(line.substr(3)) + "</h2>\n";
+      ++i;
+    } else if (line.rfind("# ", 0) == 0) {
+      html += "<h1>" + Inline(line.substr(2)) + "</h1>\n";
+      ++i;
+    } else if (line.rfind("- ", 0) == 0) {
+      html += "<ul>\n";
+      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) html += "<li>" + Inline(lines[i].substr(2)) + "</li>\n";
+      html += "</ul>\n";
+    } else if (IsTableLine(line) && i + 1 < lines.size() && IsTableLine(lines[i + 1])) {
+      const std::vector<std::string> header = Cells(line);
+      std::vector<bool> right;
+      for (const std::string& rule : Cells(lines[i + 1])) right.push_back(!rule.empty() && rule.back() == ':');
+      const auto cell = [&right](const char* tag, size_t c, const std::string& text) {
+        const bool r = c < right.size() && right[c];
+        return std::string("<") + tag + (r ? " class=\"num\"" : "") + ">" + Inline(text) + "</" + tag + ">";
+      };
+      html += "<table>\n<thead><tr>";
+      for (size_t c = 0; c < header.size(); ++c) html += cell("th", c, header[c]);
+      html += "</tr></thead>\n<tbody>\n";
+      for (i += 2; i < lines.size() && IsTableLine(lines[i]); ++i) {
+        const std::vector<std::string> row = Cells(lines[i]);
+        html += "<tr>";
+        for (size_t c = 0; c < row.size(); ++c) html += cell("td", c, row[c]);
+        html += "</tr>\n";
+      }
+      html += "</tbody>\n</table>\n";
+    } else {
+      // A paragraph runs to the next blank line or block; its first line is taken whatever it starts with.
+      html += "<p>" + Inline(lines[i++]);
+      for (; i < lines.size() && !lines[i].empty() && !IsTableLine(lines[i]) && lines[i].front() != '#' &&
+             lines[i].rfind("- ", 0) != 0;
+           ++i) {
+        html += "\n" + Inline(lines[i]);
+      }
+      html += "</p>\n";
+    }
+  }
+  return html;
+}
+
+}  // namespace locobench::reports

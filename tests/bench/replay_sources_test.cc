@@ -1,0 +1,61 @@
+// report.html's robot and terrain sources from the suite results.json records (bench/replay_sources.h): the ground is
+// the runner's own for each episode, whatever the policies are, and an unreadable suite is said so.
+#include "bench/replay_sources.h"
+
+#include <gtest/gtest.h>
+
+#include "bench/runner.h"
+#include "bench/suite.h"
+#include "small_suite.h"
+
+namespace locobench::bench {
+namespace {
+
+reports::EpisodeRow RowOf(const Suite& suite, const EpisodeSpec& spec) {
+  reports::EpisodeRow row;
+  row.id = spec.id;
+  row.robot = suite.robots[spec.robot];
+  row.policy = suite.policies[spec.policy].label;
+  row.terrain_type = suite.terrains[spec.terrain].label;
+  row.difficulty = spec.difficulty;
+  row.command.name = suite.commands[spec.command].name;
+  row.seed = spec.seed;
+  return row;
+}
+
+TEST(ReplaySourcesTest, EachEpisodeGetsTheRunnersTerrainAndItsRobot) {
+  nlohmann::json doc = testing::SmallSuite();
+  const Suite suite = ParseSuite(doc, "small.json");
+  reports::Results results;
+  results.context.suite = suite.resolved;
+  // A policy package next to a suite file that is not here: the report does not need it.
+  results.context.suite["policies"].push_back({{"path", "no/such/package"}});
+  const reports::ReplaySources sources = SuiteReplaySources(results, "/nonexistent");
+  ASSERT_TRUE(sources.robot && sources.terrain) << sources.unavailable;
+  EXPECT_EQ(sources.robot("go1")->name(), "go1");
+  int rough = 0;
+  for (const EpisodeSpec& spec : ExpandSuite(suite)) {
+    const std::optional<reports::HeightGrid> grid = sources.terrain(RowOf(suite, spec));
+    const std::unique_ptr<terrains::Heightfield> expected = MakeEpisodeTerrain(suite, spec);
+    ASSERT_EQ(grid.has_value(), expected != nullptr) << spec.id;
+    if (!expected) continue;
+    ++rough;
+    const reports::HeightGrid want = ToHeightGrid(*expected);
+    EXPECT_EQ(grid->nx, want.nx);
+    EXPECT_EQ(grid->origin_W, want.origin_W);
+    EXPECT_EQ(grid->heights_m, want.heights_m) << spec.id;
+  }
+  EXPECT_EQ(rough, 8);  // 2 policies × 2 difficulties × 2 seeds
+}
+
+TEST(ReplaySourcesTest, AnUnreadableSuiteLeavesTheSourcesEmptyAndSaysWhy) {
+  reports::Results results;
+  results.context.suite = {{"name", "old"}};
+  const reports::ReplaySources sources = SuiteReplaySources(results, "dir");
+  EXPECT_FALSE(sources.robot);
+  EXPECT_NE(sources.unavailable.find("cannot be read back"), std::string::npos) << sources.unavailable;
+  EXPECT_NE(sources.unavailable.find("dir/results.json: context.suite"), std::string::npos) << sources.unavailable;
+}
+
+}  // namespace
+}  // namespace locobench::bench
