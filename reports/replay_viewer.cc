@@ -38,11 +38,14 @@ const char kReplayViewerScript[] = R"js(
   const data = JSON.parse(dataElement.textContent);
   if (data.episodes.length === 0) return fail('No traced episode has a replay.');
 
-  function decode(base64, Type) {
+  if (typeof DecompressionStream === 'undefined') return fail('This browser cannot inflate the replay data.');
+  // An array of the replay data: base64 of deflated little-endian bytes (reports/replay_data.h).
+  async function unpack(base64, Type) {
     const text = atob(base64);
     const bytes = new Uint8Array(text.length);
     for (let i = 0; i < text.length; ++i) bytes[i] = text.charCodeAt(i);
-    return new Type(bytes.buffer);
+    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
+    return new Type(await new Response(stream).arrayBuffer());
   }
 
   const box = document.getElementById('replay-canvas');
@@ -65,7 +68,7 @@ const char kReplayViewerScript[] = R"js(
   const sun = new THREE.DirectionalLight(0xffffff, 0.55);
   sun.position.set(2, -3, 6);
   scene.add(sun);
-  const camera = new THREE.PerspectiveCamera(40, width / height, 0.02, 400);
+  const camera = new THREE.PerspectiveCamera(40, width / height, 0.05, 400);
   camera.up.set(0, 0, 1);
   const controls = THREE.OrbitControls ? new THREE.OrbitControls(camera, renderer.domElement) : null;
   const target = new THREE.Vector3();
@@ -74,29 +77,32 @@ const char kReplayViewerScript[] = R"js(
 
   // The robot's colour is one the terrain's ramp never takes, so that it stands out (and a test can find it).
   const robotMaterial = new THREE.MeshPhongMaterial({ color: 0xff6a00, flatShading: true, side: THREE.DoubleSide });
-  const robots = {};
+  const robots = {};  // name → promise of its group: one child group per link, in link order
   function robotGroup(name) {
     if (robots[name]) return robots[name];
-    const robot = data.robots[name];
-    const group = new THREE.Group();
-    const links = robot.links.map(function () { const g = new THREE.Group(); group.add(g); return g; });
-    robot.parts.forEach(function (part) {
-      const geometry = new THREE.BufferGeometry();
-      geometry.setAttribute('position', new THREE.BufferAttribute(decode(part.vertices, Float32Array), 3));
-      geometry.setIndex(new THREE.BufferAttribute(decode(part.triangles, Uint32Array), 1));
-      links[part.link].add(new THREE.Mesh(geometry, robotMaterial));
-    });
-    group.visible = false;
-    scene.add(group);
-    return (robots[name] = group);
+    return (robots[name] = (async function () {
+      const robot = data.robots[name];
+      const group = new THREE.Group();
+      const links = robot.links.map(function () { const g = new THREE.Group(); group.add(g); return g; });
+      for (const part of robot.parts) {
+        const geometry = new THREE.BufferGeometry();
+        geometry.setAttribute('position', new THREE.BufferAttribute(await unpack(part.vertices, Float32Array), 3));
+        geometry.setIndex(new THREE.BufferAttribute(await unpack(part.triangles, Uint32Array), 1));
+        links[part.link].add(new THREE.Mesh(geometry, robotMaterial));
+      }
+      group.visible = false;
+      scene.add(group);
+      return group;
+    })());
   }
 
   let flat = null;
-  function flatGround() {
+  async function flatGround() {
     if (flat) return flat;
     flat = new THREE.Group();
-    flat.add(new THREE.Mesh(new THREE.PlaneBufferGeometry(80, 80),
-                            new THREE.MeshLambertMaterial({ color: 0x9aa6b0 })));
+    // The plane is pushed back in depth so that the grid on it wins everywhere (SwiftShader's depth buffer is coarse).
+    flat.add(new THREE.Mesh(new THREE.PlaneBufferGeometry(80, 80), new THREE.MeshLambertMaterial(
+        { color: 0x9aa6b0, polygonOffset: true, polygonOffsetFactor: 2, polygonOffsetUnits: 2 })));
     const grid = new THREE.GridHelper(80, 80, 0x56616b, 0x7d8993);
     grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; the ground is x-y
     grid.position.z = 0.002;
@@ -106,11 +112,13 @@ const char kReplayViewerScript[] = R"js(
     return flat;
   }
 
-  const terrains = [];
+  const terrains = [];  // promises of the meshes
   function terrainMesh(index) {
-    if (terrains[index]) return terrains[index];
-    const t = data.terrains[index];
-    const h = decode(t.heights, Float32Array);
+    if (!terrains[index]) terrains[index] = makeTerrain(data.terrains[index]);
+    return terrains[index];
+  }
+  async function makeTerrain(t) {
+    const h = await unpack(t.heights, Float32Array);
     let lo = Infinity, hi = -Infinity;
     h.forEach(function (z) { if (isFinite(z)) { lo = Math.min(lo, z); hi = Math.max(hi, z); } });
     const span = hi > lo ? hi - lo : 1;
@@ -142,7 +150,28 @@ const char kReplayViewerScript[] = R"js(
     const mesh = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors }));
     mesh.visible = false;
     scene.add(mesh);
-    return (terrains[index] = mesh);
+    return mesh;
+  }
+
+  // Link poses as float32 [p_WL, quaternion xyzw] per frame and link, from the stored frame differences.
+  const poses = [];
+  function posesOf(index) {
+    if (!poses[index]) poses[index] = unpack(data.episodes[index].frames.poses, Int16Array).then(function (d) {
+      const f = data.episodes[index].frames, n = 7 * f.num_links, out = new Float32Array(d.length);
+      const value = new Float64Array(n);
+      for (let i = 0; i < d.length; ++i) {
+        const c = i % n, a = c % 7;
+        if (a < 3) {
+          value[c] += d[i];
+          out[i] = f.origin_m[a] + value[c] / 1000;
+        } else {
+          value[c] = ((value[c] + d[i] + 32768) % 65536 + 65536) % 65536 - 32768;
+          out[i] = value[c] / 32767;
+        }
+      }
+      return out;
+    });
+    return poses[index];
   }
 
   const select = document.getElementById('replay-episode');
@@ -158,7 +187,7 @@ const char kReplayViewerScript[] = R"js(
     for (let l = 0; l < f.num_links; ++l) {
       const o = (k * f.num_links + l) * 7;
       current.links[l].position.set(p[o], p[o + 1], p[o + 2]);
-      current.links[l].quaternion.set(p[o + 3], p[o + 4], p[o + 5], p[o + 6]);
+      current.links[l].quaternion.set(p[o + 3], p[o + 4], p[o + 5], p[o + 6]).normalize();
     }
     // The camera follows the base and keeps the viewing direction the user gave it.
     const o = k * f.num_links * 7;
@@ -175,14 +204,14 @@ const char kReplayViewerScript[] = R"js(
     render();
   }
 
-  function show(index) {
+  async function show(index) {
     const e = data.episodes[index];
+    stop();
+    const [group, ground, episodePoses] = await Promise.all(
+        [robotGroup(e.robot), e.terrain === null ? flatGround() : terrainMesh(e.terrain), posesOf(index)]);
     if (current) current.shown.forEach(function (object) { object.visible = false; });
-    const group = robotGroup(e.robot);
-    const ground = e.terrain === null ? flatGround() : terrainMesh(e.terrain);
     group.visible = ground.visible = true;
-    current = { index: index, frames: e.frames, poses: decode(e.frames.poses, Float32Array), links: group.children,
-                shown: [group, ground] };
+    current = { index: index, frames: e.frames, poses: episodePoses, links: group.children, shown: [group, ground] };
     // Start behind and to the left of the robot's first pose, at a distance that fits its size.
     const p = current.poses, L = e.frames.num_links;
     let span = 0.2;
@@ -194,7 +223,6 @@ const char kReplayViewerScript[] = R"js(
     slider.max = String(e.frames.num_frames - 1);
     select.value = String(index);
     view.dataset.episode = String(index);
-    stop();
     setFrame(0);
   }
 
@@ -212,7 +240,7 @@ const char kReplayViewerScript[] = R"js(
     if (playing) requestAnimationFrame(tick);
   }
   playButton.addEventListener('click', function () {
-    if (playing) return stop();
+    if (playing || !current) return stop();
     playhead = +slider.value;
     if (playhead >= current.frames.num_frames - 1) playhead = 0;
     playing = true;
@@ -220,17 +248,19 @@ const char kReplayViewerScript[] = R"js(
     last = performance.now();
     requestAnimationFrame(tick);
   });
-  slider.addEventListener('input', function () { stop(); setFrame(+slider.value); });
-  select.addEventListener('change', function () { show(+select.value); });
+  slider.addEventListener('input', function () { stop(); if (current) setFrame(+slider.value); });
+  function showOrFail(index) {
+    return show(index).catch(function (error) { fail('The replay data cannot be read: ' + error.message); });
+  }
+  select.addEventListener('change', function () { showOrFail(+select.value); });
   document.querySelectorAll('button[data-replay]').forEach(function (button) {
     button.addEventListener('click', function () {
-      show(+button.dataset.replay);
+      showOrFail(+button.dataset.replay);
       view.scrollIntoView();
     });
   });
-  window.locobenchReplay = { show: show, setFrame: setFrame };
-  show(0);
-  view.dataset.ready = '1';
+  window.locobenchReplay = { show: showOrFail, setFrame: setFrame };
+  showOrFail(0).then(function () { if (!view.dataset.error) view.dataset.ready = '1'; });
 })();
 )js";
 

@@ -11,11 +11,10 @@
 namespace locobench::bench {
 namespace {
 
+// A row with what picks an episode's ground and robot (the runner fills the rest).
 reports::EpisodeRow RowOf(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
-  row.id = spec.id;
   row.robot = suite.robots[spec.robot];
-  row.policy = suite.policies[spec.policy].label;
   row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
   row.command.name = suite.commands[spec.command].name;

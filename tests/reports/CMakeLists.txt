@@ -2,3 +2,6 @@ foreach(test aggregation compare compare_output gate_rules html_report junit mar
              replay_geometry results_dir results_golden results_json summary_trace)
   locobench_test(${test}_test.cc LIBS locobench_reports)
 endforeach()
+# The replay data test inflates what the page inflates.
+find_package(ZLIB REQUIRED)
+target_link_libraries(reports_replay_data_test PRIVATE ZLIB::ZLIB)
