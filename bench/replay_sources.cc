@@ -48,12 +48,20 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
     options.warn = [](const std::string&) {};  // the run has printed them already
     return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
   };
-  sources.terrain = [suite, specs, file](const reports::EpisodeRow& row) -> std::optional<reports::HeightGrid> {
+  // Traced rows of one ground come together (the commands, then the next robot): each ground is made once.
+  using TerrainKey = std::tuple<size_t, double, std::uint64_t>;
+  auto made = std::make_shared<std::map<TerrainKey, std::shared_ptr<const reports::HeightGrid>>>();
+  sources.terrain = [suite, specs, made, file](const reports::EpisodeRow& row) {
     const auto it = specs->find(Key{row.robot, row.terrain_type, row.difficulty, row.seed, row.command.name});
     if (it == specs->end()) throw InputError(file, "", "has no episode like " + row.id);
-    const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(*suite, it->second);
-    if (!terrain) return std::nullopt;
-    return ToHeightGrid(*terrain);
+    const EpisodeSpec& spec = it->second;
+    auto& grid = (*made)[TerrainKey{spec.terrain, spec.difficulty, spec.seed}];
+    if (!grid) {
+      const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(*suite, spec);
+      if (!terrain) return std::shared_ptr<const reports::HeightGrid>();  // the flat plane
+      grid = std::make_shared<const reports::HeightGrid>(ToHeightGrid(*terrain));
+    }
+    return grid;
   };
   return sources;
 }

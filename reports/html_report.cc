@@ -49,14 +49,14 @@ std::string Image(const std::string& dir, const std::string& relative, const std
 std::string ElementId(const EpisodeRow& row) { return "episode-" + SafeFileStem(row.id); }
 
 // Terrains the traced episodes walked on, each once (every robot and policy of a terrain, difficulty and seed
-// meets the same ground).
+// meets the same ground): by the grid's address, else by its contents.
 class TerrainSet {
  public:
-  int Add(HeightGrid grid) {
+  int Add(std::shared_ptr<const HeightGrid> grid) {
     for (size_t i = 0; i < grids_.size(); ++i) {
-      const HeightGrid& g = grids_[i];
-      if (g.nx == grid.nx && g.ny == grid.ny && g.cell_m == grid.cell_m && g.origin_W == grid.origin_W &&
-          g.heights_m == grid.heights_m) {
+      const HeightGrid& g = *grids_[i];
+      if (grids_[i] == grid || (g.nx == grid->nx && g.ny == grid->ny && g.cell_m == grid->cell_m &&
+                                g.origin_W == grid->origin_W && g.heights_m == grid->heights_m)) {
         return static_cast<int>(i);
       }
     }
@@ -65,12 +65,12 @@ class TerrainSet {
   }
   nlohmann::json Json() const {
     nlohmann::json out = nlohmann::json::array();
-    for (const HeightGrid& g : grids_) out.push_back(ReplayTerrainJson(g));
+    for (const auto& g : grids_) out.push_back(ReplayTerrainJson(*g));
     return out;
   }
 
  private:
-  std::vector<HeightGrid> grids_;
+  std::vector<std::shared_ptr<const HeightGrid>> grids_;
 };
 
 struct TracedEpisode {
@@ -104,9 +104,9 @@ nlohmann::json BuildReplays(const std::string& dir, const ReplaySources& sources
       const std::string path = (fs::path(dir) / row.trace).string();
       const ReplayFrames frames = MakeReplayFrames(*models[row.robot], ReadTraceCsv(path), path, rate_hz);
       if (frames.num_frames() == 0) throw std::runtime_error("the trace has no sample with a finite pose");
-      std::optional<HeightGrid> grid = sources.terrain ? sources.terrain(row) : std::nullopt;
+      std::shared_ptr<const HeightGrid> grid = sources.terrain ? sources.terrain(row) : nullptr;
       nlohmann::json terrain = nullptr;
-      if (grid) terrain = terrains.Add(std::move(*grid));
+      if (grid) terrain = terrains.Add(std::move(grid));
       episode.replay = static_cast<int>(data["episodes"].size());
       data["episodes"].push_back(
           {{"id", row.id}, {"robot", row.robot}, {"terrain", terrain}, {"frames", ReplayFramesJson(frames)}});

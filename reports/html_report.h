@@ -9,7 +9,6 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "reports/height_grid.h"
@@ -24,8 +23,8 @@ namespace locobench::reports {
 struct ReplaySources {
   // The model of a row's robot, by EpisodeRow::robot.
   std::function<std::shared_ptr<const robots::RobotModel>(const std::string& robot)> robot;
-  // The ground a row's episode walked on; nullopt: the flat plane.
-  std::function<std::optional<HeightGrid>(const EpisodeRow& row)> terrain;
+  // The ground a row's episode walked on; nullptr: the flat plane. Rows on one ground may share one grid.
+  std::function<std::shared_ptr<const HeightGrid>(const EpisodeRow& row)> terrain;
   // Why there are no sources at all (shown on the page when robot is empty).
   std::string unavailable = "no robot or terrain source was given";
 };

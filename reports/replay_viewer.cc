@@ -8,7 +8,8 @@ nav { position: sticky; top: 0; background: #fff; padding: 8px 0; border-bottom:
 nav a { margin-right: 16px; }
 section, article, #replay { scroll-margin-top: 48px; }  /* clear of the sticky nav when scrolled to */
 table { border-collapse: collapse; margin: 8px 0 16px; font-size: 13px; }
-th, td { border: 1px solid #ccc; padding: 3px 6px; text-align: left; vertical-align: top; }
+th, td { border: 1px solid #ccc; padding: 3px 6px; text-align: left; vertical-align: top; white-space: nowrap; }
+#summary { overflow-x: auto; }
 th { background: #f2f2f2; }
 td.num, th.num { text-align: right; }
 code { font-size: 12px; }

@@ -34,9 +34,9 @@ TEST(ReplaySourcesTest, EachEpisodeGetsTheRunnersTerrainAndItsRobot) {
   EXPECT_EQ(sources.robot("go1")->name(), "go1");
   int rough = 0;
   for (const EpisodeSpec& spec : ExpandSuite(suite)) {
-    const std::optional<reports::HeightGrid> grid = sources.terrain(RowOf(suite, spec));
+    const std::shared_ptr<const reports::HeightGrid> grid = sources.terrain(RowOf(suite, spec));
     const std::unique_ptr<terrains::Heightfield> expected = MakeEpisodeTerrain(suite, spec);
-    ASSERT_EQ(grid.has_value(), expected != nullptr) << spec.id;
+    ASSERT_EQ(grid != nullptr, expected != nullptr) << spec.id;
     if (!expected) continue;
     ++rough;
     const reports::HeightGrid want = ToHeightGrid(*expected);
@@ -45,6 +45,18 @@ TEST(ReplaySourcesTest, EachEpisodeGetsTheRunnersTerrainAndItsRobot) {
     EXPECT_EQ(grid->heights_m, want.heights_m) << spec.id;
   }
   EXPECT_EQ(rough, 8);  // 2 policies × 2 difficulties × 2 seeds
+  // Both policies' episodes on one ground share its grid.
+  const std::vector<EpisodeSpec> specs = ExpandSuite(suite);
+  const auto rough_of = [&](const std::string& policy) {
+    for (const EpisodeSpec& spec : specs) {
+      if (suite.policies[spec.policy].label == policy && spec.difficulty == 0.5 && spec.seed == 4) {
+        return sources.terrain(RowOf(suite, spec));
+      }
+    }
+    return std::shared_ptr<const reports::HeightGrid>();
+  };
+  EXPECT_NE(rough_of("builtin:stand"), nullptr);
+  EXPECT_EQ(rough_of("builtin:stand"), rough_of("builtin:trot"));
 }
 
 TEST(ReplaySourcesTest, AnUnreadableSuiteLeavesTheSourcesEmptyAndSaysWhy) {

@@ -43,12 +43,12 @@ ReplaySources Go1OnOneGrid(int* terrain_calls) {
     if (robot != "go1") throw std::runtime_error("no such robot");
     return go1;
   };
-  sources.terrain = [terrain_calls](const EpisodeRow&) {
+  sources.terrain = [terrain_calls](const EpisodeRow&) {  // a new grid each time, of the same ground
     ++*terrain_calls;
-    HeightGrid grid;
-    grid.nx = grid.ny = 4;
-    grid.heights_m.assign(16, 0.05);
-    return std::optional<HeightGrid>(grid);
+    auto grid = std::make_shared<HeightGrid>();
+    grid->nx = grid->ny = 4;
+    grid->heights_m.assign(16, 0.05);
+    return std::shared_ptr<const HeightGrid>(grid);
   };
   return sources;
 }
