@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 std::optional<std::string> ReadScript(const fs::path& path, std::string* why) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    *why = "three.js is not at " + path.string() + " (Debian package libjs-three; scripts/setup.sh installs it)";
+    *why = path.string() + " is missing (Debian package libjs-three; scripts/setup.sh installs it)";
     return std::nullopt;
   }
   std::ostringstream text;

@@ -99,7 +99,7 @@ TEST(HtmlReportTest, MissingThreeJsOrSourcesOrRobotAreNotedOnThePage) {
   options.three_js_dir = t.three_dir + "/absent";
   std::string html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&calls), options);
   EXPECT_TRUE(ReplayData(html).is_null());
-  EXPECT_NE(html.find("three.js is not at " + t.three_dir + "/absent/three.min.js"), std::string::npos);
+  EXPECT_NE(html.find(t.three_dir + "/absent/three.min.js is missing (Debian package libjs-three"), std::string::npos);
 
   options.three_js_dir = t.three_dir;
   ReplaySources none;
