@@ -44,7 +44,7 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
   }
   sources.robot = [](const std::string& robot) {
     robots::LoadOptions options;
-    options.load_visual_meshes = false;  // reports/replay_geometry.cc reads the visual meshes it draws
+    options.load_visual_meshes = false;        // reports/replay_geometry.cc reads the visual meshes it draws
     options.warn = [](const std::string&) {};  // the run has printed them already
     return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
   };

@@ -101,7 +101,8 @@ nlohmann::json BuildReplays(const std::string& dir, const ReplaySources& sources
           robot_errors[row.robot] = error.what();
         }
       }
-      if (robot_errors.count(row.robot)) throw std::runtime_error("robot " + row.robot + ": " + robot_errors[row.robot]);
+      if (robot_errors.count(row.robot))
+        throw std::runtime_error("robot " + row.robot + ": " + robot_errors[row.robot]);
       const std::string path = (fs::path(dir) / row.trace).string();
       const ReplayFrames frames = MakeReplayFrames(*models[row.robot], ReadTraceCsv(path), path, rate_hz);
       if (frames.num_frames() == 0) throw std::runtime_error("the trace has no sample with a finite pose");
@@ -159,10 +160,11 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
   if (has_replays && !orbit) notes.push_back("the camera cannot be turned: " + orbit_why);
 
   const std::string suite = results.context.suite.value("name", "");
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>locobench: " +
-                     HtmlEscape(suite) + "</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>" + kReportStyle +
-                     "</style>\n</head>\n<body>\n<nav><a href=\"#summary\">summary</a><a href=\"#sweeps\">sweeps</a>"
-                     "<a href=\"#replay-section\">3D replay</a><a href=\"#episodes\">traced episodes</a></nav>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>locobench: " + HtmlEscape(suite) +
+      "</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>" + kReportStyle +
+      "</style>\n</head>\n<body>\n<nav><a href=\"#summary\">summary</a><a href=\"#sweeps\">sweeps</a>"
+      "<a href=\"#replay-section\">3D replay</a><a href=\"#episodes\">traced episodes</a></nav>\n";
   html += "<section id=\"summary\">\n" + MarkdownToHtml(SummaryMarkdown(results)) + "</section>\n";
 
   html += "<section id=\"sweeps\">\n<h2>Success against difficulty</h2>\n";
@@ -186,11 +188,12 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
         html += "<option value=\"" + std::to_string(e.replay) + "\">" + HtmlEscape(e.row->id) + "</option>";
       }
     }
-    html += "</select><button id=\"replay-play\" type=\"button\">play</button>"
-            "<input id=\"replay-time\" type=\"range\" min=\"0\" max=\"0\" step=\"1\" value=\"0\" "
-            "aria-label=\"replay time\"><span id=\"replay-clock\"></span></div>\n"
-            "<div id=\"replay-canvas\"></div>\n<p id=\"replay-status\" class=\"note\"></p>\n</div>\n"
-            "<p>Drag to turn the camera, scroll to zoom; the camera follows the base.</p>\n";
+    html +=
+        "</select><button id=\"replay-play\" type=\"button\">play</button>"
+        "<input id=\"replay-time\" type=\"range\" min=\"0\" max=\"0\" step=\"1\" value=\"0\" "
+        "aria-label=\"replay time\"><span id=\"replay-clock\"></span></div>\n"
+        "<div id=\"replay-canvas\"></div>\n<p id=\"replay-status\" class=\"note\"></p>\n</div>\n"
+        "<p>Drag to turn the camera, scroll to zoom; the camera follows the base.</p>\n";
   } else if (traced.empty()) {
     html += "<p>The suite traced no episode (its <code>traces</code> setting).</p>\n";
   }
@@ -213,7 +216,8 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
             (row.message.empty() ? "" : " (" + HtmlEscape(row.message) + ")") + "; trace <a href=\"" +
             HtmlEscape(row.trace) + "\">" + HtmlEscape(row.trace) + "</a></p>\n";
     if (e.replay >= 0) {
-      html += "<p><button type=\"button\" data-replay=\"" + std::to_string(e.replay) + "\">show in the 3D replay</button></p>\n";
+      html += "<p><button type=\"button\" data-replay=\"" + std::to_string(e.replay) +
+              "\">show in the 3D replay</button></p>\n";
     } else if (!e.note.empty()) {
       html += "<p class=\"note\">No 3D replay: " + HtmlEscape(e.note) + "</p>\n";
     }

@@ -49,6 +49,7 @@ bool IsTableLine(std::string_view line) { return !line.empty() && line.front() =
 std::string HtmlEscape(std::string_view text) {
   std::string out;
   for (char c : text) {
+    // clang-format off
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -57,6 +58,7 @@ std::string HtmlEscape(std::string_view text) {
       case '\'': out += "&#39;"; break;
       default: out += c;
     }
+    // clang-format on
   }
   return out;
 }
@@ -78,7 +80,9 @@ std::string MarkdownToHtml(std::string_view markdown) {
       ++i;
     } else if (line.rfind("- ", 0) == 0) {
       html += "<ul>\n";
-      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) html += "<li>" + Inline(lines[i].substr(2)) + "</li>\n";
+      for (; i < lines.size() && lines[i].rfind("- ", 0) == 0; ++i) {
+        html += "<li>" + Inline(lines[i].substr(2)) + "</li>\n";
+      }
       html += "</ul>\n";
     } else if (IsTableLine(line) && i + 1 < lines.size() && IsTableLine(lines[i + 1])) {
       const std::vector<std::string> header = Cells(line);
@@ -104,7 +108,8 @@ std::string MarkdownToHtml(std::string_view markdown) {
       for (; i < lines.size() && !lines[i].empty() && !IsTableLine(lines[i]) && lines[i].front() != '#' &&
              lines[i].rfind("- ", 0) != 0;
            ++i) {
-        html += "\n" + Inline(lines[i]);
+        html += '\n';  // appended piecewise: "\n" + a temporary trips a false GCC 12 -Wrestrict warning
+        html += Inline(lines[i]);
       }
       html += "</p>\n";
     }

@@ -24,7 +24,8 @@ ReplayFrames MakeReplayFrames(const robots::RobotModel& model, const Trace& trac
     base.push_back(RequiredColumn(trace, name, source));
   }
   std::vector<int> joints;
-  for (const robots::Joint& joint : model.joints()) joints.push_back(RequiredColumn(trace, joint.name + "_q_rad", source));
+  for (const robots::Joint& joint : model.joints())
+    joints.push_back(RequiredColumn(trace, joint.name + "_q_rad", source));
 
   ReplayFrames frames;
   frames.rate_hz = rate_hz;

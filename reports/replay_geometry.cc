@@ -87,8 +87,8 @@ ReplayPart SpherePart(double radius_m) {
   ReplayPart part;
   const int n = kRoundSegments, rings = kRoundSegments / 2;
   part.vertices_L.push_back(ToFloat({0.0, 0.0, -radius_m}));  // south pole: 0
-  for (int r = 1; r < rings; ++r) {                            // parallels 1 … rings−1: n vertices each
-    const double polar = kPi * r / rings;                       // from the south pole
+  for (int r = 1; r < rings; ++r) {                           // parallels 1 … rings−1: n vertices each
+    const double polar = kPi * r / rings;                     // from the south pole
     for (int i = 0; i < n; ++i) {
       const double a = 2.0 * kPi * i / n;
       part.vertices_L.push_back(ToFloat({radius_m * std::sin(polar) * std::cos(a),

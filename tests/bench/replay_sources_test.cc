@@ -4,9 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "bench/results_directory.h"
 #include "bench/runner.h"
 #include "bench/suite.h"
+#include "reports/results_dir.h"
+#include "reports/results_json.h"
 #include "small_suite.h"
+#include "tests/temp_dir.h"
 
 namespace locobench::bench {
 namespace {
@@ -66,6 +73,39 @@ TEST(ReplaySourcesTest, AnUnreadableSuiteLeavesTheSourcesEmptyAndSaysWhy) {
   EXPECT_FALSE(sources.robot);
   EXPECT_NE(sources.unavailable.find("cannot be read back"), std::string::npos) << sources.unavailable;
   EXPECT_NE(sources.unavailable.find("dir/results.json: context.suite"), std::string::npos) << sources.unavailable;
+}
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ReplaySourcesTest, ReportDirRebuildsTheRunsReplaysFromResultsJson) {
+  // `run` writes report.html from the live suite's results; `report DIR` from results.json alone. Same page.
+  const std::filesystem::path dir = locobench::testing::UniqueTempDir("replay-sources");
+  nlohmann::json doc = testing::SmallSuite();
+  doc["policies"] = {"builtin:trot"};
+  doc["terrains"] = {{{"type", "random_uniform"}, {"difficulty", 0.4}}};
+  doc["seeds"] = {3};
+  doc["episode_length_s"] = 1;
+  const Suite suite = ParseSuite(doc, "suite.json");
+  ResultsDirectory directory(dir.string(), suite, "", false);
+  RunOptions options;
+  options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
+                          const terrains::Heightfield* terrain) {
+    directory.WriteEpisodeFiles(spec, row, record, terrain);
+  };
+  directory.Finish(RunEpisodes(suite, LoadSuiteResources(suite), ExpandSuite(suite), options), MakeContext(suite, 1));
+  const std::string from_run = ReadFile(dir / "report.html");
+  ASSERT_NE(from_run.find("id=\"replay-data\""), std::string::npos)
+      << "no replay in the run's report (libjs-three installed?)";
+  EXPECT_NE(from_run.find("\"terrain\":0"), std::string::npos);  // on the rough ground, not the plane
+
+  reports::Results results = reports::ReadResultsJson((dir / "results.json").string());
+  reports::WriteResultsDirectory(dir.string(), &results, SuiteReplaySources(results, dir.string()));
+  EXPECT_EQ(ReadFile(dir / "report.html"), from_run);
 }
 
 }  // namespace

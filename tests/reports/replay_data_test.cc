@@ -86,8 +86,8 @@ TEST(ReplayDataTest, PosesDecodeToTheirValuesAndStopAtAnExplosion) {
   add({100.0, -50.0, 0.3}, Eigen::Quaterniond::Identity(), {100.2, -50.1, 0.25}, turn);
   // The next frame: the base 31 m on (a jump that still fits 16 bits) and link 1's quaternion given with the other
   // sign, which the encoding flips back; then a 40 m jump, which does not fit.
-  add({131.0, -50.0, 0.3}, Eigen::Quaterniond(Eigen::AngleAxisd(-3.1, Eigen::Vector3d::UnitZ())),
-      {131.2, -50.1, 0.25}, Eigen::Quaterniond(-turn.coeffs()));
+  add({131.0, -50.0, 0.3}, Eigen::Quaterniond(Eigen::AngleAxisd(-3.1, Eigen::Vector3d::UnitZ())), {131.2, -50.1, 0.25},
+      Eigen::Quaterniond(-turn.coeffs()));
   add({171.0, -50.0, 0.3}, Eigen::Quaterniond::Identity(), {171.2, -50.1, 0.25}, turn);
   const nlohmann::json j = ReplayFramesJson(frames);
   EXPECT_EQ(j["num_frames"], 2);  // the 40 m jump is cut

@@ -21,8 +21,8 @@ Trace MovingTrace(const robots::RobotModel& model, int rows) {
   for (const robots::Joint& joint : model.joints()) trace.columns.push_back(joint.name + "_q_rad");
   for (int i = 0; i < rows; ++i) {
     const double t = 0.02 * (i + 1);
-    std::vector<double> row{t, 0.4 * t, 0.1 * t, 0.3 + 0.02 * std::sin(9 * t), 0.1 * std::sin(3 * t),
-                            -0.2 * std::cos(2 * t), 0.7 * t, 0.4};
+    std::vector<double> row{
+        t, 0.4 * t, 0.1 * t, 0.3 + 0.02 * std::sin(9 * t), 0.1 * std::sin(3 * t), -0.2 * std::cos(2 * t), 0.7 * t, 0.4};
     for (int j = 0; j < model.nq(); ++j) row.push_back(0.5 * std::sin(4 * t + j));
     trace.rows.push_back(row);
   }
@@ -33,10 +33,10 @@ Eigen::Isometry3d BasePose(const std::vector<double>& row) {
   // R_WB = Rz(yaw) Ry(pitch) Rx(roll), as the trace's roll/pitch/yaw are defined (metrics/base_frames.h).
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.translation() = Eigen::Vector3d(row[1], row[2], row[3]);
-  X_WB.linear() = (Eigen::AngleAxisd(row[6], Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(row[5], Eigen::Vector3d::UnitY()) *
-                   Eigen::AngleAxisd(row[4], Eigen::Vector3d::UnitX()))
-                      .toRotationMatrix();
+  X_WB.linear() =
+      (Eigen::AngleAxisd(row[6], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(row[5], Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(row[4], Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   return X_WB;
 }
 
@@ -65,7 +65,7 @@ TEST(ReplayFramesTest, EveryFrameIsForwardKinematicsOfItsTraceSample) {
 TEST(ReplayFramesTest, ADivergedEndIsCutAndAMissingJointIsNamed) {
   const robots::RobotModel model = robots::LoadRobot("go1");
   Trace trace = MovingTrace(model, 50);
-  trace.rows[30][3] = std::numeric_limits<double>::quiet_NaN();  // z at 0.62 s
+  trace.rows[30][3] = std::numeric_limits<double>::quiet_NaN();               // z at 0.62 s
   EXPECT_EQ(MakeReplayFrames(model, trace, "t.csv", 25.0).num_frames(), 15);  // frames at 0.02 … 0.58 s
 
   const std::string joint = model.joints()[3].name + "_q_rad";

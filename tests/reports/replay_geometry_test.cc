@@ -85,7 +85,8 @@ TEST(ReplayGeometryTest, Go1PartsAreItsVisualShapesInTheirLinkFrames) {
   EXPECT_TRUE(robot.warnings.empty());
   ASSERT_EQ(robot.link_names.size(), model.links().size());
   size_t shapes = 0;
-  for (const robots::Link& link : model.links()) shapes += (link.visuals.empty() ? link.collisions : link.visuals).size();
+  for (const robots::Link& link : model.links())
+    shapes += (link.visuals.empty() ? link.collisions : link.visuals).size();
   ASSERT_EQ(robot.parts.size(), shapes);
   // The trunk's box: centred on its X_LG, with the URDF's size.
   const int trunk = *model.FindLink(model.links()[0].name);
@@ -109,7 +110,8 @@ TEST(ReplayGeometryTest, AVisualMeshIsReadAsTrianglesAndAnUnreadableOneIsAWarnin
 <robot name="meshy">
   <link name="base">
     <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
-    <visual><origin xyz="0 0 0.5"/><geometry><mesh filename=")" + mesh + R"(" scale="0.1 0.2 0.3"/></geometry></visual>
+    <visual><origin xyz="0 0 0.5"/><geometry><mesh filename=")" +
+           mesh + R"(" scale="0.1 0.2 0.3"/></geometry></visual>
     <collision><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
 </robot>
