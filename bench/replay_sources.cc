@@ -1,5 +1,6 @@
 #include "bench/replay_sources.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -38,14 +39,18 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
   using Key = std::tuple<std::string, std::string, double, std::uint64_t, std::string>;
   auto specs = std::make_shared<std::map<Key, EpisodeSpec>>();
   for (const EpisodeSpec& spec : ExpandSuite(*suite)) {
-    specs->emplace(Key{suite->robots[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty, spec.seed,
-                       suite->commands[spec.command].name},
+    specs->emplace(Key{suite->robot_labels[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty,
+                       spec.seed, suite->commands[spec.command].name},
                    spec);
   }
-  sources.robot = [](const std::string& robot) {
+  // Rows name robots by label; the suite says where each is (a shipped name or a path, as the run loaded it).
+  sources.robot = [suite, file](const std::string& label) {
+    const auto it = std::find(suite->robot_labels.begin(), suite->robot_labels.end(), label);
+    if (it == suite->robot_labels.end()) throw InputError(file, "robots", "has no robot named " + label);
     robots::LoadOptions options;
     options.load_visual_meshes = false;        // reports/replay_geometry.cc reads the visual meshes it draws
     options.warn = [](const std::string&) {};  // the run has printed them already
+    const std::string& robot = suite->robots[static_cast<size_t>(it - suite->robot_labels.begin())];
     return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
   };
   // Traced rows of one ground come together (the commands, then the next robot): each ground is made once.

@@ -20,7 +20,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-jsonschema libxml2-utils
   slurm-wlm munge
-  libjs-three zlib1g-dev
+  libjs-three
 )
 # The browser test of report.html (tests/browser/): only for `test`.
 if [[ "$mode" == test ]]; then

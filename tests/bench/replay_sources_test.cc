@@ -21,7 +21,7 @@ namespace {
 // A row with what picks an episode's ground and robot (the runner fills the rest).
 reports::EpisodeRow RowOf(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
-  row.robot = suite.robots[spec.robot];
+  row.robot = suite.robot_labels[spec.robot];
   row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
   row.command.name = suite.commands[spec.command].name;
