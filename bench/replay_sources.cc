@@ -53,7 +53,8 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
     const std::string& robot = suite->robots[static_cast<size_t>(it - suite->robot_labels.begin())];
     return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
   };
-  // Traced rows of one ground come together (the commands, then the next robot): each ground is made once.
+  // Each ground is made once per report, by the runner's key: every robot, policy and command of one terrain,
+  // difficulty and seed walks on the same one.
   using TerrainKey = std::tuple<size_t, double, std::uint64_t>;
   auto made = std::make_shared<std::map<TerrainKey, std::shared_ptr<const reports::HeightGrid>>>();
   sources.terrain = [suite, specs, made, file](const reports::EpisodeRow& row) {
