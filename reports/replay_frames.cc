@@ -39,9 +39,11 @@ ReplayFrames MakeReplayFrames(const robots::RobotModel& model, const Trace& trac
   size_t row = 0;
   for (int k = 0;; ++k) {
     const double t = frames.start_time_s + k / rate_hz;
-    // A small tolerance: 25 Hz frames on a 50 Hz trace land on its samples despite rounding.
-    while (row + 1 < trace.rows.size() && time_of(row + 1) <= t + 1e-9) ++row;
-    if (k > 0 && t > end_time_s + 1e-9) break;
+    // Trace times are floats (7 digits: 20 s ± 1 µs): a sample within a thousandth of a frame after t counts as at t,
+    // so that 25 Hz frames land on a 25 Hz or 50 Hz trace's own samples.
+    const double tolerance_s = 1e-3 / rate_hz;
+    while (row + 1 < trace.rows.size() && time_of(row + 1) <= t + tolerance_s) ++row;
+    if (k > 0 && t > end_time_s + tolerance_s) break;
     const std::vector<double>& r = trace.rows[row];
     const auto at = [&r](int c) { return r[static_cast<size_t>(c)]; };
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();

@@ -14,13 +14,14 @@
 namespace locobench::reports {
 namespace {
 
-// A trace of `rows` samples at 50 Hz: the base moving, rolling, pitching and turning, every joint swinging.
+// A trace of `rows` samples at 50 Hz: the base moving, rolling, pitching and turning, every joint swinging. Times are
+// floats, as trace files keep them (0.06 reads back as 0.0599999987…).
 Trace MovingTrace(const robots::RobotModel& model, int rows) {
   Trace trace;
   trace.columns = {"time_s", "p_WB_x_m", "p_WB_y_m", "p_WB_z_m", "roll_rad", "pitch_rad", "yaw_rad", "vx_mps"};
   for (const robots::Joint& joint : model.joints()) trace.columns.push_back(joint.name + "_q_rad");
   for (int i = 0; i < rows; ++i) {
-    const double t = 0.02 * (i + 1);
+    const double t = static_cast<float>(0.02 * (i + 1));
     std::vector<double> row{
         t, 0.4 * t, 0.1 * t, 0.3 + 0.02 * std::sin(9 * t), 0.1 * std::sin(3 * t), -0.2 * std::cos(2 * t), 0.7 * t, 0.4};
     for (int j = 0; j < model.nq(); ++j) row.push_back(0.5 * std::sin(4 * t + j));
@@ -47,7 +48,7 @@ TEST(ReplayFramesTest, EveryFrameIsForwardKinematicsOfItsTraceSample) {
   const int links = static_cast<int>(model.links().size());
   ASSERT_EQ(frames.num_links, links);
   ASSERT_EQ(frames.num_frames(), 50);  // 0.02 s + k / 25 up to 2.00 s: k = 0 … 49
-  EXPECT_DOUBLE_EQ(frames.start_time_s, 0.02);
+  EXPECT_DOUBLE_EQ(frames.start_time_s, static_cast<float>(0.02));
   for (int k = 0; k < frames.num_frames(); ++k) {
     const std::vector<double>& row = trace.rows[static_cast<size_t>(2 * k)];  // 25 Hz: every other 50 Hz sample
     Eigen::VectorXd q(model.nq());
