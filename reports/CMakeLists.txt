@@ -1,4 +1,5 @@
-# locobench_reports: the results directory (results.json read/write, summary.md, gzip trace CSVs, PNG plots).
+# locobench_reports: the results directory (results.json read/write, summary.md, gzip trace CSVs, PNG plots,
+# report.html with its deflated replay data).
 # Depends on metrics types only; never on Bullet, sim or terrains (design.md "Rooms").
 locobench_room_needs(metrics)
 find_package(ZLIB REQUIRED)
