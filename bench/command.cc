@@ -36,9 +36,9 @@ std::string ResolveSuiteArgument(const std::string& argument) {
   std::sort(shipped.begin(), shipped.end());
   std::string known;
   for (const std::string& name : shipped) known += (known.empty() ? "" : ", ") + name;
-  throw InputError(argument, "", "no such suite file" + (bare_name && !known.empty()
-                                                            ? " or shipped suite (shipped: " + known + ")"
-                                                            : std::string()));
+  throw InputError(argument, "",
+                   "no such suite file" +
+                       (bare_name && !known.empty() ? " or shipped suite (shipped: " + known + ")" : std::string()));
 }
 
 CLI::Validator FiniteRange(double lo, double hi) {

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench/build_info.h"
 #include "bench/compare_command.h"
 #include "bench/merge_command.h"
 #include "bench/policy_command.h"
@@ -11,7 +12,6 @@
 #include "bench/slurm_command.h"
 #include "bench/terrain_command.h"
 #include "bench/train_command.h"
-#include "bench/build_info.h"
 #include "common/error.h"
 
 int main(int argc, char** argv) {

@@ -99,8 +99,9 @@ void CheckSameRun(const Shard& first, const Shard& other) {
     }
   }
   if (a.inputs != b.inputs) {
-    throw InputError(file, "context.inputs",
-                     "differs from " + first.dir + "'s: the shards read different robot, policy, tuning or suite files");
+    throw InputError(
+        file, "context.inputs",
+        "differs from " + first.dir + "'s: the shards read different robot, policy, tuning or suite files");
   }
 }
 

@@ -17,7 +17,8 @@ nlohmann::json SuiteInputs(const Suite& suite, const SuiteResources& resources) 
   inputs["robots"] = nlohmann::json::array();
   for (size_t r = 0; r < resources.robots.size(); ++r) {
     const robots::RobotConfig& config = resources.robots[r].config();
-    nlohmann::json robot{{"name", suite.robot_labels[r]}, {"spec", suite.robots[r]}, {"urdf", FileEntry(config.urdf_path)}};
+    nlohmann::json robot{
+        {"name", suite.robot_labels[r]}, {"spec", suite.robots[r]}, {"urdf", FileEntry(config.urdf_path)}};
     if (!config.robot_json_path.empty()) robot["robot_json"] = FileEntry(config.robot_json_path);
     inputs["robots"].push_back(std::move(robot));
   }

@@ -39,8 +39,8 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
   using Key = std::tuple<std::string, std::string, double, std::uint64_t, std::string>;
   auto specs = std::make_shared<std::map<Key, EpisodeSpec>>();
   for (const EpisodeSpec& spec : ExpandSuite(*suite)) {
-    specs->emplace(Key{suite->robot_labels[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty,
-                       spec.seed, suite->commands[spec.command].name},
+    specs->emplace(Key{suite->robot_labels[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty, spec.seed,
+                       suite->commands[spec.command].name},
                    spec);
   }
   // Rows name robots by label; the suite says where each is (a shipped name or a path, as the run loaded it).

@@ -30,8 +30,8 @@ void AddReportCommand(CLI::App& root) {
     reports::Results results = reports::ReadResultsJson(path);
     const std::string out = fs::path(path).parent_path().string();
     reports::WriteResultsDirectory(out, &results, SuiteReplaySources(results, out));
-    std::cout << "redrew " << out << ": " << results.episodes.size()
-              << " episodes, " << results.aggregates.size() << " aggregates\n";
+    std::cout << "redrew " << out << ": " << results.episodes.size() << " episodes, " << results.aggregates.size()
+              << " aggregates\n";
   });
 }
 

@@ -190,9 +190,11 @@ void AddRobotCommand(CLI::App& root) {
       "stand", "spawn above flat ground at the default pose, hold it with PD and report how it stood; exits 1 if it "
                "did not stand");
   AddRobotArgs(stand, stand_args.get());
-  stand->add_option("--seconds", stand_options->seconds, "simulated time [s]")->check(FiniteRange(0.01, 3600.0))
+  stand->add_option("--seconds", stand_options->seconds, "simulated time [s]")
+      ->check(FiniteRange(0.01, 3600.0))
       ->capture_default_str();
-  stand->add_option("--dt", stand_options->world.dt_s, "physics step [s]")->check(FiniteRange(1e-4, 0.05))
+  stand->add_option("--dt", stand_options->world.dt_s, "physics step [s]")
+      ->check(FiniteRange(1e-4, 0.05))
       ->capture_default_str();
   stand->callback([stand_args, stand_options] {
     const robots::RobotModel model = robots::LoadRobot(stand_args->robot, ParseLoadOptions(*stand_args));

@@ -180,8 +180,7 @@ void AddRunCommand(CLI::App& root) {
   run->add_option("SUITE", args->suite,
                   "suite file, or the name of a shipped suite (smoke → suites/smoke.json; format in docs/suites.md)")
       ->required();
-  run->add_option("--out", args->out, "results directory (default: results/SUITE_NAME)")
-      ->check(NonEmptyPath());
+  run->add_option("--out", args->out, "results directory (default: results/SUITE_NAME)")->check(NonEmptyPath());
   run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(WorkerCount());
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");

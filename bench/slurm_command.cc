@@ -129,8 +129,9 @@ void AddSlurmCommand(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   slurm->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)");
   slurm->add_option("--time", args->time_limit, "time limit per task, in Slurm's format (30, 1:00:00, 1-0)");
-  slurm->add_option("--out", args->out,
-                    "output directory: shards/, slurm/ and the merged results (default: results/SUITE_NAME)")
+  slurm
+      ->add_option("--out", args->out,
+                   "output directory: shards/, slurm/ and the merged results (default: results/SUITE_NAME)")
       ->check(NonEmptyPath());
   slurm->add_flag("--submit", args->submit, "submit both jobs with sbatch (the merge with --dependency=afterok)");
   slurm->add_flag("--json", args->json_output, "print what was written (and the job ids) as JSON");

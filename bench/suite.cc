@@ -1,9 +1,9 @@
 #include "bench/suite.h"
 
 #include <cmath>
-#include <tuple>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
 #include "bench/command.h"
 #include "policies/builtin/builtin_policy.h"
@@ -193,7 +193,6 @@ void Serialize(Archive* a, PhysicsSection* p) {
   a->Visit("gravity_mps2", &p->gravity_mps2, Range{0.0, 100.0});
 }
 
-
 // A robot path's name in results: robot.json or a directory → the folder's name; a URDF → its file stem.
 std::string RobotLabel(const std::string& robot) {
   const fs::path path(robot);
@@ -215,17 +214,16 @@ void FitTilesToCommands(const JsonFields& f, Suite* suite) {
     if (IsPlainFlat(entry)) continue;
     const terrains::TerrainTypeInfo& type = terrains::FindTerrainType(entry.spec.type);
     if (type.directional) continue;
-    for (auto [size_m, default_m, name] :
-         {std::tuple{&entry.spec.length_m, type.default_geometry.length_m, "length_m"},
-          std::tuple{&entry.spec.width_m, type.default_geometry.width_m, "width_m"}}) {
+    for (auto [size_m, default_m, name] : {std::tuple{&entry.spec.length_m, type.default_geometry.length_m, "length_m"},
+                                           std::tuple{&entry.spec.width_m, type.default_geometry.width_m, "width_m"}}) {
       if (*size_m <= 0.0) {
         *size_m = std::max(default_m, needed_m);
       } else if (*size_m < needed_m) {
         f.Fail(FieldPath(IndexedPath("terrains", t), name),
                FormatNumber(*size_m) + " m is too small: command '" + farthest + "' can carry the base " +
                    FormatNumber(std::round(reach_m * 100) / 100) + " m from the spawn in " +
-                   FormatNumber(suite->episode_length_s) + " s, so the tile needs at least " +
-                   FormatNumber(needed_m) + " m (2 × (reach + " + FormatNumber(kBodyMargin_m) +
+                   FormatNumber(suite->episode_length_s) + " s, so the tile needs at least " + FormatNumber(needed_m) +
+                   " m (2 × (reach + " + FormatNumber(kBodyMargin_m) +
                    " m body + spawn noise)); leave it out for a tile that fits, or shorten the episode");
       }
     }
@@ -236,9 +234,9 @@ void FitTilesToCommands(const JsonFields& f, Suite* suite) {
 
 Suite ParseSuite(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
-           {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
-            "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces",
-            "trace_rate_hz", "plots"});
+               {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
+                "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces",
+                "trace_rate_hz", "plots"});
   if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
   Suite suite;
   suite.file = file;
@@ -247,8 +245,10 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   if (suite.name.empty() || suite.name.size() > 100 || suite.name == "." || suite.name == ".." ||
       suite.name.find_first_of("/\\") != std::string::npos ||
       std::any_of(suite.name.begin(), suite.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
-    f.Fail("name", "must be a plain directory name (1–100 characters, no '/', '\\', control characters, '.' or "
-                   "'..'), got '" + suite.name + "'");
+    f.Fail("name",
+           "must be a plain directory name (1–100 characters, no '/', '\\', control characters, '.' or "
+           "'..'), got '" +
+               suite.name + "'");
   }
   suite.description = f.Get<std::string>("description", "");
   const fs::path suite_dir = fs::path(file).parent_path();
@@ -263,8 +263,9 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   for (size_t i = 0; i < suite.robots.size(); ++i) {
     suite.robot_labels.push_back(RobotLabel(suite.robots[i]));
     if (!robot_names.insert(suite.robot_labels[i]).second) {
-      f.Fail(IndexedPath("robots", i), "'" + suite.robot_labels[i] + "' is listed twice (robots given by path are named "
-                                       "by their folder or URDF file)");
+      f.Fail(IndexedPath("robots", i), "'" + suite.robot_labels[i] +
+                                           "' is listed twice (robots given by path are named "
+                                           "by their folder or URDF file)");
     }
   }
   const json& policies = ArrayField(f, "policies", true);
@@ -334,8 +335,8 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.artifacts.velocity_plot = suite.artifacts.foot_plot = suite.artifacts.terrain_plot = false;
     for (size_t i = 0; i < plots.size(); ++i) {
       const std::string name = plots[i].is_string() ? plots[i].get<std::string>() : "";
-      bool* wanted = name == "velocity" ? &suite.artifacts.velocity_plot
-                     : name == "feet"   ? &suite.artifacts.foot_plot
+      bool* wanted = name == "velocity"  ? &suite.artifacts.velocity_plot
+                     : name == "feet"    ? &suite.artifacts.foot_plot
                      : name == "terrain" ? &suite.artifacts.terrain_plot
                                          : nullptr;
       if (wanted == nullptr) f.Fail(IndexedPath("plots", i), "must be \"velocity\", \"feet\" or \"terrain\"");
@@ -405,8 +406,7 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
               e.difficulty = difficulty;
               e.seed = suite.seeds[s];
               e.id = suite.robot_labels[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
-                     FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" +
-                     std::to_string(e.seed);
+                     FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" + std::to_string(e.seed);
               // Robot and policy are left out: every policy meets the same initial state and perturbations
               // for a given terrain, difficulty, command and seed (paired comparisons).
               e.episode_seed = MixSeed(

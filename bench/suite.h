@@ -60,7 +60,7 @@ struct Suite {
   episodes::Randomisation randomisation;
   policies::GaitCommand gait;
   TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
-  reports::EpisodeArtifactOptions artifacts;  // "trace_rate_hz" and "plots": what a kept episode writes
+  reports::EpisodeArtifactOptions artifacts;           // "trace_rate_hz" and "plots": what a kept episode writes
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
 };
 

@@ -39,13 +39,13 @@ Termination TerminationRules::Check(const robots::RobotState& s, const terrains:
     };
     for (size_t foot = 0; foot < 4; ++foot) {
       if (!outside(s.p_WF[foot])) continue;
-      *detail = "foot " + std::string(metrics::kFootNames[foot]) + " left the terrain tile at (" + std::to_string(s.p_WF[foot].x()) +
-                ", " + std::to_string(s.p_WF[foot].y()) + ") m";
+      *detail = "foot " + std::string(metrics::kFootNames[foot]) + " left the terrain tile at (" +
+                std::to_string(s.p_WF[foot].x()) + ", " + std::to_string(s.p_WF[foot].y()) + ") m";
       return Termination::kLeftTerrain;
     }
     if (outside(s.p_WB)) {
-      *detail = "the base left the terrain tile at (" + std::to_string(s.p_WB.x()) + ", " +
-                std::to_string(s.p_WB.y()) + ") m";
+      *detail = "the base left the terrain tile at (" + std::to_string(s.p_WB.x()) + ", " + std::to_string(s.p_WB.y()) +
+                ") m";
       return Termination::kLeftTerrain;
     }
   }

@@ -2,10 +2,10 @@
 // grouped by reports/): per metric n, mean, std, median and a 95 % t-interval for the mean (statistics.h); and the
 // success rate with its 95 % Wilson interval.
 //
-// The interval of a metric whose values are bounded by definition (MetricRange in metric_value.h, one per registry entry: errors ≥ 0,
-// fractions in [0, 1]) is clamped to those bounds: the t-interval is symmetric and with few, skewed values (3 seeds,
-// one of them far off) reaches below 0, where the mean cannot be. Clamping only removes values the mean cannot take,
-// so the coverage does not drop.
+// The interval of a metric whose values are bounded by definition (MetricRange in metric_value.h, one per registry
+// entry: errors ≥ 0, fractions in [0, 1]) is clamped to those bounds: the t-interval is symmetric and with few, skewed
+// values (3 seeds, one of them far off) reaches below 0, where the mean cannot be. Clamping only removes values the
+// mean cannot take, so the coverage does not drop.
 //
 // Missing values (MetricValue without value) are not averaged: they are counted in n_missing, so a table can show
 // "time_to_fall_s: mean of 2 falls, 8 without". Fields needing more values than there are stay missing: std and the

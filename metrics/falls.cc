@@ -19,7 +19,8 @@ MetricValue TimeToFallS(const EpisodeRecord& record) {
   switch (record.termination) {
     case Termination::kDiverged: return MetricValue::Missing("diverged");
     case Termination::kError: return MetricValue::Missing("error");
-    case Termination::kLeftTerrain: return MetricValue::Missing("left the terrain");
+    case Termination::kLeftTerrain:
+      return MetricValue::Missing("left the terrain");
     default: return MetricValue::Missing("no fall");
   }
 }

@@ -50,7 +50,8 @@ std::string GzipDecompress(std::string_view data, const std::string& source) {
   }
   inflateEnd(&z);
   if (status != Z_STREAM_END) {
-    throw InputError(source, "", std::string("corrupt or truncated gzip data") + (z.msg ? std::string(": ") + z.msg : ""));
+    throw InputError(source, "",
+                     std::string("corrupt or truncated gzip data") + (z.msg ? std::string(": ") + z.msg : ""));
   }
   return out;
 }

@@ -311,9 +311,10 @@ Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
 
 void WritePng(const cv::Mat& img, const std::string& path) {
   std::vector<uchar> bytes;
-  // zlib level 9 with its default strategy instead of OpenCV's defaults (level 1, run-length strategy): plots are
-  // flat colours and thin antialiased lines, where that more than halves them (the nightly's 598 plots: 263 → 113 MB).
-  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 9, cv::IMWRITE_PNG_STRATEGY,
+  // zlib level 6 with its default strategy instead of OpenCV's defaults (level 1, run-length strategy): plots are
+  // flat colours and thin antialiased lines, where that about halves them; level 9 saves 2.5 % more and made the
+  // nightly run 1.5× as long (docs/performance.md, "The nightly directory").
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
                                 cv::IMWRITE_PNG_STRATEGY_DEFAULT};
   if (!cv::imencode(".png", img, bytes, params)) throw InputError(path, "", "PNG encoding failed");
   WriteFileAtomically(path, std::string(bytes.begin(), bytes.end()));

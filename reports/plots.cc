@@ -159,10 +159,12 @@ std::string SweptParamsNote(const std::vector<AggregateRow>& aggregates, const s
     const auto [d1, v1] = *by_difficulty.rbegin();
     const double slope = (v1 - v0) / (d1 - d0), offset = v0 - slope * d0;
     bool linear = true;
-    for (const auto& [d, v] : by_difficulty) linear = linear && std::abs(offset + slope * d - v) <= 1e-9 * (1 + std::abs(v));
-    note += "; " + name + (linear ? " = " + FormatSignificant(offset, 3) + (slope < 0 ? " - " : " + ") +
-                                        FormatSignificant(std::abs(slope), 3) + " d"
-                                  : " " + FormatSignificant(v0, 3) + " ... " + FormatSignificant(v1, 3));
+    for (const auto& [d, v] : by_difficulty)
+      linear = linear && std::abs(offset + slope * d - v) <= 1e-9 * (1 + std::abs(v));
+    note += "; " + name +
+            (linear ? " = " + FormatSignificant(offset, 3) + (slope < 0 ? " - " : " + ") +
+                          FormatSignificant(std::abs(slope), 3) + " d"
+                    : " " + FormatSignificant(v0, 3) + " ... " + FormatSignificant(v1, 3));
   }
   return note;
 }

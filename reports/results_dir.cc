@@ -38,10 +38,9 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
   LOCO_DEMAND(row != nullptr, "WriteEpisodeArtifacts: null row");
   const Trace trace = MakeTrace(record);
   row->trace = TraceRelativePath(row->id);
-  const size_t stride =
-      options.trace_rate_hz > 0.0
-          ? std::max<size_t>(1, std::lround(1.0 / (options.trace_rate_hz * record.control_dt_s)))
-          : 1;
+  const size_t stride = options.trace_rate_hz > 0.0
+                            ? std::max<size_t>(1, std::lround(1.0 / (options.trace_rate_hz * record.control_dt_s)))
+                            : 1;
   WriteTraceCsv(stride > 1 ? EveryKthRow(trace, stride) : trace, dir + "/" + row->trace);
   if (trace.rows.empty()) return;  // an episode that failed before its first step has nothing to draw
   char difficulty[16];

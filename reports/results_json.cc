@@ -31,7 +31,8 @@ ojson ContextToJson(const Context& c) {
   // The suite arrives as a sorted nlohmann::json; re-parsing keeps its (sorted) order and makes it ordered_json.
   j["suite"] = ojson::parse(c.suite.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   j["seeds"] = c.seeds;
-  if (!c.inputs.empty()) j["inputs"] = ojson::parse(c.inputs.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  if (!c.inputs.empty())
+    j["inputs"] = ojson::parse(c.inputs.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (c.shard) {
     j["shard"] = {{"index", c.shard->index},
                   {"count", c.shard->count},
@@ -224,7 +225,8 @@ EpisodeRow ReadEpisode(const JsonValue& value) {
   e.seed = f.Required("seed").Unsigned();
   const std::string status = f.Required("status").String();
   const std::optional<EpisodeStatus> parsed = ParseEpisodeStatus(status);
-  if (!parsed) f.Fail("status", "must be one of completed, fell, left_terrain, diverged, error (got \"" + status + "\")");
+  if (!parsed)
+    f.Fail("status", "must be one of completed, fell, left_terrain, diverged, error (got \"" + status + "\")");
   e.status = *parsed;
   e.message = OptString(f, "message");
   e.trace = OptString(f, "trace");
@@ -309,8 +311,8 @@ ThresholdRow ReadThreshold(const JsonValue& value) {
     const JsonFields p = Object(*v);
     for (const auto& [name, unused] : p.object().items()) {
       const JsonFields e = Object(p.Required(name));
-      t.params.push_back({name, e.Required("value").NumberOrNull(), OptNumberOrNull(e, "lower"),
-                          OptNumberOrNull(e, "upper")});
+      t.params.push_back(
+          {name, e.Required("value").NumberOrNull(), OptNumberOrNull(e, "lower"), OptNumberOrNull(e, "upper")});
     }
   }
   return t;

@@ -8,7 +8,8 @@ std::string_view ToString(EpisodeStatus status) {
   switch (status) {
     case EpisodeStatus::kCompleted: return "completed";
     case EpisodeStatus::kFell: return "fell";
-    case EpisodeStatus::kLeftTerrain: return "left_terrain";
+    case EpisodeStatus::kLeftTerrain:
+      return "left_terrain";
     case EpisodeStatus::kDiverged: return "diverged";
     case EpisodeStatus::kError: return "error";
   }

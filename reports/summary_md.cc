@@ -82,7 +82,8 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   md += "\n";
   std::map<std::string, std::vector<std::string>> swept;  // per terrain: the parameters its difficulty sweeps
   for (const AggregateRow& a : results.aggregates) {
-    if (!swept.count(a.key.terrain_type)) swept[a.key.terrain_type] = SweptParams(results.aggregates, a.key.terrain_type);
+    if (!swept.count(a.key.terrain_type))
+      swept[a.key.terrain_type] = SweptParams(results.aggregates, a.key.terrain_type);
   }
   for (const AggregateRow& a : results.aggregates) {
     // The difficulty with what it means: "0.5 (step_height_m 0.14)".
@@ -95,8 +96,8 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
     }
     if (!physical.empty()) difficulty += " (" + physical + ")";
     md += "| " + Escape(a.key.robot) + " | " + Escape(a.key.policy) + " | " + Escape(a.key.terrain_type) + " | " +
-          difficulty + " | " + Escape(a.key.command) + " | " +
-          std::to_string(a.n_episodes) + " | " + StatusCell(a) + " | " + SuccessCell(a.success_rate) + " |";
+          difficulty + " | " + Escape(a.key.command) + " | " + std::to_string(a.n_episodes) + " | " + StatusCell(a) +
+          " | " + SuccessCell(a.success_rate) + " |";
     for (const std::string& m : options.metric_columns) {
       const auto it = a.metrics.find(m);
       // Appended piecewise: `" " + temporary` trips a false GCC 12 -Wrestrict warning.
@@ -109,8 +110,9 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
 
   if (!results.thresholds.empty()) {
     md += "\n## Difficulty at which success falls through 50 %\n\n";
-    md += "| robot | policy | terrain | command | difficulty | interval | in terrain units | status |\n"
-          "|---|---|---|---|---:|---|---|---|\n";
+    md +=
+        "| robot | policy | terrain | command | difficulty | interval | in terrain units | status |\n"
+        "|---|---|---|---|---:|---|---|---|\n";
     for (const ThresholdRow& t : results.thresholds) {
       std::string physical;
       for (const SweptParamAtThreshold& p : t.params) {

@@ -131,7 +131,8 @@ TEST(CliTest, SuiteByNameAndUnknownNamesListTheShippedOnes) {
   const auto dir = locobench::testing::UniqueTempDir("cli-suite-name");
   const Result r = Locobench("run smok --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("error: smok: no such suite file or shipped suite (shipped: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error: smok: no such suite file or shipped suite (shipped: "), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("smoke"), std::string::npos) << r.output;
   // A shipped name resolves (the shard check runs after loading the suite: nothing is simulated).
   const Result named = Locobench("run smoke --shard 4/3 --out " + (dir / "never").string());

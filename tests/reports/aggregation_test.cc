@@ -60,7 +60,8 @@ TEST(Aggregation, ThresholdInTerrainUnits) {
   }
   FillAggregatesAndThresholds(&r);
   EXPECT_EQ(SweptParams(r.aggregates, "stairs"), std::vector<std::string>{"step_height_m"});
-  EXPECT_EQ(r.aggregates[1].terrain_params, (TerrainParams{{"step_height_m", 0.05 + 0.18 * 0.5}, {"step_width_m", 0.31}}));
+  EXPECT_EQ(r.aggregates[1].terrain_params,
+            (TerrainParams{{"step_height_m", 0.05 + 0.18 * 0.5}, {"step_width_m", 0.31}}));
   ASSERT_EQ(r.thresholds.size(), 1u);
   const ThresholdRow& t = r.thresholds[0];
   ASSERT_EQ(t.params.size(), 1u);

@@ -43,7 +43,8 @@ TEST(ResultsDir, RunnerCallsProduceEveryFile) {
   EXPECT_EQ(back.episodes[0].trace, marked.trace);
 }
 
-// trace_rate_hz thins the trace file, not the plots; a plot left out of the set is not drawn: 10 s at 50 Hz kept at 10 Hz is every 5th row, and the last row.
+// trace_rate_hz thins the trace file, not the plots; a plot left out of the set is not drawn: 10 s at 50 Hz kept at 10
+// Hz is every 5th row, and the last row.
 TEST(ResultsDir, TraceRateKeepsEveryKthRowAndTheLast) {
   const std::string dir = testing::TestOutputDir("trace_rate");
   const metrics::EpisodeRecord record = testing::MakeWalkingRecord(0.02, 10.0);

@@ -4,8 +4,8 @@
 
 #include "common/error.h"
 #include "reports/atomic_file.h"
-#include "reports/summary_md.h"
 #include "reports/gzip.h"
+#include "reports/summary_md.h"
 #include "reports/trace.h"
 #include "sample_results.h"
 
