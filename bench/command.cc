@@ -41,17 +41,26 @@ std::string ResolveSuiteArgument(const std::string& argument) {
                        (bare_name && !known.empty() ? " or shipped suite (shipped: " + known + ")" : std::string()));
 }
 
+namespace {
+
+// The whole text as a number; NaN when it is not one (or has trailing characters).
+double ParseWholeText(const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const double x = std::stod(text, &used);
+    if (used == text.size()) return x;
+  } catch (const std::exception&) {
+  }
+  return std::nan("");
+}
+
+}  // namespace
+
 CLI::Validator FiniteRange(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& value) -> std::string {
-        std::size_t used = 0;
-        double x = std::nan("");
-        try {
-          x = std::stod(value, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != value.size() || !(x >= lo && x <= hi)) {
+        const double x = ParseWholeText(value);
+        if (!(x >= lo && x <= hi)) {
           return "must be a number in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got '" + value + "'";
         }
         return {};
@@ -67,14 +76,8 @@ CLI::Validator NonEmptyPath() {
 CLI::Validator WorkerCount() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
-        std::size_t used = 0;
-        long n = -1;
-        try {
-          n = std::stol(value, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != value.size() || n < 0 || n > 1024) {
+        const double n = ParseWholeText(value);
+        if (!(n >= 0 && n <= 1024) || n != std::floor(n)) {
           return "must be a whole number from 0 (all cores) to 1024, got '" + value + "'";
         }
         return {};

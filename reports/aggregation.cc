@@ -55,6 +55,18 @@ std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates
   return names;
 }
 
+std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates,
+                                           const std::string& terrain_type, const std::string& name) {
+  std::map<double, double> values;
+  for (const AggregateRow& a : aggregates) {
+    if (a.key.terrain_type != terrain_type) continue;
+    for (const auto& [n, v] : a.terrain_params) {
+      if (n == name) values[a.key.difficulty] = v;
+    }
+  }
+  return values;
+}
+
 namespace {
 
 // Linear interpolation of a parameter's values at the curve's difficulties, at difficulty d (inside their range).
@@ -72,12 +84,9 @@ std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, con
 std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggregates, double level) {
   using CurveKey = std::tuple<std::string, std::string, std::string, std::string>;
   std::map<CurveKey, std::vector<metrics::SuccessPoint>> curves;
-  // Per terrain type, per swept parameter: its value at each difficulty.
-  std::map<std::string, std::map<std::string, std::map<double, double>>> params;
   for (const AggregateRow& a : aggregates) {
     curves[{a.key.robot, a.key.policy, a.key.terrain_type, a.key.command}].push_back(
         {a.key.difficulty, a.success_rate.successes, a.success_rate.n});
-    for (const auto& [name, value] : a.terrain_params) params[a.key.terrain_type][name][a.key.difficulty] = value;
   }
   std::vector<ThresholdRow> rows;
   for (const auto& [key, points] : curves) {
@@ -89,7 +98,7 @@ std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggre
     std::tie(t.robot, t.policy, t.terrain_type, t.command) = key;
     t.threshold = metrics::SuccessThreshold(points, level);
     for (const std::string& name : SweptParams(aggregates, t.terrain_type)) {
-      const std::map<double, double>& values = params[t.terrain_type][name];
+      const std::map<double, double> values = ParamByDifficulty(aggregates, t.terrain_type, name);
       t.params.push_back({name, ParamAt(values, t.threshold.difficulty), ParamAt(values, t.threshold.lower),
                           ParamAt(values, t.threshold.upper)});
     }

@@ -10,6 +10,8 @@
 // The threshold is also given in the swept terrain parameters (SweptParams), interpolated linearly in difficulty.
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "reports/results_model.h"
@@ -22,6 +24,9 @@ std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggre
 // The terrain parameters that change with difficulty among the rows of one terrain type, by name: what a
 // sweep over that terrain varies ("step_height_m" for stairs).
 std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type);
+// A terrain parameter's value at each difficulty among the rows of one terrain type.
+std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates,
+                                           const std::string& terrain_type, const std::string& name);
 
 // results->aggregates and results->thresholds recomputed from results->episodes.
 void FillAggregatesAndThresholds(Results* results);

@@ -148,13 +148,7 @@ namespace {
 std::string SweptParamsNote(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type) {
   std::string note;
   for (const std::string& name : SweptParams(aggregates, terrain_type)) {
-    std::map<double, double> by_difficulty;
-    for (const AggregateRow& a : aggregates) {
-      if (a.key.terrain_type != terrain_type) continue;
-      for (const auto& [n, v] : a.terrain_params) {
-        if (n == name) by_difficulty[a.key.difficulty] = v;
-      }
-    }
+    const std::map<double, double> by_difficulty = ParamByDifficulty(aggregates, terrain_type, name);
     const auto [d0, v0] = *by_difficulty.begin();
     const auto [d1, v1] = *by_difficulty.rbegin();
     const double slope = (v1 - v0) / (d1 - d0), offset = v0 - slope * d0;
