@@ -55,8 +55,8 @@ std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates
   return names;
 }
 
-std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates,
-                                           const std::string& terrain_type, const std::string& name) {
+std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type,
+                                           const std::string& name) {
   std::map<double, double> values;
   for (const AggregateRow& a : aggregates) {
     if (a.key.terrain_type != terrain_type) continue;

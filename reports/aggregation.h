@@ -25,8 +25,8 @@ std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggre
 // sweep over that terrain varies ("step_height_m" for stairs).
 std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type);
 // A terrain parameter's value at each difficulty among the rows of one terrain type.
-std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates,
-                                           const std::string& terrain_type, const std::string& name);
+std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type,
+                                           const std::string& name);
 
 // results->aggregates and results->thresholds recomputed from results->episodes.
 void FillAggregatesAndThresholds(Results* results);
