@@ -36,11 +36,11 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
     return sources;
   }
   // Episodes by what picks their ground (the runner's terrain key) and robot; the policy does not matter.
-  using Key = std::tuple<std::string, std::string, double, std::uint64_t, std::string>;
+  using Key = std::tuple<std::string, std::string, double, reports::SweepPoint, std::uint64_t, std::string>;
   auto specs = std::make_shared<std::map<Key, EpisodeSpec>>();
   for (const EpisodeSpec& spec : ExpandSuite(*suite)) {
-    specs->emplace(Key{suite->robot_labels[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty, spec.seed,
-                       suite->commands[spec.command].name},
+    specs->emplace(Key{suite->robot_labels[spec.robot], suite->terrains[spec.terrain].label, spec.difficulty,
+                       spec.sweep, spec.seed, suite->commands[spec.command].name},
                    spec);
   }
   // Rows name robots by label; the suite says where each is (a shipped name or a path, as the run loaded it).
@@ -54,14 +54,14 @@ reports::ReplaySources SuiteReplaySources(const reports::Results& results, const
     return std::make_shared<const robots::RobotModel>(robots::LoadRobot(robot, options));
   };
   // Each ground is made once per report, by the runner's key: every robot, policy and command of one terrain,
-  // difficulty and seed walks on the same one.
-  using TerrainKey = std::tuple<size_t, double, std::uint64_t>;
+  // difficulty, terrain sweep point and seed walks on the same one.
   auto made = std::make_shared<std::map<TerrainKey, std::shared_ptr<const reports::HeightGrid>>>();
   sources.terrain = [suite, specs, made, file](const reports::EpisodeRow& row) {
-    const auto it = specs->find(Key{row.robot, row.terrain_type, row.difficulty, row.seed, row.command.name});
+    const auto it =
+        specs->find(Key{row.robot, row.terrain_type, row.difficulty, row.sweep, row.seed, row.command.name});
     if (it == specs->end()) throw InputError(file, "", "has no episode like " + row.id);
     const EpisodeSpec& spec = it->second;
-    auto& grid = (*made)[TerrainKey{spec.terrain, spec.difficulty, spec.seed}];
+    auto& grid = (*made)[TerrainKeyOf(spec)];
     if (!grid) {
       const std::unique_ptr<terrains::Heightfield> terrain = MakeEpisodeTerrain(*suite, spec);
       if (!terrain) return std::shared_ptr<const reports::HeightGrid>();  // the flat plane

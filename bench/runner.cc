@@ -21,8 +21,6 @@
 namespace locobench::bench {
 namespace {
 
-reports::Command ToReportCommand(const CommandSchedule& schedule) { return {schedule.name, schedule.segments}; }
-
 reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   reports::EpisodeRow row;
   row.id = spec.id;
@@ -30,22 +28,18 @@ reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
   row.policy = suite.policies[spec.policy].label;
   row.terrain_type = suite.terrains[spec.terrain].label;
   row.difficulty = spec.difficulty;
-  const TerrainEntry& terrain = suite.terrains[spec.terrain];
-  if (!IsPlainFlat(terrain)) {
-    terrains::TerrainSpec at = terrain.spec;
-    at.difficulty = spec.difficulty;
-    for (const auto& param : terrains::ResolveTerrain(at).params) row.terrain_params.push_back(param);
+  if (!IsPlainFlat(suite.terrains[spec.terrain])) {
+    for (const auto& param : terrains::ResolveTerrain(EpisodeTerrainSpec(suite, spec)).params) {
+      row.terrain_params.push_back(param);
+    }
     // By name: the order results.json's readers (unordered objects) give back, so a redraw reproduces it.
     std::sort(row.terrain_params.begin(), row.terrain_params.end());
   }
-  row.command = ToReportCommand(suite.commands[spec.command]);
+  row.sweep = spec.sweep;
+  row.command = {suite.commands[spec.command].name, ScaledSegments(spec.sweep, suite.commands[spec.command].segments)};
   row.seed = spec.seed;
   return row;
 }
-
-// The ground every robot and policy of one (terrain, difficulty, seed) walks on.
-using TerrainKey = std::tuple<size_t, double, std::uint64_t>;
-TerrainKey KeyOf(const EpisodeSpec& spec) { return {spec.terrain, spec.difficulty, spec.seed}; }
 
 // Terrains shared by the episodes that walk on them: generated once, by the first worker that needs one (the others
 // wait for it), and dropped when the last of its episodes has finished.
@@ -53,7 +47,7 @@ class TerrainCache {
  public:
   TerrainCache(const Suite& suite, const std::vector<EpisodeSpec>& episodes) : suite_(suite) {
     for (const EpisodeSpec& spec : episodes) {
-      auto& entry = entries_[KeyOf(spec)];
+      auto& entry = entries_[TerrainKeyOf(spec)];
       if (!entry) entry = std::make_shared<Entry>();
       ++entry->remaining;
     }
@@ -63,7 +57,7 @@ class TerrainCache {
     std::shared_ptr<Entry> entry;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      entry = entries_.at(KeyOf(spec));
+      entry = entries_.at(TerrainKeyOf(spec));
     }
     std::lock_guard<std::mutex> lock(entry->mutex);
     if (!entry->made) {
@@ -75,7 +69,7 @@ class TerrainCache {
 
   void Release(const EpisodeSpec& spec) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = entries_.find(KeyOf(spec));
+    const auto it = entries_.find(TerrainKeyOf(spec));
     if (--it->second->remaining == 0) entries_.erase(it);
   }
 
@@ -161,8 +155,7 @@ std::unique_ptr<policies::Policy> MakePolicy(const Suite& suite, const SuiteReso
 std::unique_ptr<terrains::Heightfield> MakeEpisodeTerrain(const Suite& suite, const EpisodeSpec& spec) {
   const TerrainEntry& entry = suite.terrains[spec.terrain];
   if (IsPlainFlat(entry)) return nullptr;
-  terrains::TerrainSpec terrain = entry.spec;
-  terrain.difficulty = spec.difficulty;
+  const terrains::TerrainSpec terrain = EpisodeTerrainSpec(suite, spec);
   // Seeded by the suite seed and the terrain alone: every robot and policy meets the same ground.
   const std::uint64_t seed = MixSeed(spec.seed, HashName("terrain." + terrain.type));
   return std::make_unique<terrains::Heightfield>(terrains::MakeTerrain(terrain, seed));
@@ -181,11 +174,10 @@ episodes::EpisodeSetup MakeEpisodeSetup(const Suite& suite, const EpisodeSpec& s
   setup.gait = suite.gait;
   setup.init = suite.init;
   setup.randomisation = suite.randomisation;
+  ApplySweepPoint(spec.sweep, &setup);
   // On directional tiles (a straight staircase) the robot starts facing the goal direction, +x, and success means
   // reaching the goal.
-  terrains::TerrainSpec terrain_spec = suite.terrains[spec.terrain].spec;
-  terrain_spec.difficulty = spec.difficulty;
-  const terrains::ResolvedTerrain resolved = terrains::ResolveTerrain(terrain_spec);
+  const terrains::ResolvedTerrain resolved = terrains::ResolveTerrain(EpisodeTerrainSpec(suite, spec));
   if (resolved.goal_yaw_rad) {
     setup.init.random_yaw = false;
     setup.goal_yaw_rad = resolved.goal_yaw_rad;
@@ -203,7 +195,7 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
   std::vector<size_t> order(episodes.size());
   std::iota(order.begin(), order.end(), size_t{0});
   std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return KeyOf(episodes[a]) < KeyOf(episodes[b]); });
+                   [&](size_t a, size_t b) { return TerrainKeyOf(episodes[a]) < TerrainKeyOf(episodes[b]); });
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
   size_t done = 0;

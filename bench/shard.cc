@@ -25,12 +25,12 @@ struct Unit {
 // Episodes grouped by the terrain they share; on the plain flat plane nothing is shared and each is its own unit.
 std::vector<Unit> TerrainUnits(const Suite& suite, const std::vector<EpisodeSpec>& episodes) {
   std::vector<Unit> units;
-  std::map<std::tuple<size_t, double, std::uint64_t>, size_t> unit_of_terrain;
+  std::map<TerrainKey, size_t> unit_of_terrain;
   for (size_t i = 0; i < episodes.size(); ++i) {
     const EpisodeSpec& e = episodes[i];
     size_t u = units.size();
     if (!IsPlainFlat(suite.terrains[e.terrain])) {
-      u = unit_of_terrain.try_emplace({e.terrain, e.difficulty, e.seed}, units.size()).first->second;
+      u = unit_of_terrain.try_emplace(TerrainKeyOf(e), units.size()).first->second;
     }
     if (u == units.size()) units.emplace_back();
     units[u].episodes.push_back(i);
@@ -60,9 +60,7 @@ double ExpectedEpisodeCost(const Suite& suite, const EpisodeSpec& episode) {
   const TerrainEntry& entry = suite.terrains[episode.terrain];
   bool heightfield = false;
   if (!IsPlainFlat(entry)) {
-    terrains::TerrainSpec spec = entry.spec;
-    spec.difficulty = episode.difficulty;
-    heightfield = terrains::ResolveTerrain(spec).ground == "heightfield";
+    heightfield = terrains::ResolveTerrain(EpisodeTerrainSpec(suite, episode)).ground == "heightfield";
   }
   return suite.episode_length_s * (heightfield ? kHeightfieldCostFactor : 1.0);
 }

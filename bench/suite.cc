@@ -236,7 +236,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
                {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
                 "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces",
-                "trace_rate_hz", "plots"});
+                "trace_rate_hz", "plots", "sweeps"});
   if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
   Suite suite;
   suite.file = file;
@@ -344,6 +344,16 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     }
   }
 
+  if (f.Has("sweeps")) {
+    std::vector<terrains::TerrainSpec> specs;
+    std::vector<std::vector<double>> difficulties;
+    for (const TerrainEntry& entry : suite.terrains) {
+      specs.push_back(entry.spec);
+      difficulties.push_back(entry.difficulties);
+    }
+    suite.sweeps = ParseSweeps(f.At("sweeps"), file, specs, difficulties, suite.randomisation.push_interval_s);
+  }
+
   FitTilesToCommands(f, &suite);
 
   // The resolved suite, as results.json records it.
@@ -382,7 +392,7 @@ std::pair<double, std::string> CommandReach(const Suite& suite) {
       const double end_s = k + 1 < schedule.segments.size() ? schedule.segments[k + 1].start_s : suite.episode_length_s;
       const double duration_s = std::max(0.0, std::min(end_s, suite.episode_length_s) - schedule.segments[k].start_s);
       const VelocityCommand& c = schedule.segments[k].command;
-      distance_m += std::hypot(c.vx_mps, c.vy_mps) * duration_s;
+      distance_m += std::hypot(c.vx_mps, c.vy_mps) * duration_s * LargestCommandScale(suite.sweeps);
     }
     if (distance_m > farthest.first) farthest = {distance_m, schedule.name};
   }
@@ -390,30 +400,42 @@ std::pair<double, std::string> CommandReach(const Suite& suite) {
 }
 
 std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
+  std::vector<reports::SweepPoint> points;  // no sweep point, or every point of every sweep
+  if (suite.sweeps.empty()) points.emplace_back();
+  for (const Sweep& sweep : suite.sweeps) {
+    for (double value : sweep.values) points.push_back({sweep.parameter, value});
+  }
   std::vector<EpisodeSpec> episodes;
   for (size_t r = 0; r < suite.robots.size(); ++r) {
     for (size_t p = 0; p < suite.policies.size(); ++p) {
+      if (!suite.policies[p].RunsOn(suite.robots[r])) continue;
       for (size_t t = 0; t < suite.terrains.size(); ++t) {
         for (double difficulty : suite.terrains[t].difficulties) {
-          for (size_t c = 0; c < suite.commands.size(); ++c) {
-            for (size_t s = 0; s < suite.seeds.size(); ++s) {
-              if (!suite.policies[p].RunsOn(suite.robots[r])) continue;
-              EpisodeSpec e;
-              e.robot = r;
-              e.policy = p;
-              e.terrain = t;
-              e.command = c;
-              e.difficulty = difficulty;
-              e.seed = suite.seeds[s];
-              e.id = suite.robot_labels[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
-                     FormatNumber(difficulty) + "/" + suite.commands[c].name + "/seed" + std::to_string(e.seed);
-              // Robot and policy are left out: every policy meets the same initial state and perturbations
-              // for a given terrain, difficulty, command and seed (paired comparisons).
-              e.episode_seed = MixSeed(
-                  e.seed, HashName(suite.terrains[t].label + "@" + FormatNumber(difficulty) +
-                                             "/" + suite.commands[c].name));
-              e.keep_trace = suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
-              episodes.push_back(std::move(e));
+          for (const reports::SweepPoint& point : points) {
+            for (size_t c = 0; c < suite.commands.size(); ++c) {
+              for (size_t s = 0; s < suite.seeds.size(); ++s) {
+                EpisodeSpec e;
+                e.robot = r;
+                e.policy = p;
+                e.terrain = t;
+                e.command = c;
+                e.difficulty = difficulty;
+                e.sweep = point;
+                e.seed = suite.seeds[s];
+                const std::string sweep =
+                    point.empty() ? "" : "/" + point.parameter + "=" + FormatNumber(point.value);
+                e.id = suite.robot_labels[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
+                       FormatNumber(difficulty) + sweep + "/" + suite.commands[c].name + "/seed" +
+                       std::to_string(e.seed);
+                // Robot, policy and sweep point are left out: every policy and every point of a sweep meets the
+                // same initial state and perturbations for a given terrain, difficulty, command and seed (paired
+                // comparisons).
+                e.episode_seed = MixSeed(e.seed, HashName(suite.terrains[t].label + "@" + FormatNumber(difficulty) +
+                                                          "/" + suite.commands[c].name));
+                e.keep_trace =
+                    suite.traces == TraceSelection::kAll || (suite.traces == TraceSelection::kFirstSeed && s == 0);
+                episodes.push_back(std::move(e));
+              }
             }
           }
         }
@@ -421,6 +443,19 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
     }
   }
   return episodes;
+}
+
+terrains::TerrainSpec EpisodeTerrainSpec(const Suite& suite, const EpisodeSpec& episode) {
+  terrains::TerrainSpec spec = suite.terrains[episode.terrain].spec;
+  spec.difficulty = episode.difficulty;
+  ApplySweepPoint(episode.sweep, &spec);
+  return spec;
+}
+
+TerrainKey TerrainKeyOf(const EpisodeSpec& episode) {
+  const reports::SweepPoint terrain_point =
+      IsEpisodeSweepParameter(episode.sweep.parameter) ? reports::SweepPoint{} : episode.sweep;
+  return {episode.terrain, episode.difficulty, terrain_point, episode.seed};
 }
 
 }  // namespace locobench::bench

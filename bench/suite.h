@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "bench/sweep.h"
 #include "common/velocity_command.h"
 #include "episodes/episode_setup.h"
 #include "reports/results_dir.h"
@@ -59,6 +61,7 @@ struct Suite {
   episodes::InitialRandomisation init;
   episodes::Randomisation randomisation;
   policies::GaitCommand gait;
+  std::vector<Sweep> sweeps;  // each its own set of episodes (bench/sweep.h); empty: none
   TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
   reports::EpisodeArtifactOptions artifacts;           // "trace_rate_hz" and "plots": what a kept episode writes
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
@@ -77,9 +80,11 @@ std::pair<double, std::string> CommandReach(const Suite& suite);
 
 // One episode of a suite, before anything is loaded.
 struct EpisodeSpec {
-  std::string id;  // "go1/builtin:trot/stairs_straight@0.5/forward_0.4/seed3": unique, stable
+  std::string id;  // "go1/builtin:trot/stairs_straight@0.5/forward_0.4/seed3": unique, stable; a sweep point's
+                   // episodes name it after the terrain: ".../stairs_straight@0/step_height_m=0.12/forward_0.4/seed3"
   size_t robot = 0, policy = 0, terrain = 0, command = 0;  // indices into the suite's lists
   double difficulty = 0.0;
+  reports::SweepPoint sweep;  // empty outside sweeps
   std::uint64_t seed = 0;        // the suite's seed value
   std::uint64_t episode_seed = 0;  // seeds the episode's generators: the same for every robot and policy
   bool keep_trace = false;
@@ -89,7 +94,15 @@ struct EpisodeSpec {
 Suite LoadSuite(const std::string& path);
 Suite ParseSuite(const nlohmann::json& doc, const std::string& file);
 
-// robots × policies × terrains × difficulties × commands × seeds, in that nesting order.
+// robots × policies × terrains × difficulties × (no sweep point, or each point of each sweep) × commands × seeds,
+// in that nesting order.
 std::vector<EpisodeSpec> ExpandSuite(const Suite& suite);
+
+// The terrain an episode walks on: its entry's spec at the episode's difficulty, with a terrain sweep point applied.
+terrains::TerrainSpec EpisodeTerrainSpec(const Suite& suite, const EpisodeSpec& episode);
+// What picks an episode's ground: every robot, policy and command with one key walks on the same terrain (the sweep
+// point only when it is a terrain parameter).
+using TerrainKey = std::tuple<size_t, double, reports::SweepPoint, std::uint64_t>;
+TerrainKey TerrainKeyOf(const EpisodeSpec& episode);
 
 }  // namespace locobench::bench

@@ -2,7 +2,7 @@
 
 #include <map>
 #include <set>
-#include <tuple>
+#include <algorithm>
 
 #include "common/error.h"
 
@@ -11,7 +11,7 @@ namespace locobench::reports {
 std::vector<AggregateRow> BuildAggregates(const std::vector<EpisodeRow>& episodes) {
   std::map<AggregateKey, std::vector<const EpisodeRow*>> groups;
   for (const EpisodeRow& e : episodes) {
-    groups[AggregateKey{e.robot, e.policy, e.terrain_type, e.difficulty, e.command.name}].push_back(&e);
+    groups[AggregateKey{e.robot, e.policy, e.terrain_type, e.difficulty, e.sweep, e.command.name}].push_back(&e);
   }
   std::vector<AggregateRow> rows;
   for (const auto& [key, members] : groups) {
@@ -39,12 +39,45 @@ std::vector<AggregateRow> BuildAggregates(const std::vector<EpisodeRow>& episode
   return rows;
 }
 
+CurveKey CurveOf(const AggregateKey& key) {
+  if (key.sweep.empty()) return {key.robot, key.policy, key.terrain_type, key.command};
+  return {key.robot, key.policy, key.terrain_type, key.command, key.sweep.parameter, key.difficulty};
+}
+
+CurveKey CurveOf(const ThresholdRow& row) {
+  return {row.robot, row.policy, row.terrain_type, row.command, row.axis, row.at_difficulty};
+}
+
+double AxisValue(const AggregateKey& key) { return key.sweep.empty() ? key.difficulty : key.sweep.value; }
+
+bool HarderWhenLower(const std::string& axis) { return axis == "friction" || axis == "motor_strength"; }
+
+metrics::Threshold NegateThreshold(const metrics::Threshold& threshold) {
+  const auto negate = [](const std::optional<double>& v) { return v ? std::optional<double>(-*v) : std::nullopt; };
+  metrics::Threshold out = threshold;
+  out.difficulty = negate(threshold.difficulty);
+  out.lower = negate(threshold.upper);
+  out.upper = negate(threshold.lower);
+  return out;
+}
+
+std::map<CurveKey, std::vector<const AggregateRow*>> Curves(const std::vector<AggregateRow>& aggregates) {
+  std::map<CurveKey, std::vector<const AggregateRow*>> curves;
+  for (const AggregateRow& a : aggregates) curves[CurveOf(a.key)].push_back(&a);
+  for (auto& [key, rows] : curves) {
+    std::stable_sort(rows.begin(), rows.end(), [](const AggregateRow* x, const AggregateRow* y) {
+      return AxisValue(x->key) < AxisValue(y->key);
+    });
+  }
+  return curves;
+}
+
 std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type) {
   std::vector<std::string> names;
   std::map<std::string, double> first;
   std::set<std::string> varying;
   for (const AggregateRow& a : aggregates) {
-    if (a.key.terrain_type != terrain_type) continue;
+    if (a.key.terrain_type != terrain_type || !a.key.sweep.empty()) continue;
     for (const auto& [name, value] : a.terrain_params) {
       const auto [it, inserted] = first.emplace(name, value);
       if (inserted) names.push_back(name);
@@ -59,7 +92,7 @@ std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggr
                                            const std::string& name) {
   std::map<double, double> values;
   for (const AggregateRow& a : aggregates) {
-    if (a.key.terrain_type != terrain_type) continue;
+    if (a.key.terrain_type != terrain_type || !a.key.sweep.empty()) continue;
     for (const auto& [n, v] : a.terrain_params) {
       if (n == name) values[a.key.difficulty] = v;
     }
@@ -82,25 +115,35 @@ std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, con
 }  // namespace
 
 std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggregates, double level) {
-  using CurveKey = std::tuple<std::string, std::string, std::string, std::string>;
-  std::map<CurveKey, std::vector<metrics::SuccessPoint>> curves;
-  for (const AggregateRow& a : aggregates) {
-    curves[{a.key.robot, a.key.policy, a.key.terrain_type, a.key.command}].push_back(
-        {a.key.difficulty, a.success_rate.successes, a.success_rate.n});
-  }
   std::vector<ThresholdRow> rows;
-  for (const auto& [key, points] : curves) {
-    // One difficulty is a point, not a curve: there is nothing to interpolate.
-    std::set<double> levels;
-    for (const metrics::SuccessPoint& p : points) levels.insert(p.difficulty);
-    if (levels.size() < 2) continue;
+  for (const auto& [key, curve] : Curves(aggregates)) {
+    // One point is not a curve: there is nothing to interpolate.
+    const bool flip = HarderWhenLower(key.axis);
+    std::vector<metrics::SuccessPoint> points;
+    std::set<double> xs;
+    for (const AggregateRow* a : curve) {
+      const double x = flip ? -AxisValue(a->key) : AxisValue(a->key);
+      points.push_back({x, a->success_rate.successes, a->success_rate.n});
+      xs.insert(x);
+    }
+    if (xs.size() < 2) continue;
     ThresholdRow t;
-    std::tie(t.robot, t.policy, t.terrain_type, t.command) = key;
+    t.robot = key.robot;
+    t.policy = key.policy;
+    t.terrain_type = key.terrain_type;
+    t.command = key.command;
+    t.axis = key.axis;
+    t.at_difficulty = key.at_difficulty;
     t.threshold = metrics::SuccessThreshold(points, level);
-    for (const std::string& name : SweptParams(aggregates, t.terrain_type)) {
-      const std::map<double, double> values = ParamByDifficulty(aggregates, t.terrain_type, name);
-      t.params.push_back({name, ParamAt(values, t.threshold.difficulty), ParamAt(values, t.threshold.lower),
-                          ParamAt(values, t.threshold.upper)});
+    if (flip) t.threshold = NegateThreshold(t.threshold);
+    if (t.axis != "difficulty") {
+      t.params.push_back({t.axis, t.threshold.difficulty, t.threshold.lower, t.threshold.upper});
+    } else {
+      for (const std::string& name : SweptParams(aggregates, t.terrain_type)) {
+        const std::map<double, double> values = ParamByDifficulty(aggregates, t.terrain_type, name);
+        t.params.push_back({name, ParamAt(values, t.threshold.difficulty), ParamAt(values, t.threshold.lower),
+                            ParamAt(values, t.threshold.upper)});
+      }
     }
     rows.push_back(std::move(t));
   }

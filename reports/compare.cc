@@ -20,8 +20,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // What an episode pairs by: its id, or, across policies, everything in the id but the policy.
 std::string PairingKey(const EpisodeRow& e, bool across_policies) {
   if (!across_policies) return e.id;
-  return e.robot + "\n" + e.terrain_type + "\n" + FormatNumber(e.difficulty) + "\n" + e.command.name + "\n" +
-         std::to_string(e.seed);
+  return e.robot + "\n" + e.terrain_type + "\n" + FormatNumber(e.difficulty) + "\n" + e.sweep.parameter + "=" +
+         FormatNumber(e.sweep.value) + "\n" + e.command.name + "\n" + std::to_string(e.seed);
 }
 
 bool Succeeded(const EpisodeRow& e) {
@@ -103,7 +103,7 @@ std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool
     if (!side.policy.empty() && e.policy != side.policy) continue;
     if (!index.emplace(PairingKey(e, across_policies), &e).second) {
       const std::string what = across_policies ? "two episodes of policy " + side.policy + " (" + e.id +
-                                                     ") share robot, terrain, difficulty, command and seed"
+                                                     ") share robot, terrain, difficulty, sweep point, command and seed"
                                                : "episode id " + e.id + " appears twice";
       throw InputError(side.label, "episodes", what + ": the results cannot be paired");
     }
@@ -113,7 +113,7 @@ std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool
 
 AggregateKey CellOf(const EpisodeRow& e, const std::string& policy_label) {
   return AggregateKey{e.robot, policy_label.empty() ? e.policy : policy_label, e.terrain_type, e.difficulty,
-                      e.command.name};
+                      e.sweep, e.command.name};
 }
 
 // The threshold curves of one side's scored episodes, the policy field set to the cell's label.
@@ -127,13 +127,11 @@ std::vector<AggregateRow> SideAggregates(const std::vector<const EpisodeRow*>& e
 }
 
 // Each swept parameter's change per unit of difficulty between the curve's easiest and hardest points.
-std::vector<std::pair<std::string, double>> PerDifficulty(const std::vector<AggregateRow>& curve,
+std::vector<std::pair<std::string, double>> PerDifficulty(const std::vector<const AggregateRow*>& curve,
                                                           const std::vector<std::string>& swept) {
-  const auto [lo, hi] = std::minmax_element(
-      curve.begin(), curve.end(),
-      [](const AggregateRow& x, const AggregateRow& y) { return x.key.difficulty < y.key.difficulty; });
   std::vector<std::pair<std::string, double>> out;
-  if (lo == curve.end() || hi->key.difficulty <= lo->key.difficulty) return out;
+  if (curve.empty() || curve.back()->key.difficulty <= curve.front()->key.difficulty) return out;
+  const AggregateRow &lo = *curve.front(), &hi = *curve.back();  // Curves: in axis order
   const auto value = [](const AggregateRow& r, const std::string& name) -> std::optional<double> {
     for (const auto& [n, v] : r.terrain_params) {
       if (n == name) return v;
@@ -141,42 +139,69 @@ std::vector<std::pair<std::string, double>> PerDifficulty(const std::vector<Aggr
     return std::nullopt;
   };
   for (const std::string& name : swept) {
-    const std::optional<double> p_lo = value(*lo, name), p_hi = value(*hi, name);
-    if (p_lo && p_hi) out.emplace_back(name, (*p_hi - *p_lo) / (hi->key.difficulty - lo->key.difficulty));
+    const std::optional<double> p_lo = value(lo, name), p_hi = value(hi, name);
+    if (p_lo && p_hi) out.emplace_back(name, (*p_hi - *p_lo) / (hi.key.difficulty - lo.key.difficulty));
   }
   return out;
 }
 
+// On an axis that is harder when lower (friction), bounds and drops are taken on the negated axis, where every rule
+// of the difficulty axis holds, and the bounds are given back in the parameter's values.
+std::vector<AggregateRow> NegatedAxis(const std::vector<const AggregateRow*>& curve) {
+  std::vector<AggregateRow> out;
+  for (const AggregateRow* r : curve) {
+    out.push_back(*r);
+    out.back().key.sweep.value = -r->key.sweep.value;
+  }
+  return out;
+}
+
+ThresholdBounds NegateBounds(const ThresholdBounds& bounds, const metrics::Threshold& threshold) {
+  return {threshold, -bounds.point, -bounds.upper, -bounds.lower};
+}
+
 std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRow>& agg_a,
                                                    const std::vector<AggregateRow>& agg_b) {
-  using CurveKey = std::tuple<std::string, std::string, std::string, std::string>;
-  const auto curves = [](const std::vector<AggregateRow>& aggregates) {
-    std::map<CurveKey, std::vector<AggregateRow>> out;
-    for (const AggregateRow& r : aggregates) {
-      out[{r.key.robot, r.key.policy, r.key.terrain_type, r.key.command}].push_back(r);
-    }
-    return out;
-  };
-  const auto curves_a = curves(agg_a), curves_b = curves(agg_b);
+  const auto curves_a = Curves(agg_a), curves_b = Curves(agg_b);
   std::map<CurveKey, metrics::Threshold> thresholds_b;
-  for (const ThresholdRow& t : BuildThresholds(agg_b)) {
-    thresholds_b[{t.robot, t.policy, t.terrain_type, t.command}] = t.threshold;
-  }
+  for (const ThresholdRow& t : BuildThresholds(agg_b)) thresholds_b[CurveOf(t)] = t.threshold;
   std::vector<ThresholdComparison> out;
   for (const ThresholdRow& t : BuildThresholds(agg_a)) {
-    const CurveKey key{t.robot, t.policy, t.terrain_type, t.command};
+    const CurveKey key = CurveOf(t);
     const auto tb = thresholds_b.find(key);
     if (tb == thresholds_b.end() || t.threshold.status == metrics::ThresholdStatus::kNoData ||
         tb->second.status == metrics::ThresholdStatus::kNoData) {
       continue;
     }
     ThresholdComparison c;
-    std::tie(c.robot, c.policy, c.terrain_type, c.command) = key;
-    c.a = BoundThreshold(t.threshold, curves_a.at(key));
-    c.b = BoundThreshold(tb->second, curves_b.at(key));
+    c.robot = key.robot;
+    c.policy = key.policy;
+    c.terrain_type = key.terrain_type;
+    c.command = key.command;
+    c.axis = key.axis;
+    c.at_difficulty = key.at_difficulty;
+    if (HarderWhenLower(key.axis)) {
+      const std::vector<AggregateRow> negated_a = NegatedAxis(curves_a.at(key)), negated_b = NegatedAxis(curves_b.at(key));
+      c.a = BoundThreshold(NegateThreshold(t.threshold), negated_a);
+      c.b = BoundThreshold(NegateThreshold(tb->second), negated_b);
+    } else {
+      std::vector<AggregateRow> rows_a, rows_b;
+      for (const AggregateRow* r : curves_a.at(key)) rows_a.push_back(*r);
+      for (const AggregateRow* r : curves_b.at(key)) rows_b.push_back(*r);
+      c.a = BoundThreshold(t.threshold, rows_a);
+      c.b = BoundThreshold(tb->second, rows_b);
+    }
     c.drop = c.a.point - c.b.point;
     c.significant = c.b.upper < c.a.lower;
-    c.per_difficulty = PerDifficulty(curves_a.at(key), SweptParams(agg_a, t.terrain_type));
+    if (HarderWhenLower(key.axis)) {
+      c.a = NegateBounds(c.a, t.threshold);
+      c.b = NegateBounds(c.b, tb->second);
+    }
+    if (key.axis == "difficulty") {
+      c.per_difficulty = PerDifficulty(curves_a.at(key), SweptParams(agg_a, t.terrain_type));
+    } else {
+      c.per_difficulty = {{key.axis, 1.0}};  // the threshold is in the parameter's unit already
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -197,8 +222,8 @@ ThresholdBounds BoundThreshold(const metrics::Threshold& threshold, const std::v
   }
   LOCO_DEMAND(!points.empty(), "BoundThreshold: a curve without data");
   std::sort(points.begin(), points.end(),
-            [](const AggregateRow* x, const AggregateRow* y) { return x->key.difficulty < y->key.difficulty; });
-  const double d_min = points.front()->key.difficulty, d_max = points.back()->key.difficulty;
+            [](const AggregateRow* x, const AggregateRow* y) { return AxisValue(x->key) < AxisValue(y->key); });
+  const double d_min = AxisValue(points.front()->key), d_max = AxisValue(points.back()->key);
   const metrics::Interval first =
       metrics::WilsonInterval(points.front()->success_rate.successes, points.front()->success_rate.n);
   ThresholdBounds b;

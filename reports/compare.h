@@ -82,14 +82,18 @@ struct ThresholdBounds {
 
 // Per curve: drop = point_A − point_B (a lower bound of the drop when a point lies beyond the tested range), and
 // whether it is significant: B's interval lies wholly below A's (upper_B < lower_A).
+// On a sweep axis that is harder when lower (aggregation.h HarderWhenLower: friction) the drop and its significance
+// are taken on the negated axis (a positive drop is still B worse), and the bounds given back in the parameter's values.
 struct ThresholdComparison {
   std::string robot, policy, terrain_type, command;
+  std::string axis = "difficulty";  // ThresholdRow's: the curve's axis, and a sweep curve's difficulty
+  double at_difficulty = 0.0;
   ThresholdBounds a, b;
   double drop = 0.0;
   bool significant = false;
   // Per terrain parameter the curve sweeps (aggregation.h SweptParams: "step_height_m"), its change per unit of
   // difficulty between the easiest and hardest tested points: drop × this is the drop in the parameter's units
-  // (exact for the linear difficulty maps of every shipped terrain type).
+  // (exact for the linear difficulty maps of every shipped terrain type). A sweep curve: {axis, 1}.
   std::vector<std::pair<std::string, double>> per_difficulty;
 };
 

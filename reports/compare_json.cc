@@ -11,11 +11,10 @@ using Json = nlohmann::ordered_json;
 Json Number(const std::optional<double>& v) { return v && std::isfinite(*v) ? Json(*v) : Json(nullptr); }
 
 Json CellJson(const AggregateKey& k) {
-  return Json{{"robot", k.robot},
-              {"policy", k.policy},
-              {"terrain_type", k.terrain_type},
-              {"difficulty", k.difficulty},
-              {"command", k.command}};
+  Json out{{"robot", k.robot}, {"policy", k.policy}, {"terrain_type", k.terrain_type}, {"difficulty", k.difficulty}};
+  if (!k.sweep.empty()) out["sweep"] = {{"parameter", k.sweep.parameter}, {"value", k.sweep.value}};
+  out["command"] = k.command;
+  return out;
 }
 
 Json SuccessJson(const SuccessComparison& s) {
@@ -99,15 +98,17 @@ std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRu
   }
   Json& thresholds = out["thresholds"] = Json::array();
   for (const ThresholdComparison& t : c.thresholds) {
-    thresholds.push_back(Json{{"robot", t.robot},
-                              {"policy", t.policy},
-                              {"terrain_type", t.terrain_type},
-                              {"command", t.command},
-                              {"a", BoundsJson(t.a)},
-                              {"b", BoundsJson(t.b)},
-                              {"drop", t.drop},
-                              {"significant", t.significant},
-                              {"per_difficulty", PerDifficultyJson(t)}});
+    Json row{{"robot", t.robot}, {"policy", t.policy}, {"terrain_type", t.terrain_type}, {"command", t.command}};
+    if (t.axis != "difficulty") {
+      row["axis"] = t.axis;
+      row["at_difficulty"] = t.at_difficulty;
+    }
+    row["a"] = BoundsJson(t.a);
+    row["b"] = BoundsJson(t.b);
+    row["drop"] = t.drop;
+    row["significant"] = t.significant;
+    row["per_difficulty"] = PerDifficultyJson(t);
+    thresholds.push_back(std::move(row));
   }
   const auto keys = [](const std::vector<AggregateKey>& ks) {
     Json list = Json::array();

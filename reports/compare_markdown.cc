@@ -10,8 +10,9 @@ namespace {
 std::string Opt(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
 
 std::string Cell(const AggregateKey& k) {
-  return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + " | " +
-         k.command;
+  const std::string sweep = k.sweep.empty() ? "" : ", " + k.sweep.parameter + " " + FormatSignificant(k.sweep.value, 3);
+  return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + sweep +
+         " | " + k.command;
 }
 
 // At most `limit` ids, then how many more.
@@ -87,10 +88,12 @@ std::string MetricSection(const Comparison& c) {
 std::string ThresholdSection(const Comparison& c) {
   if (c.thresholds.empty()) return "";
   std::string md =
-      "\n## Thresholds (difficulty at 50 % success [interval])\n\n"
+      "\n## Thresholds (difficulty, or a swept parameter's value, at 50 % success [interval])\n\n"
       "| robot | policy | terrain | command | A | B | drop | intervals |\n|---|---|---|---|---|---|---:|---|\n";
   for (const ThresholdComparison& t : c.thresholds) {
-    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + " | " + t.command + " | " +
+    const std::string axis =
+        t.axis == "difficulty" ? "" : ", " + t.axis + " at d " + FormatSignificant(t.at_difficulty, 2);
+    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + axis + " | " + t.command + " | " +
           ThresholdBoundsText(t.a) + " | " + ThresholdBoundsText(t.b) + " | " + FormatSignificant(t.drop) + " | " +
           (t.significant ? "B below A" : "overlap") + " |\n";
   }

@@ -85,10 +85,16 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
 }
 
 GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
-  GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + "/" + t.command,
+  const std::string axis = t.axis == "difficulty" ? "" : "/" + t.axis + "@" + FormatNumber(t.at_difficulty);
+  GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + axis + "/" + t.command,
                   CheckResult::kPass, ""};
   double drop = t.drop;
   std::string unit = " difficulty";
+  if (rule.metric.empty() && t.axis != "difficulty") {
+    check.result = CheckResult::kNotApplicable;
+    check.message = "a sweep of " + t.axis + ", not of difficulty (threshold_drop:" + t.axis + "=X gates it)";
+    return check;
+  }
   if (!rule.metric.empty()) {
     const auto swept = std::find_if(t.per_difficulty.begin(), t.per_difficulty.end(),
                                     [&rule](const auto& p) { return p.first == rule.metric; });
@@ -161,7 +167,9 @@ std::string KnownMetricNames(const metrics::MetricRegistry& registry) {
 }
 
 std::string CellLabel(const AggregateKey& key) {
-  return key.robot + "/" + key.policy + "/" + key.terrain_type + "@" + FormatNumber(key.difficulty) + "/" + key.command;
+  const std::string sweep = key.sweep.empty() ? "" : "/" + key.sweep.parameter + "=" + FormatNumber(key.sweep.value);
+  return key.robot + "/" + key.policy + "/" + key.terrain_type + "@" + FormatNumber(key.difficulty) + sweep + "/" +
+         key.command;
 }
 
 GateRule ParseGateRule(std::string_view text, const metrics::MetricRegistry& registry) {

@@ -167,16 +167,13 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
       "<a href=\"#replay-section\">3D replay</a><a href=\"#episodes\">traced episodes</a></nav>\n";
   html += "<section id=\"summary\">\n" + MarkdownToHtml(SummaryMarkdown(results)) + "</section>\n";
 
-  html += "<section id=\"sweeps\">\n<h2>Success against difficulty</h2>\n";
-  std::vector<std::string> terrain_types;
-  for (const AggregateRow& a : results.aggregates) {
-    if (std::find(terrain_types.begin(), terrain_types.end(), a.key.terrain_type) == terrain_types.end()) {
-      terrain_types.push_back(a.key.terrain_type);
-    }
-  }
+  html += "<section id=\"sweeps\">\n<h2>Success against difficulty and swept parameters</h2>\n";
   std::string sweeps;
-  for (const std::string& terrain : terrain_types) sweeps += Image(dir, SuccessPlotRelativePath(terrain), terrain);
-  html += sweeps.empty() ? "<p>No terrain was swept over two or more difficulties.</p>\n"
+  for (const SuccessCurvePlot& plot : SuccessCurvePlots(results.aggregates)) {
+    const std::string caption = plot.axis == "difficulty" ? plot.terrain_type : plot.terrain_type + ", " + plot.axis;
+    sweeps += Image(dir, SuccessPlotRelativePath(plot.terrain_type, plot.axis), caption);
+  }
+  html += sweeps.empty() ? "<p>No terrain or parameter was swept over two or more values.</p>\n"
                          : "<div class=\"plots\">\n" + sweeps + "</div>\n";
   html += "</section>\n";
 

@@ -166,56 +166,68 @@ std::string SweptParamsNote(const std::vector<AggregateRow>& aggregates, const s
 }  // namespace
 
 void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const std::vector<ThresholdRow>& thresholds,
-                             const std::string& terrain_type, const std::string& command, const std::string& png_path) {
-  // Curves keyed by label, points in difficulty order (aggregates come sorted by key, but do not rely on it).
-  std::map<std::string, std::vector<const AggregateRow*>> curves;
+                             const std::string& terrain_type, const std::string& command, const std::string& png_path,
+                             const std::string& axis) {
+  const bool on_difficulty = axis == "difficulty";
+  const auto member = [&](const AggregateRow& a) {
+    return a.key.terrain_type == terrain_type && (command.empty() || a.key.command == command) &&
+           (on_difficulty ? a.key.sweep.empty() : a.key.sweep.parameter == axis);
+  };
+  // Curves keyed by label (CurveOf), points in axis order.
   std::set<std::string> commands;
+  std::set<double> difficulties, xs;
   for (const AggregateRow& a : aggregates) {
-    if (a.key.terrain_type != terrain_type || (!command.empty() && a.key.command != command)) continue;
+    if (!member(a)) continue;
     commands.insert(a.key.command);
+    difficulties.insert(a.key.difficulty);
+    xs.insert(AxisValue(a.key));
   }
-  for (const AggregateRow& a : aggregates) {
-    if (a.key.terrain_type != terrain_type || (!command.empty() && a.key.command != command)) continue;
-    std::string label = a.key.robot + " / " + a.key.policy;
-    if (commands.size() > 1) label += " / " + a.key.command;
-    curves[label].push_back(&a);
+  std::map<std::string, std::vector<const AggregateRow*>> curves;
+  std::map<std::string, CurveKey> curve_keys;
+  for (const auto& [key, rows] : Curves(aggregates)) {
+    if (!member(*rows.front())) continue;
+    std::string label = key.robot + " / " + key.policy;
+    if (commands.size() > 1) label += " / " + key.command;
+    if (!on_difficulty && difficulties.size() > 1) label += " / d " + FormatSignificant(key.at_difficulty, 2);
+    curves[label] = rows;
+    curve_keys[label] = key;
   }
-  if (curves.empty()) throw InputError(png_path, "aggregates", "no rows for terrain type \"" + terrain_type + "\"");
+  if (curves.empty()) {
+    throw InputError(png_path, "aggregates", "no rows for terrain type \"" + terrain_type + "\" on axis " + axis);
+  }
+  // The axis: difficulty spans [0, 1]; a parameter its tested values, with a margin.
+  const double x_min = on_difficulty ? 0.0 : *xs.begin(), x_max = on_difficulty ? 1.0 : *xs.rbegin();
+  const double margin = 0.04 * std::max(x_max - x_min, 1e-9);
 
   constexpr int kWidth = 1000, kHeight = 620;
-  const std::string title = "success rate vs difficulty: " + terrain_type + (command.empty() ? "" : ", " + command);
+  const std::string title = "success rate vs " + axis + ": " + terrain_type + (command.empty() ? "" : ", " + command);
   cv::Mat img = BlankFigure(kWidth, kHeight, title);
   Panel p;
   p.title = "95 % Wilson intervals";
-  p.x_label = "terrain difficulty d [0-1]" + SweptParamsNote(aggregates, terrain_type);
+  p.x_label = on_difficulty ? "terrain difficulty d [0-1]" + SweptParamsNote(aggregates, terrain_type)
+                            : axis + (HarderWhenLower(axis) ? " (harder to the left)" : "");
   p.y_label = "success rate";
-  p.x_range = plot::Range{-0.04, 1.04};
+  p.x_range = plot::Range{x_min - margin, x_max + margin};
   p.y_range = plot::Range{0.0, 1.0};
   p.hlines.push_back({0.5, "50 %", plot::kGray});
   int k = 0;
   std::vector<std::pair<const ThresholdRow*, cv::Scalar>> marks;
   for (auto& [label, rows] : curves) {
-    std::sort(rows.begin(), rows.end(), [](const AggregateRow* a, const AggregateRow* b) {
-      return a->key.difficulty < b->key.difficulty;
-    });
     Series s;
     s.label = label;
     s.color = plot::PaletteColor(k);
     s.markers = true;
     // Curves side by side at each difficulty (dodge) so their interval bars stay apart.
-    const double dodge = (k - (static_cast<double>(curves.size()) - 1.0) / 2.0) * 0.006;
+    const double dodge = (k - (static_cast<double>(curves.size()) - 1.0) / 2.0) * 0.15 * margin;
     for (const AggregateRow* a : rows) {
       const auto val = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
-      s.x.push_back(a->key.difficulty + dodge);
+      s.x.push_back(AxisValue(a->key) + dodge);
       s.y.push_back(val(a->success_rate.rate));
       s.err_low.push_back(val(a->success_rate.lower));
       s.err_high.push_back(val(a->success_rate.upper));
     }
     for (const ThresholdRow& t : thresholds) {
-      if (t.terrain_type == terrain_type && rows.front()->key.robot == t.robot &&
-          rows.front()->key.policy == t.policy && rows.front()->key.command == t.command) {
-        marks.push_back({&t, s.color});
-      }
+      if (CurveOf(t) == curve_keys.at(label)) marks.push_back({&t, s.color});
     }
     p.series.push_back(std::move(s));
     ++k;

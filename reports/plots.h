@@ -25,9 +25,11 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
 
 // Success rate vs difficulty with 95 % Wilson interval bars, one curve per robot × policy, for one terrain type and
 // command (empty command: every command, each its own curve). The 50 % level is drawn; thresholds, when given,
-// are marked on it.
+// are marked on it. With axis set to a swept parameter: success against that parameter's value instead, from the
+// rows of that sweep (one curve per difficulty too when there are several).
 void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const std::vector<ThresholdRow>& thresholds,
-                             const std::string& terrain_type, const std::string& command, const std::string& png_path);
+                             const std::string& terrain_type, const std::string& command, const std::string& png_path,
+                             const std::string& axis = "difficulty");
 
 // Top view of a terrain height grid (colour = height, with a colour bar) and the base path (p_WB_x_m, p_WB_y_m of
 // the trace) with start and end markers; equal axis scales.

@@ -31,7 +31,22 @@ std::string TraceRelativePath(std::string_view id) { return "traces/" + SafeFile
 std::string VelocityPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_velocity.png"; }
 std::string FootPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_feet.png"; }
 std::string TerrainPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_terrain.png"; }
-std::string SuccessPlotRelativePath(std::string_view terrain) { return "plots/success_" + SafeFileStem(terrain) + ".png"; }
+std::string SuccessPlotRelativePath(std::string_view terrain, std::string_view axis) {
+  const std::string suffix = axis == "difficulty" ? "" : "_" + SafeFileStem(axis);
+  return "plots/success_" + SafeFileStem(terrain) + suffix + ".png";
+}
+
+std::vector<SuccessCurvePlot> SuccessCurvePlots(const std::vector<AggregateRow>& aggregates) {
+  std::vector<SuccessCurvePlot> plots;
+  std::map<std::pair<std::string, std::string>, std::set<double>> points;
+  for (const AggregateRow& a : aggregates) {
+    const std::string axis = a.key.sweep.empty() ? "difficulty" : a.key.sweep.parameter;
+    auto& xs = points[{a.key.terrain_type, axis}];
+    xs.insert(AxisValue(a.key));
+    if (xs.size() == 2) plots.push_back({a.key.terrain_type, axis});  // one point is not a curve
+  }
+  return plots;
+}
 
 void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord& record, EpisodeRow* row,
                            const std::optional<HeightGrid>& terrain, const EpisodeArtifactOptions& options) {
@@ -45,8 +60,10 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
   if (trace.rows.empty()) return;  // an episode that failed before its first step has nothing to draw
   char difficulty[16];
   std::snprintf(difficulty, sizeof(difficulty), "%.2f", row->difficulty);
-  const std::string title = row->robot + " / " + row->policy + " / " + row->terrain_type + " " + difficulty + " / " +
-                            row->command.name + " / seed " + std::to_string(row->seed) + " (" +
+  const std::string sweep =
+      row->sweep.empty() ? "" : " / " + row->sweep.parameter + " " + FormatSignificant(row->sweep.value, 3);
+  const std::string title = row->robot + " / " + row->policy + " / " + row->terrain_type + " " + difficulty + sweep +
+                            " / " + row->command.name + " / seed " + std::to_string(row->seed) + " (" +
                             std::string(ToString(row->status)) + ")";
   if (options.velocity_plot) PlotVelocityTracking(trace, title, dir + "/" + VelocityPlotRelativePath(row->id));
   if (options.foot_plot) PlotFootHeights(trace, title, dir + "/" + FootPlotRelativePath(row->id));
@@ -60,12 +77,9 @@ void WriteResultsDirectory(const std::string& dir, Results* results, const Repla
   FillAggregatesAndThresholds(results);
   WriteResultsJson(*results, dir + "/results.json");
   WriteSummaryMarkdown(*results, dir + "/summary.md");
-  std::map<std::string, std::set<double>> difficulties;
-  for (const AggregateRow& a : results->aggregates) difficulties[a.key.terrain_type].insert(a.key.difficulty);
-  for (const auto& [terrain, levels] : difficulties) {
-    if (levels.size() < 2) continue;  // one difficulty is a point, not a curve
-    PlotSuccessVsDifficulty(results->aggregates, results->thresholds, terrain, "",
-                            dir + "/" + SuccessPlotRelativePath(terrain));
+  for (const SuccessCurvePlot& plot : SuccessCurvePlots(results->aggregates)) {
+    PlotSuccessVsDifficulty(results->aggregates, results->thresholds, plot.terrain_type, "",
+                            dir + "/" + SuccessPlotRelativePath(plot.terrain_type, plot.axis), plot.axis);
   }
   WriteFileAtomically(dir + "/report.html", HtmlReport(*results, dir, replay));  // last: it shows the plots
 }

@@ -31,7 +31,15 @@ std::string TraceRelativePath(std::string_view episode_id);          // "traces/
 std::string VelocityPlotRelativePath(std::string_view episode_id);   // "plots/<stem>_velocity.png"
 std::string FootPlotRelativePath(std::string_view episode_id);       // "plots/<stem>_feet.png"
 std::string TerrainPlotRelativePath(std::string_view episode_id);    // "plots/<stem>_terrain.png"
-std::string SuccessPlotRelativePath(std::string_view terrain_type);  // "plots/success_<terrain>.png"
+// "plots/success_<terrain>.png"; a sweep's curve "plots/success_<terrain>_<axis>.png".
+std::string SuccessPlotRelativePath(std::string_view terrain_type, std::string_view axis = "difficulty");
+
+// The success curves a results directory draws: per terrain type and axis ("difficulty" or a swept parameter) with
+// at least two points on it, in aggregate order.
+struct SuccessCurvePlot {
+  std::string terrain_type, axis;
+};
+std::vector<SuccessCurvePlot> SuccessCurvePlots(const std::vector<AggregateRow>& aggregates);
 
 // What a marked episode gets besides its trace (a suite's "plots" and "trace_rate_hz", docs/suites.md).
 struct EpisodeArtifactOptions {

@@ -68,6 +68,8 @@ ojson ParamsToJson(const TerrainParams& params) {
   return j;
 }
 
+ojson SweepToJson(const SweepPoint& sweep) { return {{"parameter", sweep.parameter}, {"value", Num(sweep.value)}}; }
+
 ojson EpisodeToJson(const EpisodeRow& e) {
   ojson j;
   j["id"] = e.id;
@@ -76,6 +78,7 @@ ojson EpisodeToJson(const EpisodeRow& e) {
   j["terrain_type"] = e.terrain_type;
   j["difficulty"] = Num(e.difficulty);
   if (!e.terrain_params.empty()) j["terrain_params"] = ParamsToJson(e.terrain_params);
+  if (!e.sweep.empty()) j["sweep"] = SweepToJson(e.sweep);
   j["command"] = CommandToJson(e.command);
   j["seed"] = e.seed;
   j["status"] = std::string(ToString(e.status));
@@ -103,6 +106,7 @@ ojson AggregateToJson(const AggregateRow& a) {
   j["terrain_type"] = a.key.terrain_type;
   j["difficulty"] = Num(a.key.difficulty);
   if (!a.terrain_params.empty()) j["terrain_params"] = ParamsToJson(a.terrain_params);
+  if (!a.key.sweep.empty()) j["sweep"] = SweepToJson(a.key.sweep);
   j["command"] = a.key.command;
   j["n_episodes"] = a.n_episodes;
   j["status_counts"] = ojson::object();
@@ -122,9 +126,15 @@ ojson ThresholdToJson(const ThresholdRow& t) {
   j["terrain_type"] = t.terrain_type;
   j["command"] = t.command;
   j["metric"] = "success_rate";
+  // A sweep curve names its axis and difficulty, and its crossing is a value of the parameter, not a difficulty.
+  const bool sweep = t.axis != "difficulty";
+  if (sweep) {
+    j["axis"] = t.axis;
+    j["at_difficulty"] = Num(t.at_difficulty);
+  }
   j["level"] = Num(t.threshold.level);
   j["status"] = metrics::ToString(t.threshold.status);
-  j["difficulty"] = Num(t.threshold.difficulty);
+  j[sweep ? "value" : "difficulty"] = Num(t.threshold.difficulty);
   j["lower"] = Num(t.threshold.lower);
   j["upper"] = Num(t.threshold.upper);
   if (!t.params.empty()) {
@@ -212,6 +222,13 @@ TerrainParams ReadParams(const JsonValue& value) {
   return params;
 }
 
+SweepPoint ReadSweep(const JsonValue& value) {
+  const JsonFields f = Object(value);
+  SweepPoint sweep{f.Required("parameter").String(), f.Required("value").Number()};
+  if (sweep.parameter.empty() || sweep.parameter == "difficulty") f.Fail("parameter", "must name a swept parameter");
+  return sweep;
+}
+
 EpisodeRow ReadEpisode(const JsonValue& value) {
   const JsonFields f = Object(value);
   EpisodeRow e;
@@ -221,6 +238,7 @@ EpisodeRow ReadEpisode(const JsonValue& value) {
   e.terrain_type = f.Required("terrain_type").String();
   e.difficulty = f.Required("difficulty").Number();
   if (const auto v = f.Optional("terrain_params")) e.terrain_params = ReadParams(*v);
+  if (const auto v = f.Optional("sweep")) e.sweep = ReadSweep(*v);
   if (const auto v = f.Optional("command")) e.command = ReadCommand(*v);
   e.seed = f.Required("seed").Unsigned();
   const std::string status = f.Required("status").String();
@@ -266,6 +284,7 @@ AggregateRow ReadAggregate(const JsonValue& value) {
   a.key.terrain_type = f.Required("terrain_type").String();
   a.key.difficulty = f.Required("difficulty").Number();
   a.key.command = f.Required("command").String();
+  if (const auto v = f.Optional("sweep")) a.key.sweep = ReadSweep(*v);
   if (const auto v = f.Optional("terrain_params")) a.terrain_params = ReadParams(*v);
   a.n_episodes = Int(f.Required("n_episodes"));
   if (const auto v = f.Optional("status_counts")) {
@@ -302,9 +321,14 @@ ThresholdRow ReadThreshold(const JsonValue& value) {
   t.policy = f.Required("policy").String();
   t.terrain_type = f.Required("terrain_type").String();
   t.command = OptString(f, "command");
+  if (f.Has("axis")) {
+    t.axis = f.Required("axis").String();
+    if (t.axis.empty() || t.axis == "difficulty") f.Fail("axis", "must name a swept parameter (absent: difficulty)");
+    t.at_difficulty = f.Required("at_difficulty").Number();
+  }
   t.threshold.level = f.Required("level").Number();
   t.threshold.status = ParseThresholdStatus(f.Required("status"));
-  t.threshold.difficulty = f.Required("difficulty").NumberOrNull();
+  t.threshold.difficulty = f.Required(t.axis == "difficulty" ? "difficulty" : "value").NumberOrNull();
   t.threshold.lower = OptNumberOrNull(f, "lower");
   t.threshold.upper = OptNumberOrNull(f, "upper");
   if (const auto v = f.Optional("params")) {

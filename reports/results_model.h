@@ -76,6 +76,15 @@ EpisodeStatus StatusFromTermination(metrics::Termination termination);
 // (terrains::ResolveTerrain's): what a difficulty means in metres and slopes. Empty for the plain flat plane.
 using TerrainParams = std::vector<std::pair<std::string, double>>;
 
+// One point of a suite's sweep (docs/suites.md "sweeps"): the parameter set to one value for the episode, e.g.
+// {"friction", 0.4} or {"step_height_m", 0.12}. An empty parameter: the episode is not part of a sweep.
+struct SweepPoint {
+  std::string parameter;
+  double value = 0.0;
+  bool empty() const { return parameter.empty(); }
+  auto operator<=>(const SweepPoint&) const = default;
+};
+
 struct Command {
   std::string name;                      // the suite's name for the schedule ("forward_0.5")
   std::vector<CommandSegment> segments;  // in time order; the first starts at 0
@@ -87,8 +96,9 @@ struct EpisodeRow {
   std::string policy;
   std::string terrain_type;
   double difficulty = 0.0;  // [0, 1]
-  TerrainParams terrain_params;  // the terrain's parameters at this difficulty
-  Command command;
+  TerrainParams terrain_params;  // the terrain's parameters at this difficulty (and sweep point)
+  SweepPoint sweep;
+  Command command;  // as run: a command_scale sweep point has scaled its velocities
   std::uint64_t seed = 0;
   EpisodeStatus status = EpisodeStatus::kCompleted;
   std::string message;               // termination detail or error message; may be empty
@@ -96,12 +106,13 @@ struct EpisodeRow {
   std::string trace;                 // trace CSV path relative to the results directory; "" if none kept
 };
 
-// Cell of the aggregate table: one robot × policy × terrain type × difficulty × command name.
+// Cell of the aggregate table: one robot × policy × terrain type × difficulty × sweep point × command name.
 struct AggregateKey {
   std::string robot;
   std::string policy;
   std::string terrain_type;
   double difficulty = 0.0;
+  SweepPoint sweep;
   std::string command;
   auto operator<=>(const AggregateKey&) const = default;
 };
@@ -115,7 +126,8 @@ struct AggregateRow {
   std::map<std::string, metrics::MetricSummary> metrics;    // name → n, mean, std, median, 95 % t-interval
 };
 
-// Per robot × policy × terrain type × command: where success falls through `level` as difficulty grows.
+// Per robot × policy × terrain type × command: where success falls through `level` as difficulty grows; in a suite
+// with sweeps, per swept parameter (and difficulty) as that parameter's value grows instead.
 // A swept terrain parameter (one that changes with difficulty along a curve) at the threshold and its interval ends:
 // linear interpolation between the sweep points, exact for the linear difficulty maps of every shipped type.
 struct SweptParamAtThreshold {
@@ -128,7 +140,9 @@ struct ThresholdRow {
   std::string policy;
   std::string terrain_type;
   std::string command;
-  metrics::Threshold threshold;
+  std::string axis = "difficulty";  // what the curve runs along: "difficulty", or a swept parameter ("friction")
+  double at_difficulty = 0.0;       // a sweep curve's difficulty (unused on the difficulty axis)
+  metrics::Threshold threshold;     // its difficulty, lower and upper are on the axis (the parameter's unit)
   std::vector<SweptParamAtThreshold> params;  // the threshold in physical units
 };
 

@@ -75,9 +75,13 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   md += "- episodes: " + std::to_string(results.episodes.size()) + "; intervals are 95 %: Wilson for success rates, "
         "Student t for metric means\n\n";
 
-  md += "## Aggregates\n\n| robot | policy | terrain | difficulty | command | n | statuses | success |";
+  // A suite with sweeps gets a column for each row's sweep point ("friction 0.4").
+  const bool sweeps = std::any_of(results.aggregates.begin(), results.aggregates.end(),
+                                  [](const AggregateRow& a) { return !a.key.sweep.empty(); });
+  md += "## Aggregates\n\n| robot | policy | terrain | difficulty | " + std::string(sweeps ? "sweep | " : "") +
+        "command | n | statuses | success |";
   for (const std::string& m : options.metric_columns) md += ' ' + m + " |";
-  md += "\n|---|---|---|---:|---|---:|---|---|";
+  md += "\n|---|---|---|---:|" + std::string(sweeps ? "---|" : "") + "---|---:|---|---|";
   for (size_t i = 0; i < options.metric_columns.size(); ++i) md += "---|";
   md += "\n";
   std::map<std::string, std::vector<std::string>> swept;  // per terrain: the parameters its difficulty sweeps
@@ -95,8 +99,10 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
       physical += (physical.empty() ? "" : ", ") + Escape(name) + " " + FormatSignificant(value, 3);
     }
     if (!physical.empty()) difficulty += " (" + physical + ")";
+    const std::string sweep_cell =
+        a.key.sweep.empty() ? "–" : Escape(a.key.sweep.parameter) + " " + FormatSignificant(a.key.sweep.value, 3);
     md += "| " + Escape(a.key.robot) + " | " + Escape(a.key.policy) + " | " + Escape(a.key.terrain_type) + " | " +
-          difficulty + " | " + Escape(a.key.command) + " | " + std::to_string(a.n_episodes) + " | " + StatusCell(a) +
+          difficulty + " | " + (sweeps ? sweep_cell + " | " : "") + Escape(a.key.command) + " | " + std::to_string(a.n_episodes) + " | " + StatusCell(a) +
           " | " + SuccessCell(a.success_rate) + " |";
     for (const std::string& m : options.metric_columns) {
       const auto it = a.metrics.find(m);
@@ -109,22 +115,35 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   }
 
   if (!results.thresholds.empty()) {
-    md += "\n## Difficulty at which success falls through 50 %\n\n";
-    md +=
-        "| robot | policy | terrain | command | difficulty | interval | in terrain units | status |\n"
-        "|---|---|---|---|---:|---|---|---|\n";
+    // Sweep curves run along their parameter (at one difficulty); the axis column says which.
+    const bool axes = std::any_of(results.thresholds.begin(), results.thresholds.end(),
+                                  [](const ThresholdRow& t) { return t.axis != "difficulty"; });
+    if (axes) {
+      md += "\n## Where success falls through 50 %\n\n";
+      md +=
+          "| robot | policy | terrain | command | axis | threshold | interval | in physical units | status |\n"
+          "|---|---|---|---|---|---:|---|---|---|\n";
+    } else {
+      md += "\n## Difficulty at which success falls through 50 %\n\n";
+      md +=
+          "| robot | policy | terrain | command | difficulty | interval | in terrain units | status |\n"
+          "|---|---|---|---|---:|---|---|---|\n";
+    }
     for (const ThresholdRow& t : results.thresholds) {
       std::string physical;
       for (const SweptParamAtThreshold& p : t.params) {
         physical += (physical.empty() ? "" : "; ") + Escape(p.name) + " " + OptionalCell(p.value) + " [" +
                     OptionalCell(p.lower) + ", " + OptionalCell(p.upper) + "]";
       }
+      const std::string axis =
+          t.axis == "difficulty" ? "difficulty" : Escape(t.axis) + " at d " + FormatSignificant(t.at_difficulty, 2);
       md += "| " + Escape(t.robot) + " | " + Escape(t.policy) + " | " + Escape(t.terrain_type) + " | " +
-            Escape(t.command) + " | " + OptionalCell(t.threshold.difficulty) + " | [" +
+            Escape(t.command) + " | " + (axes ? axis + " | " : "") + OptionalCell(t.threshold.difficulty) + " | [" +
             OptionalCell(t.threshold.lower) + ", " + OptionalCell(t.threshold.upper) + "] | " +
             (physical.empty() ? std::string("–") : physical) + " | " + metrics::ToString(t.threshold.status) + " |\n";
     }
-    md += "\n\"–\" in an interval: beyond the tested difficulties on that side.\n";
+    md += std::string("\n\"–\" in an interval: beyond the tested ") + (axes ? "values" : "difficulties") +
+          " on that side.\n";
   }
   return md;
 }
