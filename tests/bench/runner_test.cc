@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +137,58 @@ TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_flat_0_forward_seed3_velocity.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_random_uniform_0.5_forward_seed3_terrain.png"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "success_random_uniform.png"));
+}
+
+// A suite with sweeps: each point runs as its own episode with the parameter applied (the ground, the commands, the
+// randomisation), results.json carries the points (and validates), and each sweep gets its curve and threshold.
+TEST(RunnerTest, SweepPointsApplyTheirParameterAndGetTheirOwnCurves) {
+  json doc = SmallSuite();
+  doc["policies"] = {"builtin:trot"};
+  doc["terrains"] = {{{"type", "stairs_straight"}}};
+  doc["seeds"] = {3};
+  doc["sweeps"] = {{{"parameter", "step_height_m"}, {"values", {0.02, 0.2}}},
+                   {{"parameter", "command_scale"}, {"values", {0.5, 2.0}}},
+                   {{"parameter", "friction"}, {"values", {0.3}}}};
+  const Suite suite = ParseSuite(doc, "suite.json");
+  const std::vector<EpisodeSpec> episodes = ExpandSuite(suite);
+  ASSERT_EQ(episodes.size(), 5u);
+
+  const SuiteResources resources = LoadSuiteResources(suite);
+  const episodes::EpisodeSetup friction = MakeEpisodeSetup(suite, episodes[4], resources.robots[0], nullptr);
+  EXPECT_EQ(friction.randomisation.friction_min, 0.3);
+  EXPECT_EQ(friction.randomisation.friction_max, 0.3);
+  EXPECT_EQ(friction.randomisation.push_max_velocity_mps, 0.3);  // the suite's, untouched
+  const episodes::EpisodeSetup fast = MakeEpisodeSetup(suite, episodes[3], resources.robots[0], nullptr);
+  EXPECT_DOUBLE_EQ(fast.commands.at(0).command.vx_mps, 0.8);
+  EXPECT_EQ(fast.randomisation.friction_min, 0.6);  // the suite's range
+
+  const fs::path dir = TempDir("sweeps");
+  const reports::Results results = RunIntoDirectory(suite, episodes, dir, false);
+  ASSERT_EQ(results.episodes.size(), 5u);
+  const reports::EpisodeRow& high = results.episodes[1];
+  EXPECT_EQ(high.id, "go1/builtin:trot/stairs_straight@0/step_height_m=0.2/forward/seed3");
+  EXPECT_EQ(high.sweep, (reports::SweepPoint{"step_height_m", 0.2}));
+  const auto riser = std::find_if(high.terrain_params.begin(), high.terrain_params.end(),
+                                  [](const auto& p) { return p.first == "step_height_m"; });
+  ASSERT_NE(riser, high.terrain_params.end());
+  EXPECT_EQ(riser->second, 0.2);
+  EXPECT_DOUBLE_EQ(results.episodes[3].command.segments.at(0).command.vx_mps, 0.8);  // recorded as run
+
+  std::ifstream schema_file(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json");
+  reports::testing::SchemaSubsetValidator validator(json::parse(schema_file));
+  std::ifstream results_file(dir / "results.json");
+  const json written = json::parse(results_file);
+  const auto errors = validator.Validate(written);
+  EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : errors.front());
+  EXPECT_EQ(written["episodes"][1]["sweep"], json({{"parameter", "step_height_m"}, {"value", 0.2}}));
+  ASSERT_EQ(written["thresholds"].size(), 2u);  // one per sweep with two points; friction has one
+  EXPECT_EQ(written["thresholds"][0]["axis"], "command_scale");
+  EXPECT_EQ(written["thresholds"][1]["axis"], "step_height_m");
+  EXPECT_TRUE(written["thresholds"][1].contains("value"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "success_stairs_straight_step_height_m.png"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "success_stairs_straight_command_scale.png"));
+  EXPECT_FALSE(fs::exists(dir / "plots" / "success_stairs_straight_friction.png"));  // one point
+  EXPECT_FALSE(fs::exists(dir / "plots" / "success_stairs_straight.png"));           // one difficulty
 }
 
 // A run that stopped after some episodes (its journal holds them, the last line torn) resumes to the same episodes

@@ -200,3 +200,83 @@ TEST(SuiteTest, TheResolvedSuiteHasEverySection) {
 
 }  // namespace
 }  // namespace locobench::bench
+
+namespace locobench::bench {
+namespace {
+
+json SweepSuite(const json& sweeps) {
+  json doc = SmallSuite();
+  doc["policies"] = {"builtin:trot"};
+  doc["terrains"] = {{{"type", "stairs_straight"}, {"difficulties", {0.0, 0.5}}}};
+  doc["sweeps"] = sweeps;
+  return doc;
+}
+
+// A sweep adds one episode per value for every other combination, names the point in the id after the terrain, and
+// keeps the episode seed along the sweep (common random numbers).
+TEST(SuiteSweepTest, EachValueIsOneEpisodePerCombinationWithTheSameEpisodeSeed) {
+  const Suite suite = ParseSuite(SweepSuite({{{"parameter", "friction"}, {"values", {0.2, 0.8}}},
+                                             {{"parameter", "step_height_m"}, {"values", {0.05, 0.1, 0.15}}}}),
+                                 "suite.json");
+  const auto episodes = ExpandSuite(suite);
+  ASSERT_EQ(episodes.size(), 1u * 1u * 2u * (2u + 3u) * 1u * 2u);
+  EXPECT_EQ(episodes[0].id, "go1/builtin:trot/stairs_straight@0/friction=0.2/forward/seed3");
+  EXPECT_EQ(episodes[4].id, "go1/builtin:trot/stairs_straight@0/step_height_m=0.05/forward/seed3");
+  EXPECT_EQ(episodes[4].sweep, (reports::SweepPoint{"step_height_m", 0.05}));
+  for (size_t i : {2u, 4u, 6u, 8u}) EXPECT_EQ(episodes[i].episode_seed, episodes[0].episode_seed) << i;
+  EXPECT_NE(episodes[1].episode_seed, episodes[0].episode_seed);  // another seed
+
+  // A terrain parameter replaces what the difficulty gives; an episode parameter leaves the terrain alone and so
+  // shares its ground with the other points of its sweep.
+  EXPECT_EQ(EpisodeTerrainSpec(suite, episodes[4]).params.at("step_height_m"), 0.05);
+  EXPECT_TRUE(EpisodeTerrainSpec(suite, episodes[0]).params.empty());
+  EXPECT_EQ(TerrainKeyOf(episodes[0]), TerrainKeyOf(episodes[2]));  // friction 0.2 and 0.8: one ground
+  EXPECT_NE(TerrainKeyOf(episodes[4]), TerrainKeyOf(episodes[6]));  // risers 5 and 10 cm: two
+
+  // Without sweeps ids and seeds are as before.
+  EXPECT_EQ(ExpandSuite(ParseSuite(SmallSuite(), "suite.json"))[0].id, "go1/builtin:stand/flat@0/forward/seed3");
+}
+
+TEST(SuiteSweepTest, BadSweepsNameTheFieldAndTheRule) {
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "frictoin"}, {"values", {0.5}}}})),
+            "suite.json: sweeps[0].parameter: 'frictoin' is not a parameter of terrains[0] (stairs_straight) and not "
+            "an episode parameter (known: friction, added_mass_kg, motor_strength, push_velocity_mps, command_scale, "
+            "landing_m, num_steps, start_m, step_height_m, tread_m)");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {0.5, 0.5}}}})),
+            "suite.json: sweeps[0].values[1]: repeats 0.5");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", json::array()}}})),
+            "suite.json: sweeps[0].values: must hold 1 to 1000 numbers");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {-0.5}}}})),
+            "suite.json: sweeps[0].values[0]: must be in [0, 10], got -0.5");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {0.5}}}, {{"parameter", "friction"}, {"values", {1}}}})),
+            "suite.json: sweeps[1].parameter: 'friction' is swept twice");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "step_height_m"}, {"values", {-0.1}}}})),
+            "suite.json: sweeps[0].values[0]: for terrains[0] (stairs_straight): params.step_height_m: must be in [0, 10], got -0.1");
+  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {0.5}}, {"value", 1}}})),
+            "suite.json: sweeps[0].value: unknown field (known: parameter, values)");
+
+  json pushes = SweepSuite({{{"parameter", "push_velocity_mps"}, {"values", {0.5, 1.0}}}});
+  pushes["randomisation"].erase("push");
+  EXPECT_EQ(SuiteError(pushes),
+            "suite.json: sweeps[0].parameter: push_velocity_mps needs pushes: set randomisation.push.interval_s");
+
+  json flat = SweepSuite({{{"parameter", "step_height_m"}, {"values", {0.1}}}});
+  flat["terrains"].push_back({{"type", "flat"}});
+  EXPECT_NE(SuiteError(flat).find("sweeps[0].parameter: 'step_height_m' is not a parameter of terrains[1] (flat)"),
+            std::string::npos)
+      << SuiteError(flat);
+}
+
+// The fastest command_scale point sizes the tiles.
+TEST(SuiteSweepTest, TilesFitTheLargestCommandScale) {
+  json doc = SmallSuite();
+  doc["episode_length_s"] = 10;  // 0.4 m/s for 10 s: 4 m, a 9 m wide tile (2 × (4 + 0.5))
+  doc["sweeps"] = {{{"parameter", "command_scale"}, {"values", {0.5, 2.0}}}};  // twice as fast: 8 m, 17 m
+  const Suite suite = ParseSuite(doc, "suite.json");
+  EXPECT_EQ(suite.terrains[1].spec.length_m, 24.0);
+  EXPECT_EQ(suite.terrains[1].spec.width_m, 17.0);
+  EXPECT_EQ(CommandReach(suite).first, 8.0);
+}
+
+}  // namespace
+}  // namespace locobench::bench

@@ -72,6 +72,48 @@ TEST(Aggregation, ThresholdInTerrainUnits) {
   EXPECT_EQ(t.params[0].upper.has_value(), t.threshold.upper.has_value());
 }
 
+// A sweep's rows form their own curve along the parameter; its threshold is in the parameter's unit, and friction
+// (harder when lower) is read from the high end down. The sweep's rows stay out of the difficulty curve's
+// SweptParams.
+TEST(Aggregation, ThresholdsAlongSweeps) {
+  Results r = testing::MakeSweepResults();  // 100 % at d 0, 50 % at 0.5, 0 % at 1: d* = 0.5
+  std::vector<EpisodeRow> grip = r.episodes;
+  for (EpisodeRow& e : grip) {
+    e.sweep = {"friction", 1.0 - e.difficulty};
+    e.difficulty = 0.25;
+  }
+  std::vector<EpisodeRow> risers = r.episodes;
+  for (EpisodeRow& e : risers) {
+    e.sweep = {"step_height_m", 0.05 + 0.18 * e.difficulty};
+    e.terrain_params = {{"step_height_m", e.sweep.value}};
+    e.difficulty = 0.25;
+  }
+  r.episodes.insert(r.episodes.end(), grip.begin(), grip.end());
+  r.episodes.insert(r.episodes.end(), risers.begin(), risers.end());
+  FillAggregatesAndThresholds(&r);
+  EXPECT_EQ(r.aggregates.size(), 9u);
+  EXPECT_TRUE(SweptParams(r.aggregates, "stairs").empty());  // the difficulty rows have no parameters
+  ASSERT_EQ(r.thresholds.size(), 3u);
+  const ThresholdRow& difficulty = r.thresholds[0];
+  const ThresholdRow& friction = r.thresholds[1];
+  const ThresholdRow& riser = r.thresholds[2];
+  EXPECT_EQ(difficulty.axis, "difficulty");
+  EXPECT_NEAR(*difficulty.threshold.difficulty, 0.5, 1e-12);
+  EXPECT_EQ(friction.axis, "friction");
+  EXPECT_EQ(friction.at_difficulty, 0.25);
+  EXPECT_NEAR(*friction.threshold.difficulty, 0.5, 1e-12);  // 1 − 0.5
+  // The interval mirrored: its lower end is 1 − the difficulty curve's upper end.
+  EXPECT_EQ(friction.threshold.lower.has_value(), difficulty.threshold.upper.has_value());
+  if (difficulty.threshold.upper) EXPECT_NEAR(*friction.threshold.lower, 1.0 - *difficulty.threshold.upper, 1e-12);
+  EXPECT_NEAR(*friction.threshold.upper, 1.0 - *difficulty.threshold.lower, 1e-12);
+  ASSERT_EQ(friction.params.size(), 1u);
+  EXPECT_EQ(friction.params[0].name, "friction");
+  EXPECT_EQ(riser.axis, "step_height_m");
+  EXPECT_NEAR(*riser.threshold.difficulty, 0.05 + 0.18 * 0.5, 1e-12);
+  EXPECT_NEAR(*riser.threshold.lower, 0.05 + 0.18 * *difficulty.threshold.lower, 1e-12);
+  EXPECT_NEAR(*riser.params[0].value, *riser.threshold.difficulty, 1e-12);
+}
+
 // An episode that walked off its tile counts in the metrics up to where it left, not in the success rate.
 TEST(Aggregation, LeftTerrainIsNotScoredForSuccess) {
   Results r = testing::MakeSweepResults();

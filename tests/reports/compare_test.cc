@@ -197,6 +197,40 @@ TEST(Compare, ThresholdsWithTheirIntervals) {
   EXPECT_FALSE(ac.thresholds[0].significant);
 }
 
+// ThresholdsWithTheirIntervals' curves as sweeps: risers 0.05 + 0.18 d (harder when higher) give the same crossing in
+// metres; friction 1 − d (harder when lower) the mirror image, with the drop still positive when B is worse.
+TEST(Compare, ThresholdsAlongSweepsInTheParametersUnits) {
+  const auto riser = [](double d) { return 0.05 + 0.18 * d; };
+  const Comparison stairs = Compare(testing::AsSweep(MakeSweep({0, 0, 10}), "step_height_m", riser),
+                                    testing::AsSweep(MakeSweep({0, 10, 10}), "step_height_m", riser));
+  ASSERT_EQ(stairs.thresholds.size(), 1u);
+  EXPECT_EQ(stairs.thresholds[0].axis, "step_height_m");
+  EXPECT_NEAR(stairs.thresholds[0].a.point, 0.05 + 0.18 * 0.75, 1e-12);
+  EXPECT_NEAR(stairs.thresholds[0].b.upper, 0.05 + 0.18 * 0.346036, 1e-6);
+  EXPECT_NEAR(stairs.thresholds[0].drop, 0.18 * 0.5, 1e-12);
+  EXPECT_TRUE(stairs.thresholds[0].significant);
+  EXPECT_EQ(stairs.thresholds[0].per_difficulty, (std::vector<std::pair<std::string, double>>{{"step_height_m", 1.0}}));
+
+  const auto friction = [](double d) { return 1.0 - d; };
+  const Comparison grip = Compare(testing::AsSweep(MakeSweep({0, 0, 10}), "friction", friction),
+                                  testing::AsSweep(MakeSweep({0, 10, 10}), "friction", friction));
+  ASSERT_EQ(grip.thresholds.size(), 1u);
+  const ThresholdComparison& t = grip.thresholds[0];
+  EXPECT_EQ(t.axis, "friction");
+  // A walks down to friction 0.25 [0.154, 0.346]; B needs 0.75 [0.654, 0.846]: worse by 0.5, significantly.
+  EXPECT_NEAR(t.a.point, 0.25, 1e-12);
+  EXPECT_NEAR(t.a.lower, 0.153964, 1e-6);
+  EXPECT_NEAR(t.a.upper, 0.346036, 1e-6);
+  EXPECT_NEAR(t.b.point, 0.75, 1e-12);
+  EXPECT_NEAR(t.b.lower, 0.653964, 1e-6);
+  EXPECT_NEAR(t.drop, 0.5, 1e-12);
+  EXPECT_TRUE(t.significant);
+  const Comparison better = Compare(testing::AsSweep(MakeSweep({0, 10, 10}), "friction", friction),
+                                    testing::AsSweep(MakeSweep({0, 0, 10}), "friction", friction));
+  EXPECT_NEAR(better.thresholds[0].drop, -0.5, 1e-12);
+  EXPECT_FALSE(better.thresholds[0].significant);
+}
+
 TEST(Compare, ThresholdsBeyondTheTestedRangeAreBoundedConservatively) {
   // A never falls below 50 % (10/10 at every difficulty): above the range; its Wilson lower curve (0.72247) never
   // crosses either, so its lower end counts as the hardest tested difficulty, 1. B fails everything (0/10): below the

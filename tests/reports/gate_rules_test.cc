@@ -187,6 +187,25 @@ TEST(GateRules, ThresholdDropInATerrainParameter) {
   EXPECT_EQ(checks.back().message, "stairs does not sweep roughness_m");
 }
 
+// A sweep's threshold is gated in its parameter's unit; the plain (difficulty) rule does not apply to it.
+TEST(GateRules, ThresholdDropAlongASweep) {
+  const auto friction = [](double d) { return 1.0 - d; };  // compare_test.cc: 0.25 → 0.75, worse by 0.5
+  const std::vector<EpisodeRow> a = testing::AsSweep(MakeSweep({0, 0, 10}), "friction", friction),
+                                b = testing::AsSweep(MakeSweep({0, 10, 10}), "friction", friction);
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {});
+  const std::vector<GateCheck> checks = EvaluateGate(
+      c, {Rule("threshold_drop=0.1"), Rule("threshold_drop:friction=0.4"), Rule("threshold_drop:friction=0.6")});
+  EXPECT_EQ(Results(checks, "threshold_drop=0.1"), std::vector<R>{R::kNotApplicable});
+  EXPECT_EQ(Results(checks, "threshold_drop:friction=0.4"), std::vector<R>{R::kFail});
+  EXPECT_EQ(Results(checks, "threshold_drop:friction=0.6"), std::vector<R>{R::kPass});
+  EXPECT_EQ(checks.back().subject, "go1/builtin:trot/stairs/friction@0/forward");
+  for (const GateCheck& check : checks) {
+    if (check.rule == "threshold_drop=0.1") {
+      EXPECT_EQ(check.message, "a sweep of friction, not of difficulty (threshold_drop:friction=X gates it)");
+    }
+  }
+}
+
 TEST(GateRules, ErrorEpisodesFailTheirCell) {
   std::vector<EpisodeRow> b = MakeCell(3, 0);
   b[2] = MakeEpisode(EpisodeSketch{.seed = 2, .status = EpisodeStatus::kError});

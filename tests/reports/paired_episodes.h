@@ -72,4 +72,19 @@ inline std::vector<EpisodeRow> MakeSweep(const std::vector<int>& failures, const
   return rows;
 }
 
+// MakeSweep's rows as a sweep of `parameter` at difficulty 0: difficulty d becomes the value `value_of(d)`, and the
+// id names the point as the runner does (".../stairs@0/friction=0.5/forward/seed3").
+template <class ValueOf>
+std::vector<EpisodeRow> AsSweep(std::vector<EpisodeRow> rows, const std::string& parameter, ValueOf value_of) {
+  for (EpisodeRow& e : rows) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", value_of(e.difficulty));
+    e.sweep = {parameter, value_of(e.difficulty)};
+    e.difficulty = 0.0;
+    e.id = "go1/" + e.policy + "/" + e.terrain_type + "@0/" + parameter + "=" + value + "/forward/seed" +
+           std::to_string(e.seed);
+  }
+  return rows;
+}
+
 }  // namespace locobench::reports::testing

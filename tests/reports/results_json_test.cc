@@ -112,6 +112,38 @@ TEST(ResultsJson, RoundTripKeepsEveryFieldAndTheBytes) {
   EXPECT_EQ(ResultsToJsonString(b), ReadFileToString(path));
 }
 
+// Sweep points on episodes and aggregates, and a sweep curve's threshold (axis, at_difficulty, value), read back as
+// written; the file validates.
+TEST(ResultsJson, SweepPointsAndSweepThresholdsRoundTrip) {
+  Results a = testing::MakeSweepResults();
+  for (EpisodeRow& e : a.episodes) {
+    e.sweep = {"friction", 1.0 - e.difficulty};
+    e.difficulty = 0.5;
+  }
+  FillAggregatesAndThresholds(&a);
+  ASSERT_EQ(a.thresholds.size(), 1u);
+  ASSERT_EQ(a.thresholds[0].axis, "friction");
+  const std::string path = testing::TestOutputDir("sweep-roundtrip") + "/results.json";
+  WriteResultsJson(a, path);
+  const json written = json::parse(ReadFileToString(path));
+  EXPECT_EQ(written["episodes"][0]["sweep"], json({{"parameter", "friction"}, {"value", 1.0}}));
+  EXPECT_EQ(written["thresholds"][0]["axis"], "friction");
+  EXPECT_EQ(written["thresholds"][0]["at_difficulty"], 0.5);
+  EXPECT_FALSE(written["thresholds"][0].contains("difficulty"));  // a sweep's crossing is a value, not a difficulty
+  EXPECT_NEAR(written["thresholds"][0]["value"].get<double>(), 0.5, 1e-12);
+  const Results b = ReadResultsJson(path);
+  EXPECT_EQ(b.episodes[5].sweep, a.episodes[5].sweep);
+  EXPECT_EQ(b.aggregates[1].key, a.aggregates[1].key);
+  EXPECT_EQ(b.thresholds[0].axis, "friction");
+  EXPECT_EQ(b.thresholds[0].at_difficulty, 0.5);
+  EXPECT_EQ(b.thresholds[0].threshold.difficulty, a.thresholds[0].threshold.difficulty);
+  EXPECT_EQ(ResultsToJsonString(b), ReadFileToString(path));
+
+  testing::SchemaSubsetValidator validator(LoadSchema());
+  const auto errors = validator.Validate(written);
+  EXPECT_TRUE(errors.empty()) << (errors.empty() ? "" : errors.front());
+}
+
 TEST(ResultsJson, NonFiniteNumbersAreNullWithAStatus) {
   const Results r = testing::MakeSweepResults();
   const std::string text = ResultsToJsonString(r);
