@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/random.h"
 #include "reports/aggregation.h"
 #include "reports/atomic_file.h"
 #include "reports/plots.h"
@@ -18,13 +19,16 @@ namespace locobench::reports {
 
 std::string SafeFileStem(std::string_view id) {
   std::string out;
-  for (char c : id) {
+  for (char c : id.substr(0, kMaxReadableStem)) {
     const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-';
     out += keep ? c : '_';
   }
   // "." and ".." are not file names; a leading dot would hide the file.
   if (out.empty() || out.front() == '.') out.insert(out.begin(), '_');
-  return out;
+  // The mapping above is many-to-one ("fwd:0.5" and "fwd_0.5"), and cut: the id's own hash tells them apart.
+  char hash[16];
+  std::snprintf(hash, sizeof hash, "-%08x", static_cast<unsigned>(HashName(id) & 0xffffffffu));
+  return out + hash;
 }
 
 std::string TraceRelativePath(std::string_view id) { return "traces/" + SafeFileStem(id) + ".csv.gz"; }
@@ -32,8 +36,8 @@ std::string VelocityPlotRelativePath(std::string_view id) { return "plots/" + Sa
 std::string FootPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_feet.png"; }
 std::string TerrainPlotRelativePath(std::string_view id) { return "plots/" + SafeFileStem(id) + "_terrain.png"; }
 std::string SuccessPlotRelativePath(std::string_view terrain, std::string_view axis) {
-  const std::string suffix = axis == "difficulty" ? "" : "_" + SafeFileStem(axis);
-  return "plots/success_" + SafeFileStem(terrain) + suffix + ".png";
+  const std::string name = axis == "difficulty" ? std::string(terrain) : std::string(terrain) + "/" + std::string(axis);
+  return "plots/success_" + SafeFileStem(name) + ".png";
 }
 
 std::vector<SuccessCurvePlot> SuccessCurvePlots(const std::vector<AggregateRow>& aggregates) {

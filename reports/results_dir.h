@@ -22,16 +22,18 @@
 
 namespace locobench::reports {
 
-// Keeps [A-Za-z0-9.-]; every other character becomes '_' ("go1/builtin:trot/stairs/0.50/seed3" →
-// "go1_builtin_trot_stairs_0.50_seed3"). Ids that differ only in replaced characters collide: the runner's ids
-// should stay distinct after this mapping (bench/ chooses them).
+// A file-name stem for an id that no other id shares: its first kMaxReadableStem characters with every character outside
+// [A-Za-z0-9.-] made '_' (and a leading '.' prefixed), then '-' and 8 hex digits of the whole id's FNV-1a hash
+// ("go1/builtin:trot/flat@0/fwd:0.5/seed3" → "go1_builtin_trot_flat_0_fwd_0.5_seed3-1c9e0f2a"). Two ids share a stem only
+// if their readable parts and 32-bit hashes both agree; at most kMaxReadableStem + 9 characters.
+inline constexpr size_t kMaxReadableStem = 96;
 std::string SafeFileStem(std::string_view id);
 
 std::string TraceRelativePath(std::string_view episode_id);          // "traces/<stem>.csv.gz"
 std::string VelocityPlotRelativePath(std::string_view episode_id);   // "plots/<stem>_velocity.png"
 std::string FootPlotRelativePath(std::string_view episode_id);       // "plots/<stem>_feet.png"
 std::string TerrainPlotRelativePath(std::string_view episode_id);    // "plots/<stem>_terrain.png"
-// "plots/success_<terrain>.png"; a sweep's curve "plots/success_<terrain>_<axis>.png".
+// "plots/success_<stem of terrain>.png"; a sweep's curve "plots/success_<stem of terrain/axis>.png".
 std::string SuccessPlotRelativePath(std::string_view terrain_type, std::string_view axis = "difficulty");
 
 // The success curves a results directory draws: per terrain type and axis ("difficulty" or a swept parameter) with

@@ -2,6 +2,8 @@
 // suite run in one process (episodes byte for byte, aggregates, thresholds, files); mixtures, overlaps and gaps are
 // refused with exit 2 naming what is wrong; a shard killed mid-run resumes from its journal.
 #include <gtest/gtest.h>
+
+#include "reports/results_dir.h"
 #include <signal.h>
 #include <unistd.h>
 
@@ -69,8 +71,8 @@ TEST(MergeTest, MergedShardsEqualTheUnshardedRun) {
     if (relative == "journal.jsonl") continue;
     EXPECT_TRUE(fs::exists(dir / "merged" / relative)) << relative;
   }
-  EXPECT_EQ(ReadText(dir / "merged" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"),
-            ReadText(dir / "plain" / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"));
+  const std::string trace = reports::TraceRelativePath("go1/builtin:trot/flat@0/forward/seed3");
+  EXPECT_EQ(ReadText(dir / "merged" / trace), ReadText(dir / "plain" / trace));
 
   // Each shard says what it is; the merged context lists the shards and is no shard itself.
   std::ifstream schema_file(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json");

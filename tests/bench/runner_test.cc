@@ -15,6 +15,7 @@
 #include "bench/suite.h"
 #include "common/error.h"
 #include "policies/neural/onnx_writer.h"
+#include "reports/results_dir.h"
 #include "reports/results_json.h"
 #include "small_suite.h"
 #include "tests/temp_dir.h"
@@ -133,10 +134,11 @@ TEST(RunnerTest, ResultsDirectoryValidatesAgainstTheShippedSchema) {
   EXPECT_FALSE(results["aggregates"].empty());
   EXPECT_TRUE(fs::exists(dir / "summary.md"));
   // First seed of each combination keeps a trace and its plots.
-  EXPECT_TRUE(fs::exists(dir / "traces" / "go1_builtin_trot_flat_0_forward_seed3.csv.gz"));
-  EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_flat_0_forward_seed3_velocity.png"));
-  EXPECT_TRUE(fs::exists(dir / "plots" / "go1_builtin_trot_random_uniform_0.5_forward_seed3_terrain.png"));
-  EXPECT_TRUE(fs::exists(dir / "plots" / "success_random_uniform.png"));
+  EXPECT_TRUE(fs::exists(dir / reports::TraceRelativePath("go1/builtin:trot/flat@0/forward/seed3")));
+  EXPECT_TRUE(fs::exists(dir / reports::VelocityPlotRelativePath("go1/builtin:trot/flat@0/forward/seed3")));
+  EXPECT_TRUE(fs::exists(dir / reports::TerrainPlotRelativePath("go1/builtin:trot/random_uniform@0.5/forward/seed3")));
+  EXPECT_TRUE(fs::exists(dir / reports::SuccessPlotRelativePath("random_uniform")));
+  EXPECT_TRUE(fs::exists(dir / "traces" / "go1_builtin_trot_flat_0_forward_seed3-21405736.csv.gz"));  // readable
 }
 
 // A suite with sweeps: each point runs as its own episode with the parameter applied (the ground, the commands, the
@@ -185,10 +187,10 @@ TEST(RunnerTest, SweepPointsApplyTheirParameterAndGetTheirOwnCurves) {
   EXPECT_EQ(written["thresholds"][0]["axis"], "command_scale");
   EXPECT_EQ(written["thresholds"][1]["axis"], "step_height_m");
   EXPECT_TRUE(written["thresholds"][1].contains("value"));
-  EXPECT_TRUE(fs::exists(dir / "plots" / "success_stairs_straight_step_height_m.png"));
-  EXPECT_TRUE(fs::exists(dir / "plots" / "success_stairs_straight_command_scale.png"));
-  EXPECT_FALSE(fs::exists(dir / "plots" / "success_stairs_straight_friction.png"));  // one point
-  EXPECT_FALSE(fs::exists(dir / "plots" / "success_stairs_straight.png"));           // one difficulty
+  EXPECT_TRUE(fs::exists(dir / reports::SuccessPlotRelativePath("stairs_straight", "step_height_m")));
+  EXPECT_TRUE(fs::exists(dir / reports::SuccessPlotRelativePath("stairs_straight", "command_scale")));
+  EXPECT_FALSE(fs::exists(dir / reports::SuccessPlotRelativePath("stairs_straight", "friction")));  // one point
+  EXPECT_FALSE(fs::exists(dir / reports::SuccessPlotRelativePath("stairs_straight")));              // one difficulty
 }
 
 // A run that stopped after some episodes (its journal holds them, the last line torn) resumes to the same episodes

@@ -12,12 +12,20 @@
 namespace locobench::reports {
 namespace {
 
-TEST(ResultsDir, SafeFileStems) {
-  EXPECT_EQ(SafeFileStem("go1/builtin:trot/stairs/0.50/seed3"), "go1_builtin_trot_stairs_0.50_seed3");
-  EXPECT_EQ(SafeFileStem(".."), "_..");
-  EXPECT_EQ(SafeFileStem(""), "_");
-  EXPECT_EQ(TraceRelativePath("a/b"), "traces/a_b.csv.gz");
-  EXPECT_EQ(SuccessPlotRelativePath("rough slope"), "plots/success_rough_slope.png");
+// Readable, and one stem per id: ids that differ only in replaced characters (the issue's `fwd:0.5` and `fwd_0.5`
+// commands once shared one trace) or beyond the cut keep their own files; the length is capped.
+TEST(ResultsDir, SafeFileStemsAreReadableUniqueAndBounded) {
+  // FNV-1a of the id (python3: h = 0xcbf29ce484222325; h = ((h ^ b) * 0x100000001b3) % 2**64 per byte), low 32 bits.
+  EXPECT_EQ(SafeFileStem("go1/builtin:trot/stairs/0.50/seed3"), "go1_builtin_trot_stairs_0.50_seed3-5d64eabb");
+  EXPECT_EQ(SafeFileStem("..").substr(0, 4), "_..-");
+  EXPECT_EQ(SafeFileStem("").substr(0, 2), "_-");
+  EXPECT_NE(SafeFileStem("go1/trot/flat@0/fwd:0.5/seed3"), SafeFileStem("go1/trot/flat@0/fwd_0.5/seed3"));
+  const std::string long_a(300, 'a'), long_b = std::string(299, 'a') + "b";
+  EXPECT_EQ(SafeFileStem(long_a).size(), kMaxReadableStem + 9);
+  EXPECT_NE(SafeFileStem(long_a), SafeFileStem(long_b));
+  EXPECT_EQ(TraceRelativePath("a/b"), "traces/" + SafeFileStem("a/b") + ".csv.gz");
+  EXPECT_EQ(SuccessPlotRelativePath("rough slope"), "plots/success_" + SafeFileStem("rough slope") + ".png");
+  EXPECT_EQ(SuccessPlotRelativePath("stairs", "friction"), "plots/success_" + SafeFileStem("stairs/friction") + ".png");
 }
 
 TEST(ResultsDir, RunnerCallsProduceEveryFile) {
