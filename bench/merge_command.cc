@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "bench/directory_lock.h"
 #include "bench/command.h"
 #include "bench/merge.h"
 
@@ -26,6 +27,7 @@ void AddMergeCommand(CLI::App& root) {
   merge->add_option("--out", args->out, "merged results directory")->required()->check(NonEmptyPath());
   merge->add_flag("--json", args->json_output, "print the summary as JSON");
   merge->callback([args] {
+    const DirectoryLock lock(args->out);  // one writer: not beside a run or another merge into it
     const reports::Results merged = MergeShards(args->shards, args->out);
     std::map<std::string, int> statuses;
     for (const auto& row : merged.episodes) ++statuses[std::string(reports::ToString(row.status))];

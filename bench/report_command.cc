@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bench/directory_lock.h"
 #include "bench/replay_sources.h"
 #include "common/error.h"
 #include "reports/results_dir.h"
@@ -29,6 +30,7 @@ void AddReportCommand(CLI::App& root) {
     const std::string path = ResultsJsonPath(*dir);
     reports::Results results = reports::ReadResultsJson(path);
     const std::string out = fs::path(path).parent_path().string();
+    const DirectoryLock lock(out);  // not while a run writes it
     reports::WriteResultsDirectory(out, &results, SuiteReplaySources(results, out));
     std::cout << "redrew " << out << ": " << results.episodes.size() << " episodes, " << results.aggregates.size()
               << " aggregates\n";

@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <utility>
 
 #include "bench/build_info.h"
 #include "bench/replay_sources.h"
 #include "bench/runner.h"
 #include "common/error.h"
+#include "common/json_fields.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
 #include "terrains/heightfield.h"
@@ -34,13 +36,52 @@ reports::Context MakeContext(const Suite& suite, int jobs) {
   return context;
 }
 
-ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume)
-    : dir_(std::move(dir)), suite_(suite) {
-  fs::create_directories(dir_);
+namespace {
+
+// The first place two journal headers differ ("inputs.robots[0].urdf_sha256"), or "" when equal.
+std::string FirstDifference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
+  if (a.type() != b.type()) return path;
+  if (a.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      if (!b.contains(key)) return FieldPath(path, key);
+      const std::string d = FirstDifference(value, b.at(key), FieldPath(path, key));
+      if (!d.empty()) return d;
+    }
+    for (const auto& [key, value] : b.items()) {
+      if (!a.contains(key)) return FieldPath(path, key);
+    }
+    return "";
+  }
+  if (a.is_array()) {
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+      const std::string d = FirstDifference(a[i], b[i], IndexedPath(path, i));
+      if (!d.empty()) return d;
+    }
+    return a.size() == b.size() ? "" : path;
+  }
+  return a == b ? "" : path;
+}
+
+// What a finished or failed earlier run wrote into the directory (docs/results.md), and nothing else.
+void RemoveEarlierRunFiles(const fs::path& dir) {
+  for (const char* name : {"results.json", "summary.md", "report.html"}) fs::remove(dir / name);
+  for (const auto& [folder, extension] : {std::pair{"traces", ".gz"}, std::pair{"plots", ".png"}}) {
+    if (!fs::is_directory(dir / folder)) continue;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir / folder)) {
+      if (entry.is_regular_file() && entry.path().extension() == extension) fs::remove(entry.path());
+    }
+  }
+}
+
+}  // namespace
+
+ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume,
+                                   const nlohmann::json& inputs)
+    : lock_(dir), dir_(std::move(dir)), suite_(suite) {
   const fs::path journal_path = fs::path(dir_) / "journal.jsonl";
-  // The first line names the suite (as resolved) the episodes belong to, and the shard: a journal of another suite
-  // or shard, or of this suite edited since, is not resumed.
-  nlohmann::json header_json{{"journal_of", suite.resolved}};
+  // The first line names the suite (as resolved) the episodes belong to, the shard, and every input file with its
+  // digest: a journal of another suite, shard or inputs, or of this suite edited since, is not resumed.
+  nlohmann::json header_json{{"journal_of", suite.resolved}, {"inputs", inputs}};
   if (!shard.empty()) header_json["shard"] = shard;
   const std::string header = header_json.dump();
   bool ends_with_newline = true;
@@ -51,9 +92,14 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const st
     std::string line;
     std::getline(in, line);
     if (line != header) {
-      throw InputError(journal_path.string(), "journal_of",
-                       "was written by another suite or shard (or this one before an edit): run without --resume, "
-                       "or with another --out");
+      const nlohmann::json written = nlohmann::json::parse(line, nullptr, false);
+      const std::string differs = written.is_discarded() ? "" : FirstDifference(header_json, written, "");
+      const bool input_changed = differs.rfind("inputs", 0) == 0;
+      throw InputError(journal_path.string(), differs.empty() ? "journal_of" : differs,
+                       input_changed ? "an input file changed since the journal was written (its digest or path "
+                                       "differs): run without --resume, or with another --out"
+                                     : "was written by another suite or shard (or this one before an edit): run "
+                                       "without --resume, or with another --out");
     }
     int line_number = 1;
     while (std::getline(in, line)) {
@@ -72,6 +118,7 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const st
     journal_.open(journal_path, std::ios::app);
     if (!ends_with_newline) journal_ << '\n';  // close the torn line so the next row starts on its own
   } else {
+    RemoveEarlierRunFiles(dir_);
     journal_.open(journal_path, std::ios::trunc);
     journal_ << header << '\n';
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/directory_lock.h"
 #include "bench/suite.h"
 #include "metrics/episode_record.h"
 #include "reports/results_model.h"
@@ -22,9 +23,14 @@ reports::Context MakeContext(const Suite& suite, int jobs);
 
 class ResultsDirectory {
  public:
-  // Creates dir. shard: "I/N" for a shard of the suite, else empty. resume: keep the journal of an earlier run of
-  // the same suite and shard (its rows are returned by journal_rows()); otherwise start a new one.
-  ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume);
+  // Creates and locks dir (DirectoryLock: a second run into it is refused). shard: "I/N" for a shard of the suite,
+  // else empty. inputs: the run's input files with their digests (provenance.h SuiteInputs), recorded in the
+  // journal's header with the resolved suite. resume: keep the journal of an earlier run of the same suite, shard and
+  // inputs (its rows are returned by journal_rows()); a journal of anything else is refused, naming what differs.
+  // Otherwise start a new journal and remove what an earlier run left (results.json, summary.md, report.html,
+  // traces/*.csv.gz, plots/*.png), so that nothing of another suite or run survives beside it.
+  ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume,
+                   const nlohmann::json& inputs = nlohmann::json::object());
 
   // Rows of the journal that belong to this suite's episodes, by id (the last line per id wins; a torn last line,
   // from a run that was killed while writing, is skipped).
@@ -44,6 +50,7 @@ class ResultsDirectory {
   const std::string& dir() const { return dir_; }
 
  private:
+  DirectoryLock lock_;
   std::string dir_;
   const Suite& suite_;
   std::map<std::string, reports::EpisodeRow> journal_rows_;

@@ -80,7 +80,8 @@ void RunSuiteCommand(const RunArgs& args) {
     }
   }
   for (const std::string& warning : resources.policy_warnings) std::cerr << "warning: " << warning << "\n";
-  ResultsDirectory directory(out, suite, args.shard, args.resume);
+  const nlohmann::json inputs = SuiteInputs(suite, resources);
+  ResultsDirectory directory(out, suite, args.shard, args.resume, inputs);
   std::vector<EpisodeSpec> todo;
   for (const EpisodeSpec& spec : episodes) {
     if (!directory.journal_rows().count(spec.id)) todo.push_back(spec);
@@ -138,7 +139,7 @@ void RunSuiteCommand(const RunArgs& args) {
   std::vector<reports::EpisodeRow> rows;
   for (const EpisodeSpec& spec : episodes) rows.push_back(by_id.at(spec.id));
   reports::Context context = MakeContext(suite, jobs);
-  context.inputs = SuiteInputs(suite, resources);
+  context.inputs = inputs;
   context.shard = shard;
   const reports::Results results = directory.Finish(std::move(rows), std::move(context));
 

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <limits>
 
+#include <unistd.h>
+
 #include "../reports/json_schema_subset.h"
 #include "bench/results_directory.h"
 #include "bench/suite.h"
@@ -222,9 +224,70 @@ TEST(RunnerTest, ResumeRefusesTheJournalOfAnotherSuite) {
     ResultsDirectory resumed(dir.string(), other, "", true);
     FAIL() << "resumed another suite's journal";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("journal_of: was written by another suite"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("journal_of.episode_length_s: was written by another suite"),
+              std::string::npos)
         << error.what();
   }
+}
+
+// The journal's header carries every input's digest: after an input file changed (here: one robot file's digest),
+// --resume is refused, naming the input, instead of mixing episodes of two models.
+TEST(RunnerTest, ResumeRefusesChangedInputs) {
+  const fs::path dir = TempDir("changed_inputs");
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  json inputs = {{"robots", {{{"name", "go1"}, {"urdf_sha256", "aaaa"}}}}};
+  { ResultsDirectory first(dir.string(), suite, "", false, inputs); }
+  { ResultsDirectory same(dir.string(), suite, "", true, inputs); }
+  inputs["robots"][0]["urdf_sha256"] = "bbbb";
+  try {
+    ResultsDirectory resumed(dir.string(), suite, "", true, inputs);
+    FAIL() << "resumed a journal of other inputs";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("journal.jsonl: inputs.robots[0].urdf_sha256: an input file changed"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+// One writer per directory: a second ResultsDirectory (another run) is refused with the holder's pid while the first
+// holds it, and allowed once it is gone.
+TEST(RunnerTest, ASecondRunIntoADirectoryInUseIsRefused) {
+  const fs::path dir = TempDir("locked");
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  {
+    ResultsDirectory first(dir.string(), suite, "", false);
+    try {
+      ResultsDirectory second(dir.string(), suite, "", false);
+      FAIL() << "two runs write one directory";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("is in use by another locobench run (pid " + std::to_string(::getpid()) + ")"),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_NO_THROW(ResultsDirectory(dir.string(), suite, "", false));
+}
+
+// A fresh run removes what an earlier run wrote (another suite's results.json would otherwise sit beside the new
+// journal, and `report` redraw it), and leaves files it does not own.
+TEST(RunnerTest, AFreshRunRemovesAnEarlierRunsFiles) {
+  const fs::path dir = TempDir("fresh");
+  fs::create_directories(dir / "traces");
+  fs::create_directories(dir / "plots");
+  for (const fs::path& file : {dir / "results.json", dir / "summary.md", dir / "report.html",
+                               dir / "traces" / "old-1234abcd.csv.gz", dir / "plots" / "old-1234abcd_velocity.png",
+                               dir / "notes.txt", dir / "plots" / "README"}) {
+    std::ofstream(file) << "earlier run";
+  }
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  { ResultsDirectory fresh(dir.string(), suite, "", false); }
+  for (const char* gone : {"results.json", "summary.md", "report.html", "traces/old-1234abcd.csv.gz",
+                           "plots/old-1234abcd_velocity.png"}) {
+    EXPECT_FALSE(fs::exists(dir / gone)) << gone;
+  }
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "README"));
+  EXPECT_TRUE(fs::exists(dir / "journal.jsonl"));
 }
 
 }  // namespace
