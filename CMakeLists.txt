@@ -15,6 +15,21 @@ option(LOCOBENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # Project code builds without warnings; third-party headers are included as SYSTEM.
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer and fuzzing builds (scripts/sanitize.sh, docs/building.md): every target instrumented, UBSan fatal so a
+# test that triggers undefined behaviour fails.
+set(LOCOBENCH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(LOCOBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies coverage instrumentation)" OFF)
+if(LOCOBENCH_SANITIZE)
+  add_compile_options(-fsanitize=${LOCOBENCH_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${LOCOBENCH_SANITIZE})
+endif()
+if(LOCOBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LOCOBENCH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Bullet: the float64 build only. Mixing BT_USE_DOUBLE_PRECISION with the float32 libraries breaks the ABI.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -57,6 +72,10 @@ if(LOCOBENCH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(LOCOBENCH_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # The benchmarks measure whole episodes: they need every room.

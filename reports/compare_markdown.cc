@@ -9,16 +9,19 @@ namespace {
 
 std::string Opt(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
 
+std::string E(const std::string& text) { return EscapeMarkdownCell(text); }
+
 std::string Cell(const AggregateKey& k) {
-  const std::string sweep = k.sweep.empty() ? "" : ", " + k.sweep.parameter + " " + FormatSignificant(k.sweep.value, 3);
-  return k.robot + " | " + k.policy + " | " + k.terrain_type + " | " + FormatSignificant(k.difficulty, 2) + sweep +
-         " | " + k.command;
+  const std::string sweep =
+      k.sweep.empty() ? "" : ", " + E(k.sweep.parameter) + " " + FormatSignificant(k.sweep.value, 3);
+  return E(k.robot) + " | " + E(k.policy) + " | " + E(k.terrain_type) + " | " + FormatSignificant(k.difficulty, 2) +
+         sweep + " | " + E(k.command);
 }
 
 // At most `limit` ids, then how many more.
 std::string IdList(const std::vector<std::string>& ids, size_t limit = 5) {
   std::string out;
-  for (size_t i = 0; i < ids.size() && i < limit; ++i) out += (i ? ", " : "") + std::string("`") + ids[i] + "`";
+  for (size_t i = 0; i < ids.size() && i < limit; ++i) out += (i ? ", " : "") + E(ids[i]);
   if (ids.size() > limit) out += " and " + std::to_string(ids.size() - limit) + " more";
   return out;
 }
@@ -39,13 +42,13 @@ std::string GateSection(const std::vector<GateCheck>& checks) {
   for (const std::string& rule : rules) {
     const std::map<CheckResult, int>& n = counts.at(rule);
     const auto get = [&n](CheckResult r) { return n.count(r) ? n.at(r) : 0; };
-    md += "| " + rule + " | " + std::to_string(get(CheckResult::kPass)) + " | " +
+    md += "| " + E(rule) + " | " + std::to_string(get(CheckResult::kPass)) + " | " +
           std::to_string(get(CheckResult::kFail)) + " | " + std::to_string(get(CheckResult::kNotApplicable)) + " |\n";
   }
   if (failed > 0) {
     md += "\nFailed:\n\n| rule | cell | measured |\n|---|---|---|\n";
     for (const GateCheck& c : checks) {
-      if (c.result == CheckResult::kFail) md += "| " + c.rule + " | " + c.subject + " | " + c.message + " |\n";
+      if (c.result == CheckResult::kFail) md += "| " + E(c.rule) + " | " + E(c.subject) + " | " + E(c.message) + " |\n";
     }
   }
   return md;
@@ -78,7 +81,7 @@ std::string MetricSection(const Comparison& c) {
       std::string diff = Opt(m.mean_difference);
       if (m.ci_low && m.ci_high)
         diff += " [" + FormatSignificant(*m.ci_low) + ", " + FormatSignificant(*m.ci_high) + "]";
-      md += "| " + Cell(cell.key) + " | " + m.metric + " | " + std::to_string(m.n) + " | " + Opt(m.mean_a) + " | " +
+      md += "| " + Cell(cell.key) + " | " + E(m.metric) + " | " + std::to_string(m.n) + " | " + Opt(m.mean_a) + " | " +
             Opt(m.mean_b) + " | " + diff + " | " + m.verdict + " |\n";
     }
   }
@@ -92,8 +95,8 @@ std::string ThresholdSection(const Comparison& c) {
       "| robot | policy | terrain | command | A | B | drop | intervals |\n|---|---|---|---|---|---|---:|---|\n";
   for (const ThresholdComparison& t : c.thresholds) {
     const std::string axis =
-        t.axis == "difficulty" ? "" : ", " + t.axis + " at d " + FormatSignificant(t.at_difficulty, 2);
-    md += "| " + t.robot + " | " + t.policy + " | " + t.terrain_type + axis + " | " + t.command + " | " +
+        t.axis == "difficulty" ? "" : ", " + E(t.axis) + " at d " + FormatSignificant(t.at_difficulty, 2);
+    md += "| " + E(t.robot) + " | " + E(t.policy) + " | " + E(t.terrain_type) + axis + " | " + E(t.command) + " | " +
           ThresholdBoundsText(t.a) + " | " + ThresholdBoundsText(t.b) + " | " + FormatSignificant(t.drop) + " | " +
           (t.significant ? "B below A" : "overlap") + " |\n";
   }
@@ -102,8 +105,8 @@ std::string ThresholdSection(const Comparison& c) {
 
 std::string UnpairedSection(const Comparison& c) {
   std::string md;
-  for (const AggregateKey& k : c.only_in_a) md += "- cell only in A: " + CellLabel(k) + "\n";
-  for (const AggregateKey& k : c.only_in_b) md += "- cell only in B: " + CellLabel(k) + "\n";
+  for (const AggregateKey& k : c.only_in_a) md += "- cell only in A: " + E(CellLabel(k)) + "\n";
+  for (const AggregateKey& k : c.only_in_b) md += "- cell only in B: " + E(CellLabel(k)) + "\n";
   if (!c.unpaired_a.empty()) {
     md +=
         "- " + std::to_string(c.unpaired_a.size()) + " episodes of A without a partner: " + IdList(c.unpaired_a) + "\n";
@@ -118,7 +121,7 @@ std::string UnpairedSection(const Comparison& c) {
 }  // namespace
 
 std::string ComparisonMarkdown(const Comparison& c, const std::vector<GateCheck>& checks) {
-  std::string md = "# locobench compare\n\nA (baseline): `" + c.a_label + "`, B (candidate): `" + c.b_label + "`; " +
+  std::string md = "# locobench compare\n\nA (baseline): " + E(c.a_label) + ", B (candidate): " + E(c.b_label) + "; " +
                    std::to_string(c.pairs()) + " episode pairs in " + std::to_string(c.cells.size()) + " cells.\n\n";
   md += GateSection(checks);
   md += SuccessSection(c);

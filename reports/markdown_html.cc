@@ -1,19 +1,37 @@
 #include "reports/markdown_html.h"
 
+#include <cctype>
 #include <sstream>
 #include <vector>
 
 namespace locobench::reports {
 namespace {
 
-// Text with `code` spans.
+bool IsAsciiPunctuation(char c) { return c > 0x20 && c < 0x7f && !std::isalnum(static_cast<unsigned char>(c)); }
+
+// Text with `code` spans, backslash escapes of ASCII punctuation and the entities EscapeMarkdownCell writes, as
+// CommonMark reads them.
 std::string Inline(std::string_view text) {
   std::string out;
   bool in_code = false;
-  for (char c : text) {
-    if (c == '`') {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (!in_code && c == '\\' && i + 1 < text.size() && IsAsciiPunctuation(text[i + 1])) {
+      out += HtmlEscape(text.substr(++i, 1));
+    } else if (c == '`') {
       out += in_code ? "</code>" : "<code>";
       in_code = !in_code;
+    } else if (!in_code && c == '&') {
+      bool entity = false;
+      for (std::string_view e : {"&lt;", "&gt;", "&amp;", "&quot;"}) {
+        if (text.substr(i, e.size()) == e) {
+          out += e;
+          i += e.size() - 1;
+          entity = true;
+          break;
+        }
+      }
+      if (!entity) out += "&amp;";
     } else {
       out += HtmlEscape(std::string_view(&c, 1));
     }
@@ -27,9 +45,11 @@ std::vector<std::string> Cells(std::string_view line) {
   std::vector<std::string> cells;
   std::string cell;
   for (size_t i = 1; i < line.size(); ++i) {  // past the leading '|'
-    if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
-      cell += '|';
-      ++i;
+    if (line[i] == '\\' && i + 1 < line.size()) {
+      // GFM: an escaped pipe is part of the cell (its backslash dropped); any other escape is kept for Inline and
+      // protects the character after it from being read as a delimiter.
+      if (line[i + 1] != '|') cell += '\\';
+      cell += line[++i];
     } else if (line[i] == '|') {
       const size_t first = cell.find_first_not_of(' ');
       const size_t last = cell.find_last_not_of(' ');

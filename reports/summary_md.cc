@@ -39,19 +39,28 @@ std::string StatusCell(const AggregateRow& a) {
 }
 
 // A `|` inside a cell would split the Markdown table.
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out;
-}
+std::string Escape(const std::string& s) { return EscapeMarkdownCell(s); }
 
 std::string OptionalCell(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
 
 }  // namespace
+
+std::string EscapeMarkdownCell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '|': out += "\\|"; break;
+      case '\\': out += "\\\\"; break;
+      case '`': out += "\\`"; break;
+      case '<': out += "&lt;"; break;
+      case '&': out += "&amp;"; break;
+      case '\r':
+      case '\n': out += ' '; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 std::string FormatSignificant(double value, int digits) {
   if (!std::isfinite(value)) return "–";

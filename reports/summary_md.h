@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "reports/results_model.h"
@@ -22,5 +23,10 @@ void WriteSummaryMarkdown(const Results& results, const std::string& path, const
 
 // "0.123", "12.3", "1.23e+04": 3 significant digits.
 std::string FormatSignificant(double value, int digits = 3);
+
+// Text for a GFM table cell that renders as itself: `|`, `\` and backticks backslash-escaped, `<` and `&` as entities
+// (no raw HTML, no entity of the name's own; a `>` inside a row starts nothing), CR and LF as spaces (a row stays one
+// line). Names in summary.md and compare's tables.
+std::string EscapeMarkdownCell(std::string_view text);
 
 }  // namespace locobench::reports

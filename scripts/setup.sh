@@ -22,9 +22,10 @@ packages=(
   slurm-wlm munge
   libjs-three
 )
-# The browser test of report.html (tests/browser/): only for `test`.
+# The browser test of report.html (tests/browser/), the Markdown renderer test and the sanitizer/fuzzing build
+# (scripts/sanitize.sh, clang with libFuzzer): only for `test`.
 if [[ "$mode" == test ]]; then
-  packages+=(chromium chromium-driver python3-selenium python3-pil)
+  packages+=(chromium chromium-driver python3-selenium python3-pil cmark-gfm clang libclang-rt-14-dev)
 fi
 missing=()
 for package in "${packages[@]}"; do
@@ -59,8 +60,8 @@ fi
 locobench="$build/bench/locobench"
 if [[ "$mode" == test ]]; then
   cd "$build"
-  # Here a missing browser fails the browser test instead of skipping it.
-  export LOCOBENCH_REQUIRE_BROWSER=1
+  # Here a missing browser or renderer fails its test instead of skipping it.
+  export LOCOBENCH_REQUIRE_BROWSER=1 LOCOBENCH_REQUIRE_TOOLS=1
   exec ctest --output-on-failure -j"$jobs" --timeout 900
 fi
 

@@ -100,8 +100,9 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       settable.push_back(field);
     }
     for (const auto& [key, value] : spec.params) {
+      const std::string& param = key;  // clang 14 cannot capture a structured binding
       const auto target = std::find_if(settable.begin(), settable.end(),
-                                       [&key](const ParamField& field) { return field.name == key; });
+                                       [&param](const ParamField& field) { return field.name == param; });
       if (target == settable.end()) {
         std::vector<std::string> known;
         for (const ParamField& field : settable) known.push_back(field.name);

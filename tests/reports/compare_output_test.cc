@@ -38,7 +38,7 @@ Sample MakeSample() {
 TEST(CompareOutput, MarkdownLeadsWithTheVerdictAndTheFailures) {
   const Sample s = MakeSample();
   const std::string md = ComparisonMarkdown(s.comparison, s.checks);
-  EXPECT_NE(md.find("A (baseline): `base/results.json`, B (candidate): `cand/results.json`; 19 episode pairs in 2 "
+  EXPECT_NE(md.find("A (baseline): base/results.json, B (candidate): cand/results.json; 19 episode pairs in 2 "
                     "cells."),
             std::string::npos)
       << md;
@@ -58,7 +58,7 @@ TEST(CompareOutput, MarkdownLeadsWithTheVerdictAndTheFailures) {
           "| go1 | builtin:trot | flat | 0.0 | forward | fell | 10 | 0.00 | 0.600 | 0.600 [0.231, 0.969] | worse |"),
       std::string::npos)
       << md;
-  EXPECT_NE(md.find("- 1 episodes of A without a partner: `go1/builtin:trot/rough@0/forward/seed9`"), std::string::npos)
+  EXPECT_NE(md.find("- 1 episodes of A without a partner: go1/builtin:trot/rough@0/forward/seed9"), std::string::npos)
       << md;
 }
 
