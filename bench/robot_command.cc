@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "bench/command.h"
+#include "bench/gain_check.h"
 #include "common/error.h"
 #include "robots/kinematics.h"
 #include "robots/robot_loader.h"
+#include "sim/pd_stability.h"
 
 namespace locobench::bench {
 namespace {
@@ -18,6 +20,8 @@ struct RobotArgs {
   std::string robot;
   std::vector<std::string> packages;  // NAME=DIR
   bool json_output = false;
+  double dt_s = sim::WorldConfig{}.dt_s;  // the physics step the gains are checked at
+  bool strict = false;                    // stand: refuse unstable gains
 };
 
 robots::LoadOptions ParseLoadOptions(const RobotArgs& args) {
@@ -52,7 +56,11 @@ json Finite(double value) { return std::isfinite(value) ? json(value) : json(nul
 
 const char* const kFootNames[4] = {"FL", "FR", "RL", "RR"};
 
-void PrintSummary(const robots::RobotModel& model) {
+sim::GainMargins Margins(const robots::RobotModel& model, double dt_s) {
+  return sim::PdStabilityMargins(model, model.config().kp, model.config().kd, dt_s);
+}
+
+void PrintSummary(const robots::RobotModel& model, double dt_s) {
   const robots::RobotConfig& c = model.config();
   std::printf("robot %s\n  urdf %s\n  total mass %.4f kg, %zu bodies, %d joints\n", model.name().c_str(),
               c.urdf_path.c_str(), model.total_mass_kg(), model.links().size(), model.nq());
@@ -72,6 +80,14 @@ void PrintSummary(const robots::RobotModel& model) {
                 JointTypeName(joint.type), joint.lower, joint.upper, c.effort_limit[i], joint.velocity_limit,
                 c.default_q[i], c.kp[i], c.kd[i]);
   }
+  const sim::GainMargins margins = Margins(model, dt_s);
+  std::printf("\n  PD stability at dt %g s (explicit PD, semi-implicit Euler, docs/robots.md): ratio %.3f, %s\n", dt_s,
+              margins.ratio, margins.stable() ? "stable (< 1)" : "UNSTABLE (>= 1)");
+  std::printf("  %-22s %12s %8s %8s %10s %10s %7s\n", "joint", "I kg m^2", "kp", "kd", "kp max", "kd max", "ratio");
+  for (const sim::JointGainMargin& m : margins.joints) {
+    std::printf("  %-22s %12.4g %8.3g %8.3g %10.4g %10.4g %7.3f%s\n", m.joint.c_str(), m.inertia_kgm2, m.kp, m.kd,
+                m.kp_max, m.kd_max, m.ratio, m.stable() ? "" : "  UNSTABLE");
+  }
   const auto X_WL = robots::ComputeLinkPoses(model, Eigen::Isometry3d::Identity(), c.default_q);
   std::printf("\n  feet (position in the base frame at the default pose):\n");
   for (int foot = 0; foot < 4; ++foot) {
@@ -86,8 +102,9 @@ void PrintSummary(const robots::RobotModel& model) {
 }
 
 void PrintStand(const robots::RobotModel& model, const StandReport& r) {
-  std::printf("robot %s stood %.1f s on %s (statistics after %.1f s, gravity compensation %s)\n",
-              model.name().c_str(), r.seconds, "flat ground", r.settle_s, r.gravity_compensation ? "on" : "off");
+  std::printf("robot %s held %.2f of %.1f s on %s (statistics after %.1f s, gravity compensation %s)\n",
+              model.name().c_str(), r.simulated_s, r.seconds, "flat ground", r.settle_s,
+              r.gravity_compensation ? "on" : "off");
   std::printf("  base height  min %.4f  mean %.4f  final %.4f m  (nominal %.4f, %+.1f %%)\n", r.base_height_min_m,
               r.base_height_mean_m, r.base_height_final_m, r.nominal_base_height_m,
               100.0 * (r.base_height_mean_m / r.nominal_base_height_m - 1.0));
@@ -100,15 +117,16 @@ void PrintStand(const robots::RobotModel& model, const StandReport& r) {
   std::string others;
   for (const auto& name : r.other_links_in_contact) others += (others.empty() ? "" : ", ") + name;
   std::printf("\n  other links on the ground: %s\n", others.empty() ? "none" : others.c_str());
-  std::printf("  non-finite values: %s\n", r.non_finite ? "YES" : "no");
   if (!r.ended_early.empty()) std::printf("  ended at %.2f s: %s\n", r.simulated_s, r.ended_early.c_str());
-  std::printf("  verdict: %s\n", r.stood() ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
-                                           : "did NOT stand");
+  std::printf("  verdict: %s\n",
+              r.stood()    ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
+              : r.diverged ? "DIVERGED (the simulation blew up, see above; robot inspect shows the gain margins)"
+                           : "did NOT stand");
 }
 
 }  // namespace
 
-json RobotSummaryJson(const robots::RobotModel& model) {
+json RobotSummaryJson(const robots::RobotModel& model, double dt_s) {
   const robots::RobotConfig& c = model.config();
   json out;
   out["name"] = model.name();
@@ -139,6 +157,18 @@ json RobotSummaryJson(const robots::RobotModel& model) {
                              {"kp", c.kp[i]},
                              {"kd", c.kd[i]}});
   }
+  const sim::GainMargins margins = Margins(model, dt_s);
+  out["pd_stability"] = {{"dt_s", dt_s}, {"ratio", margins.ratio}, {"stable", margins.stable()}};
+  for (const sim::JointGainMargin& m : margins.joints) {
+    out["pd_stability"]["joints"].push_back({{"name", m.joint},
+                                             {"inertia_kgm2", m.inertia_kgm2},
+                                             {"kp", m.kp},
+                                             {"kd", m.kd},
+                                             {"kp_max", m.kp_max},
+                                             {"kd_max", m.kd_max},
+                                             {"ratio", m.ratio},
+                                             {"stable", m.stable()}});
+  }
   for (int foot = 0; foot < 4; ++foot) {
     out["foot_links"].push_back(c.foot_frames[static_cast<size_t>(foot)]);
   }
@@ -161,7 +191,7 @@ json StandReportJson(const robots::RobotModel& model, const StandReport& r) {
                                      {"final_force_N", Finite(r.final_foot_force_N[foot])}};
   }
   out["other_links_in_contact"] = r.other_links_in_contact;
-  out["non_finite"] = r.non_finite;
+  out["diverged"] = r.diverged;
   out["simulated_s"] = r.simulated_s;
   out["ended_early"] = r.ended_early.empty() ? json(nullptr) : json(r.ended_early);
   out["stood"] = r.stood();
@@ -175,12 +205,15 @@ void AddRobotCommand(CLI::App& root) {
   auto inspect_args = std::make_shared<RobotArgs>();
   CLI::App* inspect = robot->add_subcommand("inspect", "print links, joints, total mass, feet and default pose");
   AddRobotArgs(inspect, inspect_args.get());
+  inspect->add_option("--dt", inspect_args->dt_s, "physics step the PD gains are checked at [s]")
+      ->check(FiniteRange(1e-4, 0.05))
+      ->capture_default_str();
   inspect->callback([inspect_args] {
     const robots::RobotModel model = robots::LoadRobot(inspect_args->robot, ParseLoadOptions(*inspect_args));
     if (inspect_args->json_output) {
-      std::cout << RobotSummaryJson(model).dump(2) << "\n";
+      std::cout << RobotSummaryJson(model, inspect_args->dt_s).dump(2) << "\n";
     } else {
-      PrintSummary(model);
+      PrintSummary(model, inspect_args->dt_s);
     }
   });
 
@@ -196,6 +229,7 @@ void AddRobotCommand(CLI::App& root) {
   stand->add_option("--dt", stand_options->world.dt_s, "physics step [s]")
       ->check(FiniteRange(1e-4, 0.05))
       ->capture_default_str();
+  stand->add_flag("--strict", stand_args->strict, "refuse (exit 2) PD gains over the stability limit at --dt");
   stand->callback([stand_args, stand_options] {
     const robots::RobotModel model = robots::LoadRobot(stand_args->robot, ParseLoadOptions(*stand_args));
     for (int foot = 0; foot < 4; ++foot) {
@@ -203,6 +237,7 @@ void AddRobotCommand(CLI::App& root) {
         throw InputError(model.config().urdf_path, "foot_links", "the robot needs four feet to stand");
       }
     }
+    CheckGainStability(model, stand_options->world.dt_s, stand_args->strict, std::cerr);
     const StandReport report = RunStand(model, *stand_options);
     if (stand_args->json_output) {
       std::cout << StandReportJson(model, report).dump(2) << "\n";

@@ -12,7 +12,8 @@ namespace locobench::bench {
 void AddRobotCommand(CLI::App& root);
 
 // The JSON written by `robot inspect --json` and `robot stand --json` (documented in docs/commands.md).
-nlohmann::json RobotSummaryJson(const robots::RobotModel& model);
+// dt_s: the physics step the PD gains are checked at (pd_stability).
+nlohmann::json RobotSummaryJson(const robots::RobotModel& model, double dt_s);
 nlohmann::json StandReportJson(const robots::RobotModel& model, const StandReport& report);
 
 }  // namespace locobench::bench

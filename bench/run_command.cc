@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "bench/command.h"
+#include "bench/gain_check.h"
 #include "bench/provenance.h"
 #include "bench/results_directory.h"
 #include "bench/runner.h"
@@ -28,6 +29,7 @@ struct RunArgs {
   bool quiet = false;
   bool json_output = false;
   bool resume = false;
+  bool strict = false;  // refuse robots whose PD gains are over the stability limit
   std::string shard;  // "I/N" or empty
 };
 
@@ -71,6 +73,9 @@ void RunSuiteCommand(const RunArgs& args) {
   }
 
   const SuiteResources resources = LoadSuiteResources(suite);
+  for (const robots::RobotModel& robot : resources.robots) {
+    CheckGainStability(robot, suite.world.dt_s, args.strict, std::cerr);
+  }
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     for (size_t r = 0; r < suite.robots.size(); ++r) {
       if (!resources.policy_errors[p][r].empty()) {
@@ -185,6 +190,7 @@ void AddRunCommand(CLI::App& root) {
   run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(WorkerCount());
   run->add_flag("--quiet,-q", args->quiet, "print only the final line");
+  run->add_flag("--strict", args->strict, "refuse (exit 2) a robot whose PD gains are over the stability limit");
   run->add_flag("--resume", args->resume,
                 "keep the episodes already in DIR/journal.jsonl (from a run that stopped) and run only the rest");
   run->add_option("--shard", args->shard,

@@ -15,7 +15,7 @@ bool StandReport::stood() const {
                          std::abs(base_height_min_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m;
   const bool feet_ok =
       std::all_of(final_foot_force_N.begin(), final_foot_force_N.end(), [](double f) { return f > 0.0; });
-  return !non_finite && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
+  return !diverged && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
          other_links_in_contact.empty();
 }
 
@@ -44,7 +44,7 @@ StandReport RunStand(const robots::RobotModel& model, const StandOptions& option
   setup.length_s = options.seconds;
   setup.init.random_yaw = false;
   const metrics::EpisodeRecord record = episodes::RunEpisode(setup, policy);
-  report.non_finite = record.termination == metrics::Termination::kDiverged;
+  report.diverged = record.termination == metrics::Termination::kDiverged;
   if (record.termination != metrics::Termination::kNone) report.ended_early = record.termination_detail;
   report.simulated_s = record.samples.empty() ? 0.0 : record.samples.back().state.time_s;
 

@@ -34,13 +34,13 @@ struct StandReport {
   std::array<double, 4> foot_contact_fraction{0, 0, 0, 0};  // share of steps after settle with contact force > 0
   std::array<double, 4> final_foot_force_N{0, 0, 0, 0};
   std::vector<std::string> other_links_in_contact;  // any time after settle
-  bool non_finite = false;                          // any state value went NaN or infinite
+  bool diverged = false;     // the state went non-finite or past a physical bound (ended_early says which)
   std::string ended_early;   // why the run ended before `seconds` (robot.json's terminations), or empty
   double simulated_s = 0.0;  // how long it ran
   bool gravity_compensation = false;
 
   // The standing criteria: the whole time without a termination, tilt < 5°, base height within 15 % of nominal, all
-  // four feet in contact at the end, no other link on the ground, everything finite.
+  // four feet in contact at the end, no other link on the ground, no divergence.
   bool stood() const;
 };
 

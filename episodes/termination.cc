@@ -10,7 +10,7 @@ namespace locobench::episodes {
 
 using metrics::Termination;
 
-TerminationRules::TerminationRules(const robots::RobotModel& model) : model_(&model) {
+TerminationRules::TerminationRules(const robots::RobotModel& model) : model_(&model), bounds_(BoundsFor(model)) {
   // robot.json names URDF links; merged ones map to their body.
   for (const std::string& name : model.config().termination.contact_links) {
     if (const auto frame = model.FindFrame(name)) {
@@ -23,6 +23,10 @@ Termination TerminationRules::Check(const robots::RobotState& s, const terrains:
                                     std::string* detail) const {
   if (!s.IsFinite()) {
     *detail = "the simulation state became non-finite";
+    return Termination::kDiverged;
+  }
+  if (std::string crossed = CheckDivergence(bounds_, *model_, s, terrain); !crossed.empty()) {
+    *detail = "diverged: " + crossed;
     return Termination::kDiverged;
   }
   for (int link : s.links_in_ground_contact) {

@@ -1,10 +1,12 @@
-// When an episode ends early: robot.json's termination rules (bodies whose ground contact ends it, tilt limit, minimum
-// base height above the terrain) and a non-finite state.
+// When an episode ends early: a non-finite state or one past the physical bounds (episodes/divergence.h), both
+// diverged and checked first, so that a blow-up is never charged to the policy as a fall; then robot.json's
+// termination rules (bodies whose ground contact ends it, tilt limit, minimum base height above the terrain).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "episodes/divergence.h"
 #include "metrics/episode_record.h"
 #include "robots/robot_model.h"
 #include "robots/robot_state.h"
@@ -24,6 +26,7 @@ class TerminationRules {
 
  private:
   const robots::RobotModel* model_;
+  DivergenceBounds bounds_;
   std::vector<int> terminal_links_;  // model links whose ground contact ends the episode
 };
 

@@ -244,4 +244,27 @@ int World::ground_contact_points() const { return impl_->ground_contact_points; 
 const robots::RobotModel& World::model() const { return impl_->model; }
 const WorldConfig& World::config() const { return impl_->config; }
 
+Eigen::MatrixXd World::JointInverseInertia() const {
+  btMultiBody* body = impl_->parts.body.get();
+  const int num_dofs = 6 + body->getNumDofs();
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  // The articulated-body inertias of the current configuration, which calcAccelerationDeltasMultiDof reads; with dt 0
+  // the pass changes no velocity. Bullet's vectors are (ω̇ of the base, v̇ of the base, the joints' q̈).
+  body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r, scratch_v, scratch_m, false, false, false);
+  const robots::RobotModel& model = impl_->model;
+  Eigen::MatrixXd W(model.nq(), model.nq());
+  std::vector<btScalar> force(static_cast<size_t>(num_dofs)), accel(static_cast<size_t>(num_dofs));
+  for (const robots::Joint& column : model.joints()) {
+    std::fill(force.begin(), force.end(), 0.0);
+    force[static_cast<size_t>(6 + body->getLink(column.child_link - 1).m_dofOffset)] = 1.0;
+    body->calcAccelerationDeltasMultiDof(force.data(), accel.data(), scratch_r, scratch_v);
+    for (const robots::Joint& row : model.joints()) {
+      W(row.q_index, column.q_index) = accel[static_cast<size_t>(6 + body->getLink(row.child_link - 1).m_dofOffset)];
+    }
+  }
+  return W;
+}
+
 }  // namespace locobench::sim

@@ -72,6 +72,10 @@ class World {
   int ground_contact_points() const;
   const robots::RobotModel& model() const;
   const WorldConfig& config() const;
+  // The joint block of the inverse mass matrix of the whole floating-base system at the current configuration
+  // (nq × nq, robot q order) [1/(kg·m²)]: column j is the joint accelerations per unit torque at joint j with the base
+  // free, no contacts and no other torques, which is what one explicit step does with it (sim/pd_stability.h).
+  Eigen::MatrixXd JointInverseInertia() const;
 
  private:
   struct Impl;

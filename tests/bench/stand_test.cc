@@ -23,7 +23,7 @@ robots::RobotModel Load(const std::string& robot) {
 
 void ExpectStood(const robots::RobotModel& model, const StandReport& report) {
   SCOPED_TRACE(model.name());
-  EXPECT_FALSE(report.non_finite);
+  EXPECT_FALSE(report.diverged);
   EXPECT_LT(report.max_tilt_rad, 5.0 * kDeg);
   EXPECT_NEAR(report.base_height_mean_m, report.nominal_base_height_m, 0.15 * report.nominal_base_height_m);
   EXPECT_NEAR(report.base_height_min_m, report.nominal_base_height_m, 0.15 * report.nominal_base_height_m);
@@ -74,7 +74,7 @@ TEST(StandTest, BareCorpusUrdfsStayFinite) {
     const StandReport report = RunStand(model, stand, [&](const robots::RobotState& s) {
       max_speed_mps = std::max(max_speed_mps, s.v_WB_W.norm());
     });
-    EXPECT_FALSE(report.non_finite);
+    EXPECT_FALSE(report.diverged);
     EXPECT_LT(max_speed_mps, 5.0);  // falling over from 0.5 m is ~3 m/s at most; more is an explosion
   }
 }
@@ -92,7 +92,7 @@ TEST(StandTest, Go1StandsOnRoughTerrain) {
     options.seconds = 10.0;
     options.terrain = &terrain;
     const StandReport report = RunStand(model, options);
-    EXPECT_FALSE(report.non_finite);
+    EXPECT_FALSE(report.diverged);
     EXPECT_LT(report.max_tilt_rad, 10.0 * kDeg);
     EXPECT_GT(report.base_height_min_m, 0.75 * report.nominal_base_height_m);
     EXPECT_TRUE(report.other_links_in_contact.empty());

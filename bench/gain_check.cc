@@ -1,0 +1,50 @@
+#include "bench/gain_check.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "common/error.h"
+#include "sim/pd_stability.h"
+
+namespace locobench::bench {
+
+std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s) {
+  const robots::RobotConfig& config = model.config();
+  const sim::GainMargins margins = sim::PdStabilityMargins(model, config.kp, config.kd, dt_s);
+  if (margins.stable() || margins.joints.empty()) return "";
+  const auto worst = std::max_element(margins.joints.begin(), margins.joints.end(),
+                                      [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%s: the PD gains are unstable at dt %g s: joint %s (effective inertia %.3g kg m^2) at kp %g, kd %g "
+                "is %.2f times its limit; at this kp kd must stay below %.3g, ",
+                model.name().c_str(), dt_s, worst->joint.c_str(), worst->inertia_kgm2, worst->kp, worst->kd,
+                worst->ratio, worst->kd_max);
+  std::string warning = text;
+  if (worst->kp_max > 0.0) {
+    std::snprintf(text, sizeof text, "at this kd kp below %.3g", worst->kp_max);
+    warning += text;
+  } else {
+    warning += "and this kd is over the limit at any kp";
+  }
+  warning += ": lower robot.json's pd_gains (kd first) or the physics dt (the limits grow as dt shrinks)";
+  std::string others;
+  for (const sim::JointGainMargin& m : margins.joints) {
+    if (!m.stable() && &m != &*worst) others += (others.empty() ? "" : ", ") + m.joint;
+  }
+  if (!others.empty()) warning += "; also over the limit: " + others;
+  return warning;
+}
+
+void CheckGainStability(const robots::RobotModel& model, double dt_s, bool strict, std::ostream& warn) {
+  const std::string warning = GainStabilityWarning(model, dt_s);
+  if (warning.empty()) return;
+  if (strict) {
+    const robots::RobotConfig& config = model.config();
+    throw InputError(config.robot_json_path.empty() ? config.urdf_path : config.robot_json_path, "pd_gains",
+                     warning + " (--strict)");
+  }
+  warn << "warning: " << warning << "\n";
+}
+
+}  // namespace locobench::bench

@@ -1,0 +1,20 @@
+// The robot's PD gains (robot.json pd_gains) against the explicit PD's stability limit at the physics step
+// (sim/pd_stability.h): what `robot stand` and `run` say before they simulate, and what --strict refuses.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "robots/robot_model.h"
+
+namespace locobench::bench {
+
+// Empty when every joint is within its limit; else one line naming the worst joint, its gains, its limits and what to
+// change, and the other joints over theirs.
+std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s);
+
+// Writes the warning (if any) to `warn` as "warning: ..."; with `strict` throws InputError on robot.json's pd_gains
+// instead (the command exits 2).
+void CheckGainStability(const robots::RobotModel& model, double dt_s, bool strict, std::ostream& warn);
+
+}  // namespace locobench::bench
