@@ -17,17 +17,17 @@ std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s) {
   char text[512];
   std::snprintf(text, sizeof text,
                 "%s: the PD gains are unstable at dt %g s: joint %s (effective inertia %.3g kg m^2) at kp %g, kd %g "
-                "is %.2f times its limit; at this kp kd must stay below %.3g, ",
+                "is %.2f times its limit; ",
                 model.name().c_str(), dt_s, worst->joint.c_str(), worst->inertia_kgm2, worst->kp, worst->kd,
-                worst->ratio, worst->kd_max);
+                worst->ratio);
   std::string warning = text;
-  if (worst->kp_max > 0.0) {
-    std::snprintf(text, sizeof text, "at this kd kp below %.3g", worst->kp_max);
-    warning += text;
-  } else {
-    warning += "and this kd is over the limit at any kp";
-  }
-  warning += ": lower robot.json's pd_gains (kd first) or the physics dt (the limits grow as dt shrinks)";
+  const auto limit = [&](const char* gain, double max, const char* other) {
+    if (max <= 0.0) return std::string("this ") + other + " is over the limit at any " + gain;
+    std::snprintf(text, sizeof text, "at this %s %s must stay below %.3g", other, gain, max);
+    return std::string(text);
+  };
+  warning += limit("kd", worst->kd_max, "kp") + ", " + limit("kp", worst->kp_max, "kd") +
+             ": lower robot.json's pd_gains (kd first) or the physics dt (the limits grow as dt shrinks)";
   std::string others;
   for (const sim::JointGainMargin& m : margins.joints) {
     if (!m.stable() && &m != &*worst) others += (others.empty() ? "" : ", ") + m.joint;

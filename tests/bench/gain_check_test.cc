@@ -47,8 +47,9 @@ TEST(GainCheckTest, TheWarningNamesJointGainsLimitAndRemedy) {
   EXPECT_NE(warning.find("solo_sized: the PD gains are unstable at dt 0.005 s: joint "), std::string::npos) << warning;
   EXPECT_NE(warning.find("_KFE"), std::string::npos) << warning;
   EXPECT_NE(warning.find("at kp 3, kd 0.2"), std::string::npos) << warning;
-  EXPECT_NE(warning.find("kd must stay below"), std::string::npos) << warning;
-  EXPECT_NE(warning.find("and this kd is over the limit at any kp: lower robot.json's pd_gains"), std::string::npos)
+  EXPECT_NE(warning.find("at this kp kd must stay below 0.13, this kd is over the limit at any kp: lower robot.json's "
+                         "pd_gains"),
+            std::string::npos)
       << warning;
   EXPECT_EQ(GainStabilityWarning(Load(SoloSized(3.0, 0.05)), 0.005), "");
   // A smaller physics step makes the same gains stable.
