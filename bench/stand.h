@@ -35,7 +35,7 @@ struct StandReport {
   std::array<double, 4> final_foot_force_N{0, 0, 0, 0};
   std::vector<std::string> other_links_in_contact;  // any time after settle
   bool diverged = false;     // the state went non-finite or past a physical bound (ended_early says which)
-  std::string ended_early;   // why the run ended before `seconds` (robot.json's terminations), or empty
+  std::string ended_early;   // why the run ended before `seconds` (a termination or a divergence), or empty
   double simulated_s = 0.0;  // how long it ran
   bool gravity_compensation = false;
 

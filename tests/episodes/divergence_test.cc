@@ -33,7 +33,7 @@ TEST(DivergenceTest, BoundsScaleWithTheRobot) {
   const DivergenceBounds b = BoundsFor(model);
   EXPECT_EQ(b.base_speed_mps, 50.0);
   EXPECT_NEAR(b.base_rate_radps, 50.0 / 0.239, 1e-9);
-  EXPECT_NEAR(b.joint_speed_radps, 50.0 / 0.239, 1e-9);
+  EXPECT_NEAR(b.joint_speed_radps, 100.0 / 0.239, 1e-9);
   EXPECT_NEAR(b.height_above_terrain_m, 2.39, 1e-9);
   EXPECT_NEAR(b.depth_below_terrain_m, 0.239, 1e-9);
 }
@@ -52,7 +52,7 @@ TEST(DivergenceTest, EachBoundNamesItsQuantityAndValue) {
   EXPECT_EQ(CheckDivergence(bounds, model, s, nullptr), "base angular speed 250 rad/s > 209.2 rad/s");
   s = standing;
   s.qd[model.joints()[2].q_index] = -1234.4;
-  EXPECT_EQ(CheckDivergence(bounds, model, s, nullptr), "FL_KFE speed 1234 rad/s > 209.2 rad/s");
+  EXPECT_EQ(CheckDivergence(bounds, model, s, nullptr), "FL_KFE speed 1234 rad/s > 418.4 rad/s");
   s = standing;
   s.p_WB.z() = 3.0;
   EXPECT_EQ(CheckDivergence(bounds, model, s, nullptr), "base height above the terrain's highest point 3 m > 2.39 m");
