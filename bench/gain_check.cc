@@ -8,9 +8,10 @@
 
 namespace locobench::bench {
 
-std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s) {
+std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s, double motor_strength) {
   const robots::RobotConfig& config = model.config();
-  const sim::GainMargins margins = sim::PdStabilityMargins(model, config.kp, config.kd, dt_s);
+  const sim::GainMargins margins =
+      sim::PdStabilityMargins(model, motor_strength * config.kp, motor_strength * config.kd, dt_s);
   if (margins.stable() || margins.joints.empty()) return "";
   const auto worst = std::max_element(margins.joints.begin(), margins.joints.end(),
                                       [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
@@ -21,6 +22,10 @@ std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s) {
                 model.name().c_str(), dt_s, worst->joint.c_str(), worst->inertia_kgm2, worst->kp, worst->kd,
                 worst->ratio);
   std::string warning = text;
+  if (motor_strength != 1.0) {
+    std::snprintf(text, sizeof text, "(robot.json's gains at motor strength %g) ", motor_strength);
+    warning += text;
+  }
   const auto limit = [&](const char* gain, double max, const char* other) {
     if (max <= 0.0) return std::string("this ") + other + " is over the limit at any " + gain;
     std::snprintf(text, sizeof text, "at this %s %s must stay below %.3g", other, gain, max);
@@ -36,8 +41,9 @@ std::string GainStabilityWarning(const robots::RobotModel& model, double dt_s) {
   return warning;
 }
 
-void CheckGainStability(const robots::RobotModel& model, double dt_s, bool strict, std::ostream& warn) {
-  const std::string warning = GainStabilityWarning(model, dt_s);
+void CheckGainStability(const robots::RobotModel& model, double dt_s, double motor_strength, bool strict,
+                        std::ostream& warn) {
+  const std::string warning = GainStabilityWarning(model, dt_s, motor_strength);
   if (warning.empty()) return;
   if (strict) {
     const robots::RobotConfig& config = model.config();
@@ -45,6 +51,15 @@ void CheckGainStability(const robots::RobotModel& model, double dt_s, bool stric
                      warning + " (--strict)");
   }
   warn << "warning: " << warning << "\n";
+}
+
+double LargestMotorStrength(const Suite& suite) {
+  double largest = suite.randomisation.motor_strength_max;
+  for (const Sweep& sweep : suite.sweeps) {
+    if (sweep.parameter != "motor_strength") continue;
+    for (double value : sweep.values) largest = std::max(largest, value);
+  }
+  return largest;
 }
 
 }  // namespace locobench::bench

@@ -237,7 +237,7 @@ void AddRobotCommand(CLI::App& root) {
         throw InputError(model.config().urdf_path, "foot_links", "the robot needs four feet to stand");
       }
     }
-    CheckGainStability(model, stand_options->world.dt_s, stand_args->strict, std::cerr);
+    CheckGainStability(model, stand_options->world.dt_s, 1.0, stand_args->strict, std::cerr);
     const StandReport report = RunStand(model, *stand_options);
     if (stand_args->json_output) {
       std::cout << StandReportJson(model, report).dump(2) << "\n";

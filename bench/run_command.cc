@@ -74,7 +74,7 @@ void RunSuiteCommand(const RunArgs& args) {
 
   const SuiteResources resources = LoadSuiteResources(suite);
   for (const robots::RobotModel& robot : resources.robots) {
-    CheckGainStability(robot, suite.world.dt_s, args.strict, std::cerr);
+    CheckGainStability(robot, suite.world.dt_s, LargestMotorStrength(suite), args.strict, std::cerr);
   }
   for (size_t p = 0; p < suite.policies.size(); ++p) {
     for (size_t r = 0; r < suite.robots.size(); ++r) {

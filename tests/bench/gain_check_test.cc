@@ -54,19 +54,24 @@ TEST(GainCheckTest, TheWarningNamesJointGainsLimitAndRemedy) {
   EXPECT_EQ(GainStabilityWarning(Load(SoloSized(3.0, 0.05)), 0.005), "");
   // A smaller physics step makes the same gains stable.
   EXPECT_EQ(GainStabilityWarning(Load(SoloSized(3.0, 0.2)), 0.001), "");
+  // Motor strength scales the gains: Kd 0.11 is 0.85 of the limit, 1.11 of it at strength 1.3.
+  const robots::RobotModel near = Load(SoloSized(3.0, 0.11));
+  EXPECT_EQ(GainStabilityWarning(near, 0.005, 1.0), "");
+  EXPECT_NE(GainStabilityWarning(near, 0.005, 1.3).find("(robot.json's gains at motor strength 1.3)"),
+            std::string::npos);
 }
 
 TEST(GainCheckTest, StrictRefusesOnRobotJsonsGains) {
   const std::string robot_json = SoloSized(3.0, 0.2);
   std::ostringstream warn;
   try {
-    CheckGainStability(Load(robot_json), 0.005, true, warn);
+    CheckGainStability(Load(robot_json), 0.005, 1.0, true, warn);
     FAIL() << "no error";
   } catch (const InputError& error) {
     EXPECT_EQ(error.file(), robot_json);
     EXPECT_EQ(error.field(), "pd_gains");
   }
-  CheckGainStability(Load(robot_json), 0.005, false, warn);
+  CheckGainStability(Load(robot_json), 0.005, 1.0, false, warn);
   EXPECT_EQ(warn.str().rfind("warning: solo_sized: the PD gains are unstable", 0), 0u) << warn.str();
 }
 
@@ -126,6 +131,23 @@ TEST(GainCheckTest, RunWarnsOncePerRobotAndStrictRefuses) {
   r = Locobench("run " + suite + " --out " + (dir / "strict").string() + " --strict --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("pd_gains"), std::string::npos) << r.output;
+}
+
+// Gains within the limit at motor strength 1 but not at the strongest motor a suite draws (randomisation or sweep).
+TEST(GainCheckTest, RunChecksTheStrongestMotor) {
+  const auto dir = locobench::testing::UniqueTempDir("gain-check-strength");
+  const std::string robot_json = SoloSized(3.0, 0.11);
+  for (const std::string strength : {R"("randomisation": {"motor_strength": [0.9, 1.3]})",
+                                     R"("sweeps": [{"parameter": "motor_strength", "values": [1.0, 1.3]}])"}) {
+    const std::string suite = (dir / "suite.json").string();
+    std::ofstream(suite) << R"({"schema_version": 1, "name": "strong", "robots": [")" << robot_json
+                         << R"("], "policies": ["builtin:stand"], "terrains": [{"type": "flat"}],
+      "commands": [{"name": "still"}], "seeds": {"first": 0, "count": 1}, "episode_length_s": 1, "traces": "none", )"
+                         << strength << "}";
+    const auto r = Locobench("run " + suite + " --out " + (dir / "out").string() + " --strict --quiet");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("at motor strength 1.3"), std::string::npos) << r.output;
+  }
 }
 
 }  // namespace
