@@ -5,11 +5,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "bench/build_info.h"
 #include "bench/replay_sources.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
 
@@ -27,7 +29,7 @@ struct Shard {
 // The episodes an unfinished run's journal has kept: its complete lines after the header (a torn last line runs
 // again).
 size_t JournalEpisodes(const fs::path& journal) {
-  std::ifstream in(journal);
+  std::istringstream in(ReadInputFile(journal.string(), "the run journal"));
   std::string line;
   size_t episodes = 0;
   std::getline(in, line);

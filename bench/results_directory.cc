@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "bench/build_info.h"
 #include "bench/replay_sources.h"
 #include "bench/runner.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
@@ -88,7 +90,7 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const st
   if (resume && fs::exists(journal_path) && fs::file_size(journal_path) > 0) {
     std::set<std::string> ids;
     for (const EpisodeSpec& spec : ExpandSuite(suite)) ids.insert(spec.id);
-    std::ifstream in(journal_path, std::ios::binary);
+    std::istringstream in(ReadInputFile(journal_path.string(), "the run journal"));
     std::string line;
     std::getline(in, line);
     if (line != header) {

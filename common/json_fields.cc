@@ -1,9 +1,9 @@
 #include "common/json_fields.h"
 
+#include "common/input_file.h"
+
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace locobench {
 
@@ -22,11 +22,7 @@ nlohmann::json ParseJson(const std::string& text, const std::string& source) {
 }
 
 nlohmann::json ReadJsonFile(const std::string& path, const std::string& what) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "", "cannot open " + what);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return ParseJson(text.str(), path);
+  return ParseJson(ReadInputFile(path, what), path);
 }
 
 std::string IndexedPath(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace locobench {
 namespace {
@@ -45,6 +46,7 @@ std::string Sha256Hex(std::string_view data) {
 }
 
 std::string FileSha256Hex(const std::string& path) {
+  CheckInputFile(path, "the file");  // a FIFO or /dev/zero would be hashed for ever
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open");
   Sha256 sha;

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace locobench::reports {
 
@@ -42,11 +43,7 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
 }
 
 std::string ReadFileToString(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return ReadInputFile(path, "the file");
 }
 
 }  // namespace locobench::reports

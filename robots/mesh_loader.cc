@@ -9,22 +9,54 @@
 
 namespace locobench::robots {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+// `path` with every symbolic link and `..` resolved (as far as it exists), absolute.
+fs::path Resolved(const fs::path& path) {
+  std::error_code error;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(path), error);
+  return error ? fs::path() : resolved;
+}
+
+bool IsInside(const fs::path& path, const fs::path& root) {
+  if (root.empty()) return false;
+  auto p = path.begin();
+  for (auto r = root.begin(); r != root.end(); ++r, ++p) {
+    if (r->empty()) continue;  // the empty last element of a root that ends in '/'
+    if (p == path.end() || *p != *r) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
                            const std::map<std::string, std::string>& package_dirs) {
   static const std::string kPackage = "package://";
   static const std::string kFile = "file://";
+  fs::path candidate;
   if (uri.rfind(kPackage, 0) == 0) {
     const std::string rest = uri.substr(kPackage.size());
     const size_t slash = rest.find('/');
     const std::string package = rest.substr(0, slash);
     const auto it = package_dirs.find(package);
-    if (it == package_dirs.end()) return "";
-    return (std::filesystem::path(it->second) / (slash == std::string::npos ? "" : rest.substr(slash + 1))).string();
+    if (it == package_dirs.end()) {
+      throw std::runtime_error("unknown package '" + package + "' (pass --package " + package + "=DIR)");
+    }
+    candidate = fs::path(it->second) / (slash == std::string::npos ? "" : rest.substr(slash + 1));
+  } else if (uri.rfind(kFile, 0) == 0) {
+    candidate = uri.substr(kFile.size());
+  } else {
+    candidate = fs::path(uri).is_absolute() ? fs::path(uri) : fs::path(urdf_dir) / uri;
   }
-  if (uri.rfind(kFile, 0) == 0) return uri.substr(kFile.size());
-  const std::filesystem::path path(uri);
-  if (path.is_absolute()) return uri;
-  return (std::filesystem::path(urdf_dir) / path).lexically_normal().string();
+  const fs::path resolved = Resolved(candidate);
+  bool inside = IsInside(resolved, Resolved(urdf_dir));
+  for (const auto& [name, dir] : package_dirs) inside = inside || IsInside(resolved, Resolved(dir));
+  std::error_code error;
+  if (!inside || !fs::is_regular_file(resolved, error)) throw std::runtime_error(kMeshNotFound);
+  return resolved.string();
 }
 
 namespace {

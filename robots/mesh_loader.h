@@ -9,9 +9,14 @@
 
 namespace locobench::robots {
 
-// A URDF mesh filename → a filesystem path. `package://NAME/rest` resolves against package_dirs[NAME];
-// `file://` and absolute paths are used as they are; other paths are relative to the URDF's folder.
-// Returns an empty string when a package is not known.
+// A URDF mesh filename → the regular file it names, inside the allowed roots: the URDF's folder and the package
+// folders. `package://NAME/rest` resolves against package_dirs[NAME], other relative paths against the URDF's folder;
+// absolute paths and `file://` URIs are taken as they are. The result, with symbolic links and `..` resolved, must be
+// a regular file under one of the roots: a URDF cannot make locobench read /etc/passwd. Throws std::runtime_error
+// naming an unknown package, and kMeshNotFound for a file that is missing or outside the roots alike, so that the
+// error does not tell whether a file exists elsewhere.
+inline constexpr const char* kMeshNotFound =
+    "no such mesh file inside the URDF's folder or a package folder (meshes elsewhere are refused)";
 std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
                            const std::map<std::string, std::string>& package_dirs);
 

@@ -4,13 +4,14 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <mutex>
-#include <sstream>
 
 #include "common/error.h"
+#include "common/input_file.h"
+#include "common/json_fields.h"
 #include "robots/mesh_loader.h"
 
 namespace locobench::robots {
@@ -24,23 +25,24 @@ class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    errors = errors || level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR;
   }
   std::string messages;
+  bool errors = false;
 };
 
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "", "cannot open the URDF file");
-  std::stringstream xml;
-  xml << file.rdbuf();
+  const std::string xml = ReadInputFile(path, "the URDF file");
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   CapturingHandler handler;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml.str());
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::useOutputHandler(previous);
-  if (!model) {
+  // urdfdom logs an error and drops the element for a value it cannot parse ("nan", "inf": a collision shape or an
+  // inertial silently gone) yet still returns the model: an error logged is a malformed file too.
+  if (!model || handler.errors) {
     throw InputError(path, "", "malformed URDF: " + (handler.messages.empty() ? "urdfdom rejected it" : handler.messages));
   }
   return model;
@@ -78,38 +80,85 @@ class TreeBuilder {
   UrdfTree Build(const urdf::ModelInterface& model) {
     const urdf::LinkConstSharedPtr root = model.getRoot();
     if (!root) throw InputError(path_, "", "the URDF has no root link");
+    CheckOneParentEach(model);
     tree_.links.push_back(Link{});
     tree_.links[0].name = root->name;
     contributions_.emplace_back();
-    Visit(*root, 0, Eigen::Isometry3d::Identity());
+    // Depth first with an explicit stack: a recursive walk overflowed the stack on chains of a few thousand links.
+    // Children are pushed in reverse so that they are taken in urdfdom's order, which fixes the q order.
+    std::vector<Pending> stack{Pending{root.get(), nullptr, 0, Eigen::Isometry3d::Identity()}};
+    while (!stack.empty()) {
+      const Pending next = stack.back();
+      stack.pop_back();
+      Visit(next, &stack);
+    }
     for (size_t i = 0; i < tree_.links.size(); ++i) Combine(i);
     return std::move(tree_);
   }
 
  private:
-  // Adds URDF link `urdf_link` to model link `owner`, whose frame sees it at X_OU.
-  void Visit(const urdf::Link& urdf_link, int owner, const Eigen::Isometry3d& X_OU) {
+  // A URDF link still to visit: reached through `joint` (null for the root) from model link `owner`, whose frame
+  // sees the joint (or, for the root, the link) at X_OJ.
+  struct Pending {
+    const urdf::Link* link;
+    const urdf::Joint* joint;
+    int owner;
+    Eigen::Isometry3d X_OJ;
+  };
+
+  // urdfdom accepts a link that is the child of two joints and lists it under both parents, so the walk would
+  // build its subtree twice (Go1 with one: 16 bodies, 14.98 kg).
+  void CheckOneParentEach(const urdf::ModelInterface& model) const {
+    std::map<std::string, std::string> parent_joint;
+    for (const auto& [name, joint] : model.joints_) {
+      const auto [it, inserted] = parent_joint.emplace(joint->child_link_name, name);
+      if (!inserted) {
+        throw InputError(path_, "link[" + joint->child_link_name + "]",
+                         "is the child of two joints, " + it->second + " and " + name +
+                             " (a URDF is a tree: each link has at most one parent joint)");
+      }
+    }
+  }
+
+  // Adds the pending link to the model: a movable joint starts a new model link, a fixed one merges it into its
+  // owner. Its children go onto `stack`.
+  void Visit(const Pending& pending, std::vector<Pending>* stack) {
+    const urdf::Link& urdf_link = *pending.link;
+    int owner = pending.owner;
+    Eigen::Isometry3d X_OU = pending.X_OJ;
+    if (pending.joint != nullptr && pending.joint->type != urdf::Joint::FIXED) {
+      owner = AddJoint(*pending.joint, urdf_link, pending.owner, pending.X_OJ);
+      X_OU = Eigen::Isometry3d::Identity();
+    }
     Link& link = tree_.links[static_cast<size_t>(owner)];
     if (urdf_link.name != link.name) link.merged_links.push_back(urdf_link.name);
     tree_.frames.push_back(Frame{urdf_link.name, owner, X_OU});
     AddInertial(urdf_link, owner, X_OU);
     for (const auto& collision : urdf_link.collision_array) {
+      CheckPose(collision->origin, "link[" + urdf_link.name + "].collision.origin");
       if (auto geometry = MakeGeometry(urdf_link.name, *collision->geometry, X_OU * ToIsometry(collision->origin), true)) {
         tree_.links[static_cast<size_t>(owner)].collisions.push_back(std::move(*geometry));
       }
     }
     for (const auto& visual : urdf_link.visual_array) {
+      CheckPose(visual->origin, "link[" + urdf_link.name + "].visual.origin");
       if (auto geometry = MakeGeometry(urdf_link.name, *visual->geometry, X_OU * ToIsometry(visual->origin), false)) {
         tree_.links[static_cast<size_t>(owner)].visuals.push_back(std::move(*geometry));
       }
     }
-    for (const auto& urdf_joint : urdf_link.child_joints) {
-      const urdf::LinkConstSharedPtr child = FindChild(urdf_link, urdf_joint->child_link_name);
-      const Eigen::Isometry3d X_OJ = X_OU * ToIsometry(urdf_joint->parent_to_joint_origin_transform);
-      if (urdf_joint->type == urdf::Joint::FIXED) {
-        Visit(*child, owner, X_OJ);
-        continue;
-      }
+    for (auto joint = urdf_link.child_joints.rbegin(); joint != urdf_link.child_joints.rend(); ++joint) {
+      const urdf::Joint& urdf_joint = **joint;
+      CheckPose(urdf_joint.parent_to_joint_origin_transform, "joint[" + urdf_joint.name + "].origin");
+      const urdf::LinkConstSharedPtr child = FindChild(urdf_link, urdf_joint.child_link_name);
+      stack->push_back(
+          Pending{child.get(), &urdf_joint, owner, X_OU * ToIsometry(urdf_joint.parent_to_joint_origin_transform)});
+    }
+  }
+
+  // A movable joint from model link `owner` (at X_OJ in its frame) to a new model link for `child`; its index.
+  int AddJoint(const urdf::Joint& urdf_joint_ref, const urdf::Link& child, int owner, const Eigen::Isometry3d& X_OJ) {
+    const urdf::Joint* urdf_joint = &urdf_joint_ref;
+    {  // (kept as a block: the joint's fields are read in one place)
       Joint joint;
       joint.name = urdf_joint->name;
       joint.parent_link = owner;
@@ -144,12 +193,27 @@ class TreeBuilder {
       joint.q_index = static_cast<int>(tree_.joints.size());
       tree_.joints.push_back(joint);
       Link child_link;
-      child_link.name = child->name;
+      child_link.name = child.name;
       child_link.parent_link = owner;
       child_link.joint = joint.q_index;
       tree_.links.push_back(std::move(child_link));
       contributions_.emplace_back();
-      Visit(*child, child_index, Eigen::Isometry3d::Identity());
+      return child_index;
+    }
+  }
+
+  void CheckPose(const urdf::Pose& pose, const std::string& field) const {
+    for (const double v : {pose.position.x, pose.position.y, pose.position.z, pose.rotation.x, pose.rotation.y,
+                           pose.rotation.z, pose.rotation.w}) {
+      if (!std::isfinite(v)) throw InputError(path_, field, "must be finite");
+    }
+  }
+
+  // A shape's size: finite and positive (urdfdom reads "nan" and "-1" without complaint; Bullet then drops the shape
+  // or builds an inside-out one, and the robot "stands" on nothing).
+  void CheckSize(double value, const std::string& field) const {
+    if (!(std::isfinite(value) && value > 0.0)) {
+      throw InputError(path_, field, "must be a finite positive size [m], got " + FormatNumber(value));
     }
   }
 
@@ -165,8 +229,16 @@ class TreeBuilder {
     if (!urdf_link.inertial) return;
     const urdf::Inertial& inertial = *urdf_link.inertial;
     const std::string field = "link[" + urdf_link.name + "].inertial";
-    if (!(inertial.mass >= 0.0)) {
-      throw InputError(path_, field + ".mass", "must be positive, got " + std::to_string(inertial.mass));
+    if (!(std::isfinite(inertial.mass) && inertial.mass >= 0.0)) {
+      throw InputError(path_, field + ".mass", "must be finite and not negative [kg], got " + FormatNumber(inertial.mass));
+    }
+    CheckPose(inertial.origin, field + ".origin");
+    for (const auto& [name, value] : {std::pair{"ixx", inertial.ixx}, std::pair{"ixy", inertial.ixy},
+                                      std::pair{"ixz", inertial.ixz}, std::pair{"iyy", inertial.iyy},
+                                      std::pair{"iyz", inertial.iyz}, std::pair{"izz", inertial.izz}}) {
+      if (!std::isfinite(value)) {
+        throw InputError(path_, field + ".inertia." + name, "must be finite [kg m²], got " + FormatNumber(value));
+      }
     }
     Eigen::Matrix3d I_U;
     I_U << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz,
@@ -210,6 +282,7 @@ class TreeBuilder {
 
   std::optional<Geometry> MakeGeometry(const std::string& link_name, const urdf::Geometry& urdf_geometry,
                                        const Eigen::Isometry3d& X_LG, bool is_collision) {
+    const std::string field = "link[" + link_name + "]." + (is_collision ? "collision" : "visual");
     Geometry geometry;
     geometry.X_LG = X_LG;
     geometry.source_link = link_name;
@@ -217,11 +290,13 @@ class TreeBuilder {
       case urdf::Geometry::SPHERE:
         geometry.kind = Geometry::Kind::kSphere;
         geometry.radius_m = static_cast<const urdf::Sphere&>(urdf_geometry).radius;
+        CheckSize(geometry.radius_m, field + ".sphere.radius");
         return geometry;
       case urdf::Geometry::BOX: {
         const auto& dim = static_cast<const urdf::Box&>(urdf_geometry).dim;
         geometry.kind = Geometry::Kind::kBox;
         geometry.box_size_m = Eigen::Vector3d(dim.x, dim.y, dim.z);
+        for (int k = 0; k < 3; ++k) CheckSize(geometry.box_size_m[k], field + ".box.size[" + std::to_string(k) + "]");
         return geometry;
       }
       case urdf::Geometry::CYLINDER: {
@@ -229,23 +304,38 @@ class TreeBuilder {
         geometry.kind = Geometry::Kind::kCylinder;
         geometry.radius_m = cylinder.radius;
         geometry.length_m = cylinder.length;
+        CheckSize(geometry.radius_m, field + ".cylinder.radius");
+        CheckSize(geometry.length_m, field + ".cylinder.length");
         return geometry;
       }
       case urdf::Geometry::MESH: {
         const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
         geometry.kind = Geometry::Kind::kMesh;
         geometry.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-        geometry.mesh_path = ResolveMeshUri(mesh.filename, urdf_dir_, package_dirs_);
-        const std::string field =
-            "link[" + link_name + "]." + (is_collision ? "collision" : "visual") + ".mesh[" + mesh.filename + "]";
-        if (!is_collision && !load_visuals_) return geometry;
+        geometry.mesh_uri = mesh.filename;
+        const std::string mesh_field = field + ".mesh[" + mesh.filename + "]";
+        // A negative scale mirrors a mesh (URDFs use it for left/right parts); zero flattens it to nothing.
+        for (int k = 0; k < 3; ++k) {
+          if (!(std::isfinite(geometry.mesh_scale[k]) && geometry.mesh_scale[k] != 0.0)) {
+            throw InputError(path_, mesh_field + ".scale[" + std::to_string(k) + "]",
+                             "must be finite and not zero, got " + FormatNumber(geometry.mesh_scale[k]));
+          }
+        }
+        if (!is_collision && !load_visuals_) {
+          // Not read now: a replay that draws it later skips it with a warning when the path is empty.
+          try {
+            geometry.mesh_path = ResolveMeshUri(mesh.filename, urdf_dir_, package_dirs_);
+          } catch (const std::runtime_error&) {
+          }
+          return geometry;
+        }
         try {
-          if (geometry.mesh_path.empty()) throw std::runtime_error("unknown package (pass --package NAME=DIR)");
+          geometry.mesh_path = ResolveMeshUri(mesh.filename, urdf_dir_, package_dirs_);
           std::vector<Eigen::Vector3d> vertices = LoadMeshVertices(geometry.mesh_path, geometry.mesh_scale);
           if (is_collision) geometry.mesh_vertices_G = std::move(vertices);
         } catch (const std::runtime_error& error) {
-          if (is_collision) throw InputError(path_, field, error.what());
-          warn_(path_ + ": " + field + ": " + error.what() + " (visual mesh skipped)");
+          if (is_collision) throw InputError(path_, mesh_field, error.what());
+          warn_(path_ + ": " + mesh_field + ": " + error.what() + " (visual mesh skipped)");
           return std::nullopt;
         }
         return geometry;

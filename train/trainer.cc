@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/random.h"
 #include "reports/atomic_file.h"
@@ -319,7 +320,8 @@ void TrainingRun::PlotCurves() const {
 
 std::vector<json> ReadLog(const std::string& path, std::int64_t before_iteration) {
   std::vector<json> lines;
-  std::ifstream in(path);
+  if (!std::filesystem::exists(path)) return lines;
+  std::istringstream in(ReadInputFile(path, "the training log"));
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty()) continue;

@@ -7,14 +7,14 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <sstream>
 #include <unordered_map>
 
+#include "common/checked_size.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "policies/neural/vector_math.h"
 
 namespace locobench::policies::neural {
@@ -44,16 +44,24 @@ std::string SupportedList() {
   return list;
 }
 
-std::int64_t Numel(const Shape& shape) {
-  std::int64_t n = 1;
-  for (std::int64_t d : shape) n *= d;
-  return n;
-}
-
 std::string ShapeString(const Shape& shape) {
   std::string s = "[";
   for (size_t k = 0; k < shape.size(); ++k) s += (k ? ", " : "") + std::to_string(shape[k]);
   return s + "]";
+}
+
+// A shape no tensor may have: a negative dim, or more than kMaxTensorElements values. Thrown where the shape is
+// computed (Numel knows no file or node) and turned into an InputError naming the node or tensor.
+struct ShapeTooLarge : std::runtime_error {
+  explicit ShapeTooLarge(const Shape& shape)
+      : std::runtime_error("shape " + ShapeString(shape) + " has a negative dim or more than " +
+                           std::to_string(OnnxModel::kMaxTensorElements) + " elements (the 1 GiB limit per tensor)") {}
+};
+
+std::int64_t Numel(const Shape& shape) {
+  const std::optional<std::int64_t> n = CheckedProduct(shape, OnnxModel::kMaxTensorElements);
+  if (!n) throw ShapeTooLarge(shape);
+  return *n;
 }
 
 // Evaluation context for error messages: which model, which node.
@@ -469,9 +477,9 @@ void EvalClip(const NodeContext& ctx, int opset, const std::vector<const Tensor*
   Unary(ctx, in[0], out, [lo, hi](float v) { return std::min(std::max(v, lo), hi); });
 }
 
-void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node, const std::vector<const Tensor*>& in,
-              const std::vector<Tensor*>& outs) {
-  const NodeContext ctx{source, node};
+void EvalNodeUnchecked(const NodeContext& ctx, int opset, const std::vector<const Tensor*>& in,
+                       const std::vector<Tensor*>& outs) {
+  const OnnxModel::Node& node = ctx.node;
   using Op = OnnxModel::Op;
   Tensor* out = outs[0];
   switch (node.op) {
@@ -546,6 +554,16 @@ void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node,
   }
 }
 
+void EvalNode(const std::string& source, int opset, const OnnxModel::Node& node, const std::vector<const Tensor*>& in,
+              const std::vector<Tensor*>& outs) {
+  const NodeContext ctx{source, node};
+  try {
+    EvalNodeUnchecked(ctx, opset, in, outs);
+  } catch (const ShapeTooLarge& error) {
+    ctx.Fail(error.what());
+  }
+}
+
 // ---- Parsing -------------------------------------------------------------------------------------------------------
 
 template <typename T>
@@ -561,7 +579,12 @@ Tensor ParseTensor(const onnx::TensorProto& proto, const std::string& source, co
   }
   Tensor t;
   t.shape.assign(proto.dims().begin(), proto.dims().end());
-  const std::int64_t n = Numel(t.shape);
+  std::int64_t n = 0;
+  try {
+    n = Numel(t.shape);
+  } catch (const ShapeTooLarge& error) {
+    throw InputError(source, field, "tensor '" + proto.name() + "': " + error.what());
+  }
   switch (proto.data_type()) {
     case onnx::TensorProto::FLOAT:
       t.type = Tensor::Type::kFloat;
@@ -622,7 +645,17 @@ TensorInfo ParseValueInfo(const onnx::ValueInfoProto& info, const std::string& s
     throw InputError(source, field, "'" + t.name + "' has element type " + std::to_string(tensor_type.elem_type()) +
                                         "; graph inputs and outputs must be float32");
   }
-  for (const auto& dim : tensor_type.shape().dim()) t.shape.push_back(dim.has_dim_value() ? dim.dim_value() : -1);
+  for (const auto& dim : tensor_type.shape().dim()) {
+    if (dim.has_dim_value() && dim.dim_value() < 0) {
+      throw InputError(source, field, "'" + t.name + "' has a negative dim " + std::to_string(dim.dim_value()));
+    }
+    t.shape.push_back(dim.has_dim_value() ? dim.dim_value() : -1);
+  }
+  Shape known = t.shape;  // a symbolic dim is 1 here, as in TensorInfo::numel
+  for (std::int64_t& d : known) d = d < 0 ? 1 : d;
+  if (!CheckedProduct(known, OnnxModel::kMaxTensorElements)) {
+    throw InputError(source, field, "'" + t.name + "': " + ShapeTooLarge(t.shape).what());
+  }
   return t;
 }
 
@@ -651,11 +684,7 @@ int OnnxModel::FindOutput(const std::string& name) const {
 }
 
 std::shared_ptr<const OnnxModel> OnnxModel::Load(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, "", "cannot open the ONNX file");
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  return FromBytes(bytes.str(), path);
+  return FromBytes(ReadInputFile(path, "the ONNX file"), path);
 }
 
 std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, const std::string& source) {

@@ -15,6 +15,9 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 constexpr int kSchemaVersion = 1;
+// Network inputs per policy: real ones have 48–235 (a 187-point scan and a few frames of history); 2^20 floats
+// keeps every buffer built from the spec small and every int size exact.
+constexpr std::int64_t kMaxObservationSize = std::int64_t{1} << 20;
 
 // A number (one value for every component) or an array of `size` numbers.
 Eigen::VectorXd NumberOrVector(const JsonValue& v, int size) {
@@ -96,6 +99,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
   if (const auto v = f.Optional("default_joint_positions")) spec.default_joint_positions = JointVector(*v, spec.joints);
   if (const auto v = f.Optional("height_scan_size")) spec.height_scan_size = static_cast<int>(v->Integer(Range{1, 1e5}));
 
+  std::int64_t observation_size = 0;
   const JsonValue obs = f.Required("observation");
   if (obs.ArraySize() == 0) obs.Fail("must be a non-empty array of terms");
   for (size_t k = 0; k < obs.json().size(); ++k) {
@@ -131,6 +135,15 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
       if (!(term.clip_lo < term.clip_hi)) c->Fail("needs lo < hi");
     }
     if (const auto v = t.Optional("history")) term.history = static_cast<int>(v->Integer(Range{1, 1000}));
+    // Sizes come from the file (joints, height_scan_size, history): summed in 64 bits and bounded, so the int sizes
+    // the spec hands out (total_size, observation_size) cannot wrap.
+    observation_size += std::int64_t{term.size} * term.history;
+    if (observation_size > kMaxObservationSize) {
+      t.Fail(t.Has("history") ? "history" : "term",
+             "brings the observation to " + std::to_string(observation_size) + " values (" + name + ": " +
+                 std::to_string(term.size) + " × history " + std::to_string(term.history) + "); the limit is " +
+                 std::to_string(kMaxObservationSize));
+    }
     spec.observation.push_back(term);
   }
 

@@ -181,7 +181,9 @@ TEST(RobotLoaderTest, TruncatedUrdfIsAnErrorNamingTheFile) {
 TEST(RobotLoaderTest, NegativeMassIsAnErrorNamingLinkAndField) {
   const std::string path = WriteTemp("negative_mass.urdf", TinyUrdf("-2"));
   const std::string message = LoadError(path);
-  EXPECT_NE(message.find(path + ": link[base].inertial.mass: must be positive"), std::string::npos) << message;
+  EXPECT_NE(message.find(path + ": link[base].inertial.mass: must be finite and not negative [kg], got -2"),
+            std::string::npos)
+      << message;
 }
 
 TEST(RobotLoaderTest, NonPositiveDefiniteInertiaIsAnError) {
@@ -196,7 +198,7 @@ TEST(RobotLoaderTest, MissingCollisionMeshIsAnErrorNamingTheMesh) {
   const std::string path = WriteTemp("missing_mesh.urdf", TinyUrdf("2", "meshes/nowhere.stl"));
   const std::string message = LoadError(path);
   EXPECT_NE(message.find("link[arm].collision.mesh[meshes/nowhere.stl]"), std::string::npos) << message;
-  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+  EXPECT_NE(message.find("no such mesh file"), std::string::npos) << message;
 }
 
 TEST(RobotLoaderTest, UnknownPackageIsAnErrorForCollisionMeshes) {

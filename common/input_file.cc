@@ -1,0 +1,71 @@
+#include "common/input_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "common/error.h"
+
+namespace locobench {
+namespace {
+
+std::string KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+void CheckStat(const struct stat& st, const std::string& path, const std::string& what) {
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "", what + " must be a regular file, not " + KindOf(st.st_mode));
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxInputFileBytes) {
+    throw InputError(path, "", what + " is larger than the 1 GiB limit for inputs (" + std::to_string(st.st_size) +
+                                   " bytes)");
+  }
+}
+
+[[noreturn]] void ThrowOpenError(int error, const std::string& path, const std::string& what) {
+  throw InputError(path, "", "cannot open " + what + " (" + std::strerror(error) + ")");
+}
+
+// Closes the descriptor on every path out.
+struct Descriptor {
+  int fd;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string ReadInputFile(const std::string& path, const std::string& what) {
+  // O_NONBLOCK: opening a FIFO without a writer would otherwise wait for one; fstat then refuses it.
+  const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (file.fd < 0) ThrowOpenError(errno, path, what);
+  struct stat st {};
+  if (::fstat(file.fd, &st) != 0) ThrowOpenError(errno, path, what);
+  CheckStat(st, path, what);
+  std::string bytes(static_cast<size_t>(st.st_size), '\0');
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::read(file.fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(path, "", "cannot read " + what + " (" + std::strerror(errno) + ")");
+    if (n == 0) break;  // shrank while being read: what is there
+    done += static_cast<size_t>(n);
+  }
+  bytes.resize(done);
+  return bytes;
+}
+
+void CheckInputFile(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) ThrowOpenError(errno, path, what);
+  CheckStat(st, path, what);
+}
+
+}  // namespace locobench
