@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 
 #ifndef LOCOBENCH_SOURCE_DIR
@@ -23,6 +24,7 @@ std::string DataRoot() {
 std::string ResolveSuiteArgument(const std::string& argument) {
   namespace fs = std::filesystem;
   if (fs::is_regular_file(argument)) return argument;
+  if (fs::exists(argument)) CheckInputFile(argument, "the suite file");  // a FIFO, a device: say what it is
   const fs::path suites = fs::path(DataRoot()) / "suites";
   const bool bare_name = argument.find('/') == std::string::npos && fs::path(argument).extension().empty();
   if (bare_name && !argument.empty() && fs::is_regular_file(suites / (argument + ".json"))) {

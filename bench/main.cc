@@ -1,5 +1,6 @@
 // locobench: the command line. Each subcommand lives in bench/<name>_command.cc.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "bench/build_info.h"
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const locobench::InputError& error) {
     std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& error) {
+    // A path the user gave that cannot be made or written (--out under a regular file, no permission): bad input.
+    std::cerr << "error: " << error.path1().string() << ": " << error.code().message() << " (" << error.what() << ")\n";
     return 2;
   } catch (const std::exception& error) {
     std::cerr << "internal error: " << error.what() << "\n";

@@ -6,11 +6,13 @@
 #include <tuple>
 
 #include "bench/command.h"
-#include "policies/builtin/builtin_policy.h"
+#include "common/checked_size.h"
 #include "common/error.h"
 #include "common/json_fields.h"
 #include "common/random.h"
+#include "common/utf8.h"
 #include "episodes/setup_json.h"
+#include "policies/builtin/builtin_policy.h"
 
 namespace locobench::bench {
 namespace {
@@ -76,6 +78,18 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   return ref;
 }
 
+// ResolveTerrain's errors name a field of the spec alone; in a suite they belong to the terrain entry at `path`.
+terrains::ResolvedTerrain ResolveInSuite(const terrains::TerrainSpec& spec, const std::string& file,
+                                         const std::string& path) {
+  try {
+    return terrains::ResolveTerrain(spec);
+  } catch (const InputError& error) {
+    // what() is "field: message" (ResolveTerrain names no file).
+    const std::string message = std::string(error.what()).substr(error.field().empty() ? 0 : error.field().size() + 2);
+    throw InputError(file, error.field().empty() ? path : FieldPath(path, error.field()), message);
+  }
+}
+
 TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::string& path) {
   // "name" and "difficulties" are the suite's own fields; the rest is a terrain spec (terrains/terrain_registry.h).
   json spec_json = j;
@@ -105,11 +119,7 @@ TerrainEntry ParseTerrain(const json& j, const std::string& file, const std::str
   for (double d : entry.difficulties) {  // checks every parameter of every difficulty before anything runs
     terrains::TerrainSpec spec = entry.spec;
     spec.difficulty = d;
-    try {
-      terrains::ResolveTerrain(spec);
-    } catch (const InputError& error) {
-      throw InputError(file, path + (error.field().empty() ? "" : "." + error.field()), error.what());
-    }
+    ResolveInSuite(spec, file, path);
   }
   return entry;
 }
@@ -162,14 +172,14 @@ std::vector<std::uint64_t> ParseSeeds(const JsonFields& f) {
     const auto count = static_cast<std::uint64_t>(s.Number("count", 1, 1, 1e6));
     for (std::uint64_t i = 0; i < count; ++i) out.push_back(first + i);
   } else if (seeds.is_array() && !seeds.empty()) {
+    std::set<std::uint64_t> seen;  // (a pairwise check took minutes for a long list)
     for (size_t i = 0; i < seeds.size(); ++i) {
       if (!seeds[i].is_number_integer() || seeds[i].get<std::int64_t>() < 0) {
         f.Fail(IndexedPath("seeds", i), "must be a non-negative integer");
       }
       out.push_back(seeds[i].get<std::uint64_t>());
-      for (size_t k = 0; k + 1 < out.size(); ++k) {
-        if (out[k] == out.back()) f.Fail(IndexedPath("seeds", i), "repeats seed " + std::to_string(out.back()));
-      }
+      if (!seen.insert(out.back()).second)
+        f.Fail(IndexedPath("seeds", i), "repeats seed " + std::to_string(out.back()));
     }
   } else {
     f.Fail("seeds", "must be a count N (seeds 0 … N−1), a non-empty array of integers or {\"first\": N, \"count\": M}");
@@ -202,6 +212,41 @@ std::string RobotLabel(const std::string& robot) {
   const fs::path folder = normal.filename() == "robot.json" ? normal.parent_path() : normal;
   const std::string name = (folder.filename().empty() ? folder.parent_path() : folder).filename().string();
   return name.empty() || name == "." || name == ".." ? robot : name;
+}
+
+// Episodes per suite at most (robot-policy pairs × terrain levels × sweep points × commands × seeds), checked when
+// the suite is read: 10⁶ nightly-sized episodes are ~73 CPU-hours (the nightly's 1000 took 4 min 23 s of CPU,
+// docs/performance.md), far beyond one run; larger studies are several suites.
+constexpr std::int64_t kMaxSuiteEpisodes = 1000000;
+
+// Counted before anything is expanded: a suite of 10⁹ episodes grew to 2 GB of episode specs before bad_alloc.
+void CheckEpisodeCount(const JsonFields& f, const Suite& suite) {
+  std::int64_t robot_policy_pairs = 0, terrain_levels = 0, sweep_points = suite.sweeps.empty() ? 1 : 0;
+  for (const std::string& robot : suite.robots) {
+    for (const PolicyRef& policy : suite.policies) robot_policy_pairs += policy.RunsOn(robot);
+  }
+  for (const TerrainEntry& entry : suite.terrains)
+    terrain_levels += static_cast<std::int64_t>(entry.difficulties.size());
+  for (const Sweep& sweep : suite.sweeps) sweep_points += static_cast<std::int64_t>(sweep.values.size());
+  const std::pair<const char*, std::int64_t> factors[] = {
+      {"policies", robot_policy_pairs},
+      {"terrains", terrain_levels},
+      {"sweeps", sweep_points},
+      {"commands", static_cast<std::int64_t>(suite.commands.size())},
+      {"seeds", static_cast<std::int64_t>(suite.seeds.size())}};
+  std::vector<std::int64_t> sizes;
+  for (const auto& [name, size] : factors) sizes.push_back(size);
+  if (CheckedProduct(sizes, kMaxSuiteEpisodes)) return;
+  const auto largest = std::max_element(std::begin(factors), std::end(factors),
+                                        [](const auto& a, const auto& b) { return a.second < b.second; });
+  double episodes = 1.0;
+  for (const std::int64_t size : sizes) episodes *= static_cast<double>(size);
+  f.Fail(largest->first, "the suite expands to " + FormatNumber(episodes) + " episodes (" +
+                             std::to_string(robot_policy_pairs) + " robot-policy pairs × " +
+                             std::to_string(terrain_levels) + " terrain levels × " + std::to_string(sweep_points) +
+                             " sweep points × " + std::to_string(suite.commands.size()) + " commands × " +
+                             std::to_string(suite.seeds.size()) + " seeds); the limit is " +
+                             std::to_string(kMaxSuiteEpisodes) + " per suite: split it into several suites");
 }
 
 // See suite.h (CommandReach): grows default-sized tiles to fit the commands, refuses set sizes that do not.
@@ -237,10 +282,12 @@ Suite ParseSuite(const json& doc, const std::string& file) {
                {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
                 "episode_length_s", "settle_window_s", "physics", "initial", "randomisation", "gait", "traces",
                 "trace_rate_hz", "plots", "sweeps"});
-  if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "unsupported version (this build reads 1)");
+  if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1)
+    f.Fail("schema_version", "unsupported version (this build reads 1)");
   Suite suite;
   suite.file = file;
   suite.name = f.Get<std::string>("name", fs::path(file).stem().string());
+  CheckUtf8(suite.name, file, "name");  // (from the file's name when not given)
   // The name becomes results/<name>: it must stay one directory name there.
   if (suite.name.empty() || suite.name.size() > 100 || suite.name == "." || suite.name == ".." ||
       suite.name.find_first_of("/\\") != std::string::npos ||
@@ -354,6 +401,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.sweeps = ParseSweeps(f.At("sweeps"), file, specs, difficulties, suite.randomisation.push_interval_s);
   }
 
+  CheckEpisodeCount(f, suite);
   FitTilesToCommands(f, &suite);
 
   // The resolved suite, as results.json records it.
@@ -373,7 +421,8 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   // Which ground each terrain had (stepped types: exact unless the suite asked for the heightfield).
   for (size_t i = 0; i < suite.terrains.size(); ++i) {
     const TerrainEntry& entry = suite.terrains[i];
-    r["terrains"][i]["ground"] = terrains::ResolveTerrain(entry.spec).ground;
+    // Resolved again: FitTilesToCommands may have grown the tile past the sample limit.
+    r["terrains"][i]["ground"] = ResolveInSuite(entry.spec, file, IndexedPath("terrains", i)).ground;
     if (entry.spec.length_m > 0) r["terrains"][i]["length_m"] = entry.spec.length_m;
     if (entry.spec.width_m > 0) r["terrains"][i]["width_m"] = entry.spec.width_m;
   }

@@ -23,8 +23,8 @@ std::string KindOf(mode_t mode) {
 void CheckStat(const struct stat& st, const std::string& path, const std::string& what) {
   if (!S_ISREG(st.st_mode)) throw InputError(path, "", what + " must be a regular file, not " + KindOf(st.st_mode));
   if (static_cast<std::uint64_t>(st.st_size) > kMaxInputFileBytes) {
-    throw InputError(path, "", what + " is larger than the 1 GiB limit for inputs (" + std::to_string(st.st_size) +
-                                   " bytes)");
+    throw InputError(path, "",
+                     what + " is larger than the 1 GiB limit for inputs (" + std::to_string(st.st_size) + " bytes)");
   }
 }
 

@@ -13,11 +13,66 @@ std::string FormatNumber(double value) {
   return std::string(buffer, result.ptr);
 }
 
+namespace {
+
+// Follows the field path while nlohmann's parser reads, so that a parse error (1e400, which no double holds, or a
+// syntax error) names the field it is in, as every other error does.
+class FieldPathTracker : public nlohmann::json::json_sax_t {
+ public:
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(std::int64_t) override { return Value(); }
+  bool number_unsigned(std::uint64_t) override { return Value(); }
+  bool number_float(double, const std::string&) override { return Value(); }
+  bool string(std::string&) override { return Value(); }
+  bool binary(nlohmann::json::binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override { return Push(false); }
+  bool key(std::string& key) override {
+    levels_.back().key = key;
+    return true;
+  }
+  bool end_object() override { return Pop(); }
+  bool start_array(std::size_t) override { return Push(true); }
+  bool end_array() override { return Pop(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+  // The field the parser was in: "terrains[2].difficulty".
+  std::string Path() const {
+    std::string path;
+    for (const Level& level : levels_) path = level.array ? IndexedPath(path, level.index) : FieldPath(path, level.key);
+    return path;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    std::size_t index = 0;
+    std::string key;
+  };
+  bool Value() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return true;
+  }
+  bool Push(bool array) {
+    levels_.push_back(Level{array});
+    return true;
+  }
+  bool Pop() {
+    levels_.pop_back();
+    return Value();
+  }
+  std::vector<Level> levels_;
+};
+
+}  // namespace
+
 nlohmann::json ParseJson(const std::string& text, const std::string& source) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
-    throw InputError(source, "", std::string("not valid JSON: ") + error.what());
+    FieldPathTracker tracker;
+    nlohmann::json::sax_parse(text, &tracker);  // stops at the same error
+    throw InputError(source, tracker.Path(), std::string("not valid JSON: ") + error.what());
   }
 }
 

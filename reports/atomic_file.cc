@@ -42,8 +42,6 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
-std::string ReadFileToString(const std::string& path) {
-  return ReadInputFile(path, "the file");
-}
+std::string ReadFileToString(const std::string& path) { return ReadInputFile(path, "the file"); }
 
 }  // namespace locobench::reports

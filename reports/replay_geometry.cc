@@ -34,13 +34,13 @@ ReplayPart PartOf(const robots::Geometry& g, std::vector<std::string>* warnings)
   try {
     // The runner loads robots without their visual meshes (they are not simulated): read the file here.
     if (g.mesh_path.empty()) {
-      throw std::runtime_error("not resolved (missing, outside the URDF's folder and packages, or an unknown package)");
+      throw std::runtime_error("not found (missing, outside the URDF's folder and packages, or an unknown package)");
     }
     const robots::TriangleMesh mesh = robots::LoadMeshTriangles(g.mesh_path, g.mesh_scale);
     for (const Eigen::Vector3d& v : mesh.vertices) part.vertices_L.push_back(ToFloat(v));
     part.triangles = mesh.triangles;
   } catch (const std::exception& error) {
-    warnings->push_back(g.source_link + ": mesh " + g.mesh_uri + ": " + error.what());
+    warnings->push_back(g.source_link + ": mesh " + g.mesh_path + ": " + error.what());
   }
   return part;
 }

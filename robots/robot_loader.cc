@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/json_fields.h"
+#include "common/utf8.h"
 #include "robots/kinematics.h"
 #include "robots/urdf_import.h"
 
@@ -40,13 +41,14 @@ RobotJson ReadRobotJson(const std::string& path) {
                      {"schema_version", "name", "urdf", "package_dirs", "base_link", "foot_links",
                       "default_joint_angles_rad", "effort_limits_nm", "pd_gains", "nominal_base_height_m",
                       "spawn_base_height_m", "gravity_compensation", "termination"});
-  const int version = f.Get<int>("schema_version", 1);
+  const std::int64_t version = f.Has("schema_version") ? f.Required("schema_version").Integer() : 1;
   if (version != 1) throw InputError(path, "schema_version", "unsupported version " + std::to_string(version));
 
   RobotJson out;
   const fs::path dir = fs::path(path).parent_path();
   out.config.robot_json_path = fs::absolute(path).lexically_normal().string();
   out.config.name = f.Get<std::string>("name", dir.filename().string());
+  CheckUtf8(out.config.name, path, "name");
   const std::string urdf = f.Get<std::string>("urdf", "");
   if (urdf.empty()) throw InputError(path, "urdf", "is required");
   out.config.urdf_path = fs::absolute(dir / urdf).lexically_normal().string();
@@ -57,28 +59,34 @@ RobotJson ReadRobotJson(const std::string& path) {
   const auto feet = f.Get<std::vector<std::string>>("foot_links", {});
   if (!feet.empty() && feet.size() != 4) throw InputError(path, "foot_links", "needs 4 names (FL, FR, RL, RR)");
   for (size_t i = 0; i < feet.size(); ++i) out.config.foot_frames[i] = feet[i];
-  out.default_joint_angles_rad = f.Get<std::map<std::string, double>>("default_joint_angles_rad", {});
-  out.effort_limits_nm = f.Get<std::map<std::string, double>>("effort_limits_nm", {});
+  // Bounds far outside any legged robot's, so that a typo or an overflowing number is an error here rather than a
+  // robot that explodes or never terminates: a default angle within a turn (and the joint's limits, Resolve), an
+  // actuator up to 10⁵ N·m, gains up to 10⁶, heights up to 10 m.
+  const auto numbers_by_name = [&](const char* key, Range range) {
+    std::map<std::string, double> out;
+    if (!f.Has(key)) return out;
+    const JsonFields map(f.At(key), path, key);
+    for (const auto& [name, value] : map.object().items()) out[name] = map.Required(name).Number(range);
+    return out;
+  };
+  out.default_joint_angles_rad = numbers_by_name("default_joint_angles_rad", Range{-2 * M_PI, 2 * M_PI});
+  out.effort_limits_nm = numbers_by_name("effort_limits_nm", Range{1e-9, 1e5});
   if (f.Has("pd_gains")) {
     const JsonFields gains(f.At("pd_gains"), path, "pd_gains", {"kp", "kd"});
-    out.kp = gains.Get<double>("kp", out.kp);
-    out.kd = gains.Get<double>("kd", out.kd);
-    if (!(out.kp >= 0.0)) throw InputError(path, "pd_gains.kp", "must be non-negative");
-    if (!(out.kd >= 0.0)) throw InputError(path, "pd_gains.kd", "must be non-negative");
+    out.kp = gains.Number("kp", out.kp, 0.0, 1e6);
+    out.kd = gains.Number("kd", out.kd, 0.0, 1e6);
   }
   RobotConfig& c = out.config;
   out.has_nominal_height = f.Has("nominal_base_height_m");
   out.has_spawn_height = f.Has("spawn_base_height_m");
-  c.nominal_base_height_m = f.Get<double>("nominal_base_height_m", c.nominal_base_height_m);
-  c.spawn_base_height_m = f.Get<double>("spawn_base_height_m", c.spawn_base_height_m);
-  if (!(c.nominal_base_height_m > 0.0)) throw InputError(path, "nominal_base_height_m", "must be positive");
-  if (!(c.spawn_base_height_m > 0.0)) throw InputError(path, "spawn_base_height_m", "must be positive");
+  c.nominal_base_height_m = f.Number("nominal_base_height_m", c.nominal_base_height_m, 1e-3, 10.0);
+  c.spawn_base_height_m = f.Number("spawn_base_height_m", c.spawn_base_height_m, 1e-3, 10.0);
   c.gravity_compensation = f.Get<bool>("gravity_compensation", false);
   if (f.Has("termination")) {
     const JsonFields t(f.At("termination"), path, "termination", {"contact_links", "max_tilt_rad", "min_base_height_m"});
     c.termination.contact_links = t.Get<std::vector<std::string>>("contact_links", {});
-    c.termination.max_tilt_rad = t.Get<double>("max_tilt_rad", c.termination.max_tilt_rad);
-    c.termination.min_base_height_m = t.Get<double>("min_base_height_m", c.termination.min_base_height_m);
+    c.termination.max_tilt_rad = t.Number("max_tilt_rad", c.termination.max_tilt_rad, 0.0, M_PI);
+    c.termination.min_base_height_m = t.Number("min_base_height_m", c.termination.min_base_height_m, -10.0, 10.0);
   }
   return out;
 }
@@ -149,7 +157,14 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
   };
   config.default_q = Eigen::VectorXd::Zero(nq);
   for (const auto& [name, angle] : robot_json.default_joint_angles_rad) {
-    config.default_q[joint_index(name, "default_joint_angles_rad")] = angle;
+    const int q = joint_index(name, "default_joint_angles_rad");
+    const Joint& joint = tree.joints[static_cast<size_t>(q)];
+    if (!(angle >= joint.lower && angle <= joint.upper)) {
+      throw InputError(file, "default_joint_angles_rad." + name,
+                       FormatNumber(angle) + " rad is outside the joint's limits [" + FormatNumber(joint.lower) + ", " +
+                           FormatNumber(joint.upper) + "]");
+    }
+    config.default_q[q] = angle;
   }
   config.kp = Eigen::VectorXd::Constant(nq, robot_json.kp);
   config.kd = Eigen::VectorXd::Constant(nq, robot_json.kd);
@@ -195,6 +210,7 @@ RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const Load
   robot_json.config = std::move(config);
   robot_json.config.urdf_path = fs::absolute(urdf_path).lexically_normal().string();
   if (robot_json.config.name.empty()) robot_json.config.name = fs::path(urdf_path).stem().string();
+  CheckUtf8(robot_json.config.name, urdf_path, "name (the file's name)");
   return Build(std::move(robot_json), options);
 }
 

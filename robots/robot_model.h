@@ -25,8 +25,7 @@ struct Geometry {
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();     // full edge lengths (box)
   double radius_m = 0.0;                                    // sphere, cylinder
   double length_m = 0.0;                                    // cylinder, along G's z axis
-  std::string mesh_uri;                                     // as the URDF names it (mesh)
-  std::string mesh_path;  // resolved absolute path (mesh); empty for a visual mesh not loaded that did not resolve
+  std::string mesh_path;                                    // resolved absolute path (mesh)
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
   std::vector<Eigen::Vector3d> mesh_vertices_G;             // scaled vertices in G [m] (collision meshes only)
   std::string source_link;  // URDF link this geometry was declared on (differs from the owner after merging)

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/json_fields.h"
+#include "common/utf8.h"
 #include "robots/mesh_loader.h"
 
 namespace locobench::robots {
@@ -124,6 +125,8 @@ class TreeBuilder {
   // owner. Its children go onto `stack`.
   void Visit(const Pending& pending, std::vector<Pending>* stack) {
     const urdf::Link& urdf_link = *pending.link;
+    CheckUtf8(urdf_link.name, path_, "link[" + urdf_link.name + "]");
+    if (pending.joint != nullptr) CheckUtf8(pending.joint->name, path_, "joint[" + pending.joint->name + "]");
     int owner = pending.owner;
     Eigen::Isometry3d X_OU = pending.X_OJ;
     if (pending.joint != nullptr && pending.joint->type != urdf::Joint::FIXED) {
@@ -156,50 +159,53 @@ class TreeBuilder {
   }
 
   // A movable joint from model link `owner` (at X_OJ in its frame) to a new model link for `child`; its index.
-  int AddJoint(const urdf::Joint& urdf_joint_ref, const urdf::Link& child, int owner, const Eigen::Isometry3d& X_OJ) {
-    const urdf::Joint* urdf_joint = &urdf_joint_ref;
-    {  // (kept as a block: the joint's fields are read in one place)
-      Joint joint;
-      joint.name = urdf_joint->name;
-      joint.parent_link = owner;
-      joint.X_PJ = X_OJ;
-      joint.axis_J = Eigen::Vector3d(urdf_joint->axis.x, urdf_joint->axis.y, urdf_joint->axis.z);
-      const std::string field = "joint[" + joint.name + "]";
-      if (joint.axis_J.norm() < 1e-12) throw InputError(path_, field + ".axis", "must not be zero");
-      joint.axis_J.normalize();
-      switch (urdf_joint->type) {
-        case urdf::Joint::REVOLUTE: joint.type = JointType::kRevolute; break;
-        case urdf::Joint::CONTINUOUS: joint.type = JointType::kContinuous; break;
-        case urdf::Joint::PRISMATIC: joint.type = JointType::kPrismatic; break;
-        default:
-          throw InputError(path_, field + ".type", "only revolute, continuous, prismatic and fixed joints are supported");
-      }
-      joint.lower = -kInf;
-      joint.upper = kInf;
-      joint.effort_limit = kInf;
-      joint.velocity_limit = kInf;
-      if (const auto& limits = urdf_joint->limits) {
-        if (joint.type != JointType::kContinuous) {
-          joint.lower = limits->lower;
-          joint.upper = limits->upper;
-          if (joint.lower > joint.upper) throw InputError(path_, field + ".limit", "lower is above upper");
-        }
-        // URDF uses effort 0 / velocity 0 for "not given".
-        if (limits->effort > 0.0) joint.effort_limit = limits->effort;
-        if (limits->velocity > 0.0) joint.velocity_limit = limits->velocity;
-      }
-      const int child_index = static_cast<int>(tree_.links.size());
-      joint.child_link = child_index;
-      joint.q_index = static_cast<int>(tree_.joints.size());
-      tree_.joints.push_back(joint);
-      Link child_link;
-      child_link.name = child.name;
-      child_link.parent_link = owner;
-      child_link.joint = joint.q_index;
-      tree_.links.push_back(std::move(child_link));
-      contributions_.emplace_back();
-      return child_index;
+  int AddJoint(const urdf::Joint& urdf_joint, const urdf::Link& child, int owner, const Eigen::Isometry3d& X_OJ) {
+    Joint joint;
+    joint.name = urdf_joint.name;
+    joint.parent_link = owner;
+    joint.X_PJ = X_OJ;
+    joint.axis_J = Eigen::Vector3d(urdf_joint.axis.x, urdf_joint.axis.y, urdf_joint.axis.z);
+    const std::string field = "joint[" + joint.name + "]";
+    if (joint.axis_J.norm() < 1e-12) throw InputError(path_, field + ".axis", "must not be zero");
+    joint.axis_J.normalize();
+    switch (urdf_joint.type) {
+      case urdf::Joint::REVOLUTE:
+        joint.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        joint.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        joint.type = JointType::kPrismatic;
+        break;
+      default:
+        throw InputError(path_, field + ".type", "only revolute, continuous, prismatic and fixed joints are supported");
     }
+    joint.lower = -kInf;
+    joint.upper = kInf;
+    joint.effort_limit = kInf;
+    joint.velocity_limit = kInf;
+    if (const auto& limits = urdf_joint.limits) {
+      if (joint.type != JointType::kContinuous) {
+        joint.lower = limits->lower;
+        joint.upper = limits->upper;
+        if (joint.lower > joint.upper) throw InputError(path_, field + ".limit", "lower is above upper");
+      }
+      // URDF uses effort 0 / velocity 0 for "not given".
+      if (limits->effort > 0.0) joint.effort_limit = limits->effort;
+      if (limits->velocity > 0.0) joint.velocity_limit = limits->velocity;
+    }
+    const int child_index = static_cast<int>(tree_.links.size());
+    joint.child_link = child_index;
+    joint.q_index = static_cast<int>(tree_.joints.size());
+    tree_.joints.push_back(joint);
+    Link child_link;
+    child_link.name = child.name;
+    child_link.parent_link = owner;
+    child_link.joint = joint.q_index;
+    tree_.links.push_back(std::move(child_link));
+    contributions_.emplace_back();
+    return child_index;
   }
 
   void CheckPose(const urdf::Pose& pose, const std::string& field) const {
@@ -230,12 +236,13 @@ class TreeBuilder {
     const urdf::Inertial& inertial = *urdf_link.inertial;
     const std::string field = "link[" + urdf_link.name + "].inertial";
     if (!(std::isfinite(inertial.mass) && inertial.mass >= 0.0)) {
-      throw InputError(path_, field + ".mass", "must be finite and not negative [kg], got " + FormatNumber(inertial.mass));
+      throw InputError(path_, field + ".mass",
+                       "must be finite and not negative [kg], got " + FormatNumber(inertial.mass));
     }
     CheckPose(inertial.origin, field + ".origin");
-    for (const auto& [name, value] : {std::pair{"ixx", inertial.ixx}, std::pair{"ixy", inertial.ixy},
-                                      std::pair{"ixz", inertial.ixz}, std::pair{"iyy", inertial.iyy},
-                                      std::pair{"iyz", inertial.iyz}, std::pair{"izz", inertial.izz}}) {
+    for (const auto& [name, value] :
+         {std::pair{"ixx", inertial.ixx}, std::pair{"ixy", inertial.ixy}, std::pair{"ixz", inertial.ixz},
+          std::pair{"iyy", inertial.iyy}, std::pair{"iyz", inertial.iyz}, std::pair{"izz", inertial.izz}}) {
       if (!std::isfinite(value)) {
         throw InputError(path_, field + ".inertia." + name, "must be finite [kg m²], got " + FormatNumber(value));
       }
@@ -312,7 +319,6 @@ class TreeBuilder {
         const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
         geometry.kind = Geometry::Kind::kMesh;
         geometry.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-        geometry.mesh_uri = mesh.filename;
         const std::string mesh_field = field + ".mesh[" + mesh.filename + "]";
         // A negative scale mirrors a mesh (URDFs use it for left/right parts); zero flattens it to nothing.
         for (int k = 0; k < 3; ++k) {

@@ -43,6 +43,17 @@ void CheckRange(const ParamField& field, double value, const std::string& field_
   }
 }
 
+// Samples per tile at most: 2^24 (a 409.6 m square at 0.1 m; 40.96 m at 0.01 m). A sample costs about 14 bytes
+// between the heights, the sampler and Bullet's copy (a 400 × 400 m tile at 0.01 m, 1.6·10⁹ samples, took 23 GB and
+// was killed), so this caps a tile near 250 MB; the runner keeps a few alive at once.
+constexpr double kMaxTileSamples = 16777216.0;
+
+// round(L/cell) + 1 by round(W/cell) + 1 (TileGridBuilder), in double so that nothing overflows before the check.
+double TileSamples(const TileGeometry& g) {
+  const auto side = [&](double extent_m) { return std::max(2.0, std::round(extent_m / g.cell_size_m) + 1.0); };
+  return side(g.length_m) * side(g.width_m);
+}
+
 // Geometry from the spec's size fields (0 = default), checked.
 TileGeometry ResolveGeometry(const TerrainSpec& spec, TileGeometry g) {
   const std::pair<const char*, double> sizes[] = {
@@ -111,6 +122,14 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       }
       CheckRange(*target, value, "params." + key);
       *target->value = value;
+    }
+    if (const double samples = TileSamples(geometry); samples > kMaxTileSamples) {
+      const bool cell_set = spec.cell_size_m > 0.0 || spec.params.count("cell_size_m");
+      throw InputError("", cell_set ? (spec.cell_size_m > 0.0 ? "cell_size_m" : "params.cell_size_m") : "length_m",
+                       FormatNumber(geometry.length_m) + " × " + FormatNumber(geometry.width_m) + " m at " +
+                           FormatNumber(geometry.cell_size_m) + " m cells is " + FormatNumber(samples) +
+                           " height samples; the limit is " + FormatNumber(kMaxTileSamples) +
+                           " (about 250 MB): use larger cells or a smaller tile");
     }
     if (out != nullptr) {
       out->type = name;

@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/json_fields.h"
 #include "episodes/setup_json.h"
+#include "policies/builtin/builtin_policy.h"
 
 namespace locobench::train {
 
@@ -84,7 +85,8 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
                {"schema_version", "name", "robot", "description", "seed", "environments", "steps_per_environment",
                 "episode_length_s", "physics_dt_s", "control_dt_s", "terrains", "commands", "initial", "randomisation",
                 "student", "teacher", "dagger", "critic_fit", "ppo", "ppo_iterations", "ppo_learning_rate", "checkpoint_interval"});
-  if (f.Get<int>("schema_version", 1) != 1) f.Fail("schema_version", "must be 1 (this build reads version 1)");
+  if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1)
+    f.Fail("schema_version", "must be 1 (this build reads version 1)");
   TrainingConfig c;
   c.source = doc;
   c.name = f.Required("name").String();
@@ -131,6 +133,8 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
       t.Fail("policy", "must be a built-in controller (builtin:trot); got '" + c.teacher.policy + "'");
     }
     if (t.Has("params")) c.teacher.params = t.At("params");
+    // Checked now, as a suite's params are, rather than when the first environment is made.
+    policies::builtin::CheckBuiltinParams(c.teacher.policy, c.teacher.params, file, "teacher.params");
   }
   return c;
 }

@@ -76,7 +76,14 @@ nlohmann::json LoadBuiltinParams(const std::string& data_root, const std::string
       std::filesystem::path(data_root) / "policies" / "builtin" / "params" / (robot_name + ".json");
   if (!std::filesystem::exists(path)) return nlohmann::json::object();
   nlohmann::json j = ReadJsonFile(path.string(), "the tuning file");
-  JsonFields(j, path.string(), "", kTuningFileFields);
+  const JsonFields f(j, path.string(), "", kTuningFileFields);
+  if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1) {
+    f.Fail("schema_version", "unsupported version (this build reads 1)");
+  }
+  if (const auto robot = f.Optional("robot"); robot && robot->String() != robot_name) {
+    robot->Fail("is '" + robot->String() + "', but the file is the tuning of '" + robot_name + "'");
+  }
+  if (const auto source = f.Optional("source")) source->String();
   j["source"] = path.string();
   return j;
 }

@@ -6,24 +6,30 @@
 
 namespace locobench::policies::builtin {
 
+namespace {
+// Gains, feedback factors, weights and caps: none of a 10–50 kg robot's controllers comes near 10⁶; the bound makes a
+// typo or an overflowing number (1e300) an error when the file is read.
+constexpr Range kGain{0.0, 1e6};
+}  // namespace
+
 // One Serialize per struct drives reading and writing (common/json_fields.h), so the two can never disagree about a
 // field's name; the ranges reject values no robot could use (0 where the comment in trot_params.h says it derives one).
 template <class Archive>
 void Serialize(Archive* a, BodyPdGains* p) {
-  a->Visit("kp_height", &p->kp_height, kNonNegative);
-  a->Visit("kd_height", &p->kd_height, kNonNegative);
-  a->Visit("kp_attitude", &p->kp_attitude, kNonNegative);
-  a->Visit("kd_attitude", &p->kd_attitude, kNonNegative);
-  a->Visit("kd_yaw_rate", &p->kd_yaw_rate, kNonNegative);
-  a->Visit("kd_velocity", &p->kd_velocity, kNonNegative);
+  a->Visit("kp_height", &p->kp_height, kGain);
+  a->Visit("kd_height", &p->kd_height, kGain);
+  a->Visit("kp_attitude", &p->kp_attitude, kGain);
+  a->Visit("kd_attitude", &p->kd_attitude, kGain);
+  a->Visit("kd_yaw_rate", &p->kd_yaw_rate, kGain);
+  a->Visit("kd_velocity", &p->kd_velocity, kGain);
 }
 
 template <class Archive>
 void Serialize(Archive* a, StanceForceParams* p) {
   a->Visit("friction_coefficient", &p->friction_coefficient, Range{0.0, 10.0});
-  a->Visit("regularisation", &p->regularisation, kNonNegative);
+  a->Visit("regularisation", &p->regularisation, kGain);
   a->Visit("min_weight", &p->min_weight, Range{0.0, 1.0});
-  a->Visit("moment_weight", &p->moment_weight, kNonNegative);
+  a->Visit("moment_weight", &p->moment_weight, kGain);
 }
 
 template <class Archive>
@@ -56,7 +62,7 @@ void Serialize(Archive* a, LiftFirstTiming* p) {
 template <class Archive>
 void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("frequency_hz", &p->frequency_hz, Range{0.0, 10.0});
-  a->Visit("kp_attitude", &p->kp_attitude, kNonNegative);
+  a->Visit("kp_attitude", &p->kp_attitude, kGain);
   a->Nested("foothold", &p->foothold);
   a->Visit("foothold_freeze_progress", &p->foothold_freeze_progress, Range{0.0, 1.0});
   a->Visit("foothold_hysteresis_m", &p->foothold_hysteresis_m, Range{0.0, 1.0});
@@ -93,18 +99,18 @@ void Serialize(Archive* a, TrotParams* p) {
   a->Visit("max_ground_slope", &p->max_ground_slope, Range{0.0, 10.0});
   a->Visit("velocity_feedback_s", &p->velocity_feedback_s, Range{0.0, 10.0});
   a->Visit("max_feedback_step_m", &p->max_feedback_step_m, Range{0.0, 5.0});
-  a->Visit("stance_velocity_gain", &p->stance_velocity_gain, kNonNegative);
-  a->Visit("velocity_integral_gain", &p->velocity_integral_gain, kNonNegative);
-  a->Visit("max_velocity_correction_mps", &p->max_velocity_correction_mps, kNonNegative);
-  a->Visit("yaw_rate_gain", &p->yaw_rate_gain, kNonNegative);
-  a->Visit("yaw_rate_integral_gain", &p->yaw_rate_integral_gain, kNonNegative);
-  a->Visit("max_yaw_rate_correction_radps", &p->max_yaw_rate_correction_radps, kNonNegative);
+  a->Visit("stance_velocity_gain", &p->stance_velocity_gain, kGain);
+  a->Visit("velocity_integral_gain", &p->velocity_integral_gain, kGain);
+  a->Visit("max_velocity_correction_mps", &p->max_velocity_correction_mps, kGain);
+  a->Visit("yaw_rate_gain", &p->yaw_rate_gain, kGain);
+  a->Visit("yaw_rate_integral_gain", &p->yaw_rate_integral_gain, kGain);
+  a->Visit("max_yaw_rate_correction_radps", &p->max_yaw_rate_correction_radps, kGain);
   a->Visit("max_linear_accel_mps2", &p->max_linear_accel_mps2, Range{1e-3, 1000.0});
   a->Visit("max_yaw_accel_radps2", &p->max_yaw_accel_radps2, Range{1e-3, 1000.0});
-  a->Visit("stance_kp", &p->stance_kp, kNonNegative);
-  a->Visit("stance_kd", &p->stance_kd, kNonNegative);
-  a->Visit("swing_kp", &p->swing_kp, kNonNegative);
-  a->Visit("swing_kd", &p->swing_kd, kNonNegative);
+  a->Visit("stance_kp", &p->stance_kp, kGain);
+  a->Visit("stance_kd", &p->stance_kd, kGain);
+  a->Visit("swing_kp", &p->swing_kp, kGain);
+  a->Visit("swing_kd", &p->swing_kd, kGain);
   a->Visit("force_feed_forward", &p->force_feed_forward);
   a->Visit("damping_feed_forward", &p->damping_feed_forward);
   a->Visit("extension_ratio", &p->extension_ratio, Range{0.1, 1.0});
@@ -123,8 +129,8 @@ void Serialize(Archive* a, TrotParams* p) {
 template <class Archive>
 void Serialize(Archive* a, StandParams* p) {
   a->Visit("control_rate_hz", &p->control_rate_hz, Range{1.0, 10000.0});
-  a->Visit("kp", &p->kp, kNonNegative);
-  a->Visit("kd", &p->kd, kNonNegative);
+  a->Visit("kp", &p->kp, kGain);
+  a->Visit("kd", &p->kd, kGain);
   a->Visit("gravity_feed_forward", &p->gravity_feed_forward);
 }
 

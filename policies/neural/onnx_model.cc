@@ -50,16 +50,20 @@ std::string ShapeString(const Shape& shape) {
   return s + "]";
 }
 
+// Values per tensor (2^28 floats, 1 GiB): a policy network's largest is below 10^6; a shape beyond this, declared
+// or computed, is an InputError naming the tensor or node, before anything is allocated.
+constexpr std::int64_t kMaxTensorElements = std::int64_t{1} << 28;
+
 // A shape no tensor may have: a negative dim, or more than kMaxTensorElements values. Thrown where the shape is
 // computed (Numel knows no file or node) and turned into an InputError naming the node or tensor.
 struct ShapeTooLarge : std::runtime_error {
   explicit ShapeTooLarge(const Shape& shape)
       : std::runtime_error("shape " + ShapeString(shape) + " has a negative dim or more than " +
-                           std::to_string(OnnxModel::kMaxTensorElements) + " elements (the 1 GiB limit per tensor)") {}
+                           std::to_string(kMaxTensorElements) + " elements (the 1 GiB limit per tensor)") {}
 };
 
 std::int64_t Numel(const Shape& shape) {
-  const std::optional<std::int64_t> n = CheckedProduct(shape, OnnxModel::kMaxTensorElements);
+  const std::optional<std::int64_t> n = CheckedProduct(shape, kMaxTensorElements);
   if (!n) throw ShapeTooLarge(shape);
   return *n;
 }
@@ -438,7 +442,7 @@ void EvalReshape(const NodeContext& ctx, const std::vector<const Tensor*>& in, T
   const Tensor& x = *in[0];
   std::vector<std::int64_t> target = RequireInts(ctx, in.size() > 1 ? in[1] : nullptr, "shape");
   int infer = -1;
-  std::int64_t known = 1;
+  Shape known_dims;
   for (size_t k = 0; k < target.size(); ++k) {
     if (target[k] == 0 && !ctx.node.allow_zero) {
       LOCO_NODE_REQUIRE(ctx, k < x.shape.size(), "shape copies a dim the input lacks");
@@ -449,9 +453,10 @@ void EvalReshape(const NodeContext& ctx, const std::vector<const Tensor*>& in, T
       infer = static_cast<int>(k);
     } else {
       LOCO_NODE_REQUIRE(ctx, target[k] >= 0, "negative dim in shape");
-      known *= target[k];
+      known_dims.push_back(target[k]);
     }
   }
+  const std::int64_t known = Numel(known_dims);  // checked: the dims are the model's data
   if (infer >= 0) {
     LOCO_NODE_REQUIRE(ctx, known > 0 && x.numel() % known == 0, "cannot infer the -1 dim");
     target[static_cast<size_t>(infer)] = x.numel() / known;
@@ -653,7 +658,7 @@ TensorInfo ParseValueInfo(const onnx::ValueInfoProto& info, const std::string& s
   }
   Shape known = t.shape;  // a symbolic dim is 1 here, as in TensorInfo::numel
   for (std::int64_t& d : known) d = d < 0 ? 1 : d;
-  if (!CheckedProduct(known, OnnxModel::kMaxTensorElements)) {
+  if (!CheckedProduct(known, kMaxTensorElements)) {
     throw InputError(source, field, "'" + t.name + "': " + ShapeTooLarge(t.shape).what());
   }
   return t;

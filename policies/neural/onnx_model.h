@@ -39,9 +39,6 @@ struct TensorInfo {
 
 class OnnxModel {
  public:
-  // Values per tensor (2^28 floats, 1 GiB): a policy network's largest is below 10^6; a shape beyond this, declared
-  // or computed, is an InputError naming the tensor or node, before anything is allocated.
-  static constexpr std::int64_t kMaxTensorElements = std::int64_t{1} << 28;
   // Parses, checks and constant-folds a model. Bad input (unreadable or corrupt file, unsupported operator, opset or
   // data type, inconsistent shapes found by a trial run on zeros) throws InputError(path, "node 'NAME' (OP)", ...).
   static std::shared_ptr<const OnnxModel> Load(const std::string& path);

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "common/json_fields.h"
+#include "common/utf8.h"
 
 namespace locobench::policies::neural {
 namespace {
@@ -19,19 +20,26 @@ constexpr int kSchemaVersion = 1;
 // keeps every buffer built from the spec small and every int size exact.
 constexpr std::int64_t kMaxObservationSize = std::int64_t{1} << 20;
 
+// Bounds far outside any policy's, so that a typo or an overflowing number (1e300) is an error naming the field:
+// scales and offsets (real ones 0.05–20), gains, clips (null means none), angles within a turn.
+constexpr Range kFactor{-1e6, 1e6};
+constexpr Range kGain{0.0, 1e6};
+constexpr Range kClip{-1e9, 1e9};
+constexpr Range kAngle{-2 * M_PI, 2 * M_PI};
+
 // A number (one value for every component) or an array of `size` numbers.
-Eigen::VectorXd NumberOrVector(const JsonValue& v, int size) {
-  if (v.json().is_number()) return Eigen::VectorXd::Constant(1, v.Number());
+Eigen::VectorXd NumberOrVector(const JsonValue& v, int size, Range range) {
+  if (v.json().is_number()) return Eigen::VectorXd::Constant(1, v.Number(range));
   if (!v.json().is_array()) v.Fail("must be a number or an array of " + std::to_string(size) + " numbers");
-  const std::vector<double> values = v.Numbers(static_cast<size_t>(size));
+  const std::vector<double> values = v.Numbers(static_cast<size_t>(size), range);
   return Eigen::Map<const Eigen::VectorXd>(values.data(), size);
 }
 
 // A per-joint vector: an array in the policy's joint order, or an object keyed by joint name covering every joint.
-Eigen::VectorXd JointVector(const JsonValue& v, const std::vector<std::string>& joints) {
+Eigen::VectorXd JointVector(const JsonValue& v, const std::vector<std::string>& joints, Range range) {
   const int n = static_cast<int>(joints.size());
   if (v.json().is_array()) {
-    const std::vector<double> values = v.Numbers(joints.size());
+    const std::vector<double> values = v.Numbers(joints.size(), range);
     return Eigen::Map<const Eigen::VectorXd>(values.data(), n);
   }
   const JsonFields by_name(v.json(), v.file(), v.path(), std::set<std::string>(joints.begin(), joints.end()));
@@ -39,7 +47,7 @@ Eigen::VectorXd JointVector(const JsonValue& v, const std::vector<std::string>& 
   for (int k = 0; k < n; ++k) {
     const std::string& name = joints[static_cast<size_t>(k)];
     if (!by_name.Has(name)) by_name.Fail(name, "missing (every joint of `joints` needs a value)");
-    out(k) = by_name.Required(name).Number();
+    out(k) = by_name.Required(name).Number(range);
   }
   return out;
 }
@@ -85,6 +93,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
                                  std::to_string(kSchemaVersion));
   }
   spec.name = f.Has("name") ? f.Required("name").String() : fs::path(dir).filename().string();
+  CheckUtf8(spec.name, file, "name");
   spec.robot = f.Required("robot").String();
   if (const auto v = f.Optional("description")) spec.description = v->String();
 
@@ -96,7 +105,8 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
     if (!seen.insert(spec.joints.back()).second) joints.Element(k).Fail("'" + spec.joints.back() + "' is listed twice");
   }
   const int nj = spec.num_joints();
-  if (const auto v = f.Optional("default_joint_positions")) spec.default_joint_positions = JointVector(*v, spec.joints);
+  if (const auto v = f.Optional("default_joint_positions"))
+    spec.default_joint_positions = JointVector(*v, spec.joints, kAngle);
   if (const auto v = f.Optional("height_scan_size")) spec.height_scan_size = static_cast<int>(v->Integer(Range{1, 1e5}));
 
   std::int64_t observation_size = 0;
@@ -116,19 +126,19 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
     if (!IsNetworkInput(*kind)) t.Fail("term", "'" + name + "' is a query for built-in controllers, not a network input");
     term.term = *kind;
     term.size = ObsTermSize(term.term, nj, spec.height_scan_size);
-    if (const auto v = t.Optional("scale")) term.scale = NumberOrVector(*v, term.size);
-    if (const auto v = t.Optional("offset")) term.offset = NumberOrVector(*v, term.size);
+    if (const auto v = t.Optional("scale")) term.scale = NumberOrVector(*v, term.size, kFactor);
+    if (const auto v = t.Optional("offset")) term.offset = NumberOrVector(*v, term.size, kFactor);
     if (const auto v = t.Optional("noise")) {
-      term.noise = NumberOrVector(*v, term.size);
+      term.noise = NumberOrVector(*v, term.size, kGain);
       CheckPositive(*v, term.noise, /*allow_zero=*/true);
     }
     if (const auto c = t.Optional("clip"); c && !c->IsNull()) {
       if (c->json().is_number()) {
-        term.clip_hi = c->Number();
+        term.clip_hi = c->Number(kClip);
         term.clip_lo = -term.clip_hi;
       } else if (c->json().is_array() && c->json().size() == 2) {
-        term.clip_lo = c->Element(0).Number();
-        term.clip_hi = c->Element(1).Number();
+        term.clip_lo = c->Element(0).Number(kClip);
+        term.clip_hi = c->Element(1).Number(kClip);
       } else {
         c->Fail("must be a number (symmetric), [lo, hi] or null");
       }
@@ -139,10 +149,10 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
     // the spec hands out (total_size, observation_size) cannot wrap.
     observation_size += std::int64_t{term.size} * term.history;
     if (observation_size > kMaxObservationSize) {
-      t.Fail(t.Has("history") ? "history" : "term",
-             "brings the observation to " + std::to_string(observation_size) + " values (" + name + ": " +
-                 std::to_string(term.size) + " × history " + std::to_string(term.history) + "); the limit is " +
-                 std::to_string(kMaxObservationSize));
+      t.Fail(t.Has("history") ? "history" : "term", "brings the observation to " + std::to_string(observation_size) +
+                                                        " values (" + name + ": " + std::to_string(term.size) +
+                                                        " × history " + std::to_string(term.history) +
+                                                        "); the limit is " + std::to_string(kMaxObservationSize));
     }
     spec.observation.push_back(term);
   }
@@ -153,12 +163,12 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
     if (o->json().is_string()) {
       if (o->String() != "default") o->Fail("must be \"default\" or per-joint values");
     } else {
-      spec.action.offset = JointVector(*o, spec.joints);
+      spec.action.offset = JointVector(*o, spec.joints, kAngle);
     }
   }
-  if (const auto v = action.Optional("scale")) spec.action.scale = NumberOrVector(*v, nj);
+  if (const auto v = action.Optional("scale")) spec.action.scale = NumberOrVector(*v, nj, kFactor);
   if (const auto c = action.Optional("clip"); c && !c->IsNull()) {
-    spec.action.clip = c->Number();
+    spec.action.clip = c->Number(kClip);
     if (!(spec.action.clip > 0.0)) c->Fail("must be positive");
   }
   for (const char* gain : {"kp", "kd"}) {
@@ -168,7 +178,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
       if (g->String() != "robot") g->Fail("must be \"robot\", a number or per-joint values");
       continue;
     }
-    Eigen::VectorXd v = g->json().is_object() ? JointVector(*g, spec.joints) : NumberOrVector(*g, nj);
+    Eigen::VectorXd v = g->json().is_object() ? JointVector(*g, spec.joints, kGain) : NumberOrVector(*g, nj, kGain);
     CheckPositive(*g, v, /*allow_zero=*/true);
     (std::string(gain) == "kp" ? spec.action.kp : spec.action.kd) = v;
   }

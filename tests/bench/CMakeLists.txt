@@ -1,4 +1,4 @@
-foreach(test cli compare_cli gain_check merge provenance replay_sources runner shard slurm slurm_job stand suite)
+foreach(test bad_input cli compare_cli gain_check merge provenance replay_sources runner shard slurm slurm_job stand suite)
   locobench_test(${test}_test.cc LIBS locobench_bench)
 endforeach()
 # These run the locobench command as a user does.

@@ -1,5 +1,6 @@
 // The locobench command line as a user meets it: exit codes, error text on stderr, help.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,49 @@ TEST(CliTest, BadSuiteExitsTwoNamingTheField) {
   const Result r = Locobench("run " + path.string() + " --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("terrains[0].difficulties[1]: must be in [0, 1], got 2"), std::string::npos) << r.output;
+}
+
+// Issue 16's reproductions that ended as exit 3 ("internal error") or read for ever, as a user meets them.
+TEST(CliTest, InputsThatAreNotRegularFilesExitTwoAtOnce) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-fifo");
+  const std::string fifo = (dir / "suite.json").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& input : {fifo, std::string("/dev/zero")}) {
+    Result r = Locobench("run " + input + " --out " + (dir / "never").string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("error: " + input + ": the suite file must be a regular file, not a"), std::string::npos)
+        << r.output;
+    r = Locobench("robot inspect " + input);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    r = Locobench("policy inspect " + input);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+  }
+}
+
+TEST(CliTest, OutUnderARegularFileAndNonUtf8NamesExitTwo) {
+  const auto dir = locobench::testing::UniqueTempDir("cli-out-file");
+  std::ofstream(dir / "file") << "x";
+  const std::string smoke = std::string(LOCOBENCH_SOURCE_DIR) + "/suites/smoke.json";
+  Result r = Locobench("run " + smoke + " --out " + (dir / "file" / "sub").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: " + (dir / "file" / "sub").string() + ": Not a directory"), std::string::npos)
+      << r.output;
+
+  // A URDF whose file name is not UTF-8 names the robot: `--json` could not print it.
+  std::ifstream source(std::string(LOCOBENCH_SOURCE_DIR) + "/robots/go1/go1.urdf");
+  std::ofstream(dir / "robot\xff.urdf") << source.rdbuf();
+  r = Locobench("robot inspect " + (dir / "robot\xff.urdf").string() + " --json");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(": name (the file's name): is not valid UTF-8"), std::string::npos) << r.output;
+  // A suite named after its file likewise.
+  std::ifstream suite(smoke);
+  std::string text((std::istreambuf_iterator<char>(suite)), std::istreambuf_iterator<char>());
+  const std::string name_field = "\"name\": \"smoke\",";
+  text.erase(text.find(name_field), name_field.size());
+  std::ofstream(dir / "s\xfe.json") << text;
+  r = Locobench("run " + (dir / "s\xfe.json").string() + " --json --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(": name: is not valid UTF-8"), std::string::npos) << r.output;
 }
 
 TEST(CliTest, BadShardsExitTwoNamingTheFlag) {

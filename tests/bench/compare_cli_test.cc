@@ -89,7 +89,7 @@ TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
   std::ofstream(f.dir / "broken.json") << "{\"episodes\": [";
   r = Locobench("compare " + f.base + " " + (f.dir / "broken.json").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("broken.json: not valid JSON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("broken.json: episodes[0]: not valid JSON"), std::string::npos) << r.output;
   r = Locobench("compare " + f.base + " " + f.same + " --metric vel_error_xy");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("error: --metric: unknown metric 'vel_error_xy'; known: lin_vel_error_mps,"),

@@ -149,13 +149,60 @@ TEST(SuiteTest, WrongTypesAreInputErrors) {
   bad = SmallSuite();
   bad["randomisation"]["push"] = {{"interval", 3}};
   EXPECT_EQ(SuiteError(bad).rfind("suite.json: randomisation.push.interval: unknown field (known: interval_s,", 0), 0u);
-  // Numbers beyond a double are refused by the parser, with the file named.
+  // Numbers beyond a double are refused by the parser, with the file and the field named (issue 16: exit 3).
   try {
     ParseJson(R"({"episode_length_s": 1e400})", "suite.json");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("suite.json: not valid JSON", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              "suite.json: episode_length_s: not valid JSON: [json.exception.out_of_range.406] "
+              "number overflow parsing '1e400'");
   }
+  try {
+    ParseJson(R"({"terrains": [{"type": "flat"}, {"difficulties": [0.1, -1e400]}]})", "suite.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "terrains[1].difficulties[1]") << e.what();
+  }
+}
+
+// Memory budgets checked when the suite is read (issue 16): a 400 × 400 m tile at 0.01 m allocated 23 GB and was
+// killed; a suite of 10⁹ episodes grew to 2 GB before bad_alloc. Both are refused at once, naming the field.
+TEST(SuiteTest, TilesAndEpisodeCountsBeyondTheirLimitsAreRefused) {
+  json bad = SmallSuite();
+  bad["terrains"][1]["length_m"] = 400;
+  bad["terrains"][1]["width_m"] = 400;
+  bad["terrains"][1]["cell_size_m"] = 0.01;
+  EXPECT_EQ(SuiteError(bad),
+            "suite.json: terrains[1].cell_size_m: 400 × 400 m at 0.01 m cells is 1600080001 height samples; the "
+            "limit is 16777216 (about 250 MB): use larger cells or a smaller tile");
+  // A default-sized tile grown to fit a fast, long command is checked after growing.
+  bad = SmallSuite();
+  bad["episode_length_s"] = 300;
+  bad["commands"][0]["vx_mps"] = 1.0;
+  EXPECT_EQ(SuiteError(bad),
+            "suite.json: terrains[1].length_m: 601 × 601 m at 0.1 m cells is 36132121 height samples; "
+            "the limit is 16777216 (about 250 MB): use larger cells or a smaller tile");
+
+  bad = SmallSuite();  // 2 policies × 3 terrain levels × 1000 commands × 10⁶ seeds = 6·10⁹
+  bad["seeds"] = 1000000;
+  bad["commands"] = json::array();
+  for (int i = 0; i < 1000; ++i) bad["commands"].push_back({{"name", "c" + std::to_string(i)}, {"vx_mps", 0.1}});
+  EXPECT_EQ(SuiteError(bad),
+            "suite.json: seeds: the suite expands to 6e+09 episodes (2 robot-policy pairs × 3 terrain levels × 1 "
+            "sweep points × 1000 commands × 1000000 seeds); the limit is 1000000 per suite: split it into several "
+            "suites");
+  bad["seeds"] = 100;  // 600,000 episodes: within the limit
+  EXPECT_EQ(SuiteError(bad), "(no error)");
+}
+
+// A long list of seeds is checked for repeats in n log n (the pairwise check took minutes for 10⁵ seeds).
+TEST(SuiteTest, LongSeedListsAreCheckedForRepeats) {
+  json doc = SmallSuite();
+  doc["seeds"] = json::array();
+  for (int i = 0; i < 100000; ++i) doc["seeds"].push_back(i);
+  doc["seeds"].push_back(99999);
+  EXPECT_EQ(SuiteError(doc), "suite.json: seeds[100000]: repeats seed 99999");
 }
 
 // A built-in policy's params are its own fields, checked when the suite is read.

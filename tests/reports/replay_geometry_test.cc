@@ -132,7 +132,8 @@ TEST(ReplayGeometryTest, AVisualMeshIsReadAsTrianglesAndAnUnreadableOneIsAWarnin
   const ReplayRobot bad = MakeReplayRobot(robots::LoadRobot((dir / "bad.urdf").string(), options));
   EXPECT_TRUE(bad.parts.empty());
   ASSERT_EQ(bad.warnings.size(), 1u);
-  EXPECT_NE(bad.warnings[0].find("missing.obj"), std::string::npos) << bad.warnings[0];
+  // The loader did not resolve it (robots/mesh_loader.h: missing and outside the roots read alike).
+  EXPECT_EQ(bad.warnings[0].rfind("base: mesh : not found", 0), 0u) << bad.warnings[0];
 }
 
 }  // namespace

@@ -215,7 +215,7 @@ TEST(RobotLoaderTest, RobotJsonRejectsUnknownKeysAndWrongTypes) {
   const std::string nested = WriteTemp("nested.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kP": 30}})");
   EXPECT_NE(LoadError(nested).find("pd_gains.kP: unknown field"), std::string::npos) << LoadError(nested);
   const std::string typed = WriteTemp("typed.json", R"({"urdf": "tiny.urdf", "termination": {"max_tilt_rad": "1"}})");
-  EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: has the wrong type (string)"), std::string::npos)
+  EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: must be a number, got string"), std::string::npos)
       << LoadError(typed);
   const std::string good = WriteTemp("good.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kp": 30, "kd": 1}, "comment": ["free-form"]})");
   EXPECT_EQ(LoadError(good), "(no error)");

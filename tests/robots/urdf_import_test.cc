@@ -19,7 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kInertial = R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
+const char* kInertial =
+    R"(<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)";
 
 // A base and one revolute arm; `arm_body` goes inside the arm's <link> (its inertial and geometry).
 std::string ArmUrdf(const std::string& arm_body, const std::string& extra = "") {
@@ -65,19 +66,19 @@ TEST_F(UrdfImportTest, TenThousandLinkChainLoads) {
   for (int i = 0; i < kLinks; ++i) {
     urdf << "<link name=\"l" << i << "\">" << kInertial << "</link>\n";
     if (i > 0) {
-      urdf << "<joint name=\"j" << i << "\" type=\"" << (i % 2 ? "revolute" : "fixed") << "\"><parent link=\"l"
-           << i - 1 << "\"/><child link=\"l" << i << "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 1 0\"/>"
+      urdf << "<joint name=\"j" << i << "\" type=\"" << (i % 2 ? "revolute" : "fixed") << "\"><parent link=\"l" << i - 1
+           << "\"/><child link=\"l" << i << "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 1 0\"/>"
            << "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
     }
   }
   urdf << "</robot>\n";
   const UrdfTree tree = ImportUrdf(Write("chain.urdf", urdf.str()), {}, false, [](const std::string&) {});
   ASSERT_EQ(tree.frames.size(), static_cast<size_t>(kLinks));
-  EXPECT_EQ(tree.joints.size(), static_cast<size_t>(kLinks / 2));       // every odd joint moves
-  EXPECT_EQ(tree.links.size(), static_cast<size_t>(kLinks / 2 + 1));    // the rest are merged
+  EXPECT_EQ(tree.joints.size(), static_cast<size_t>(kLinks / 2));     // every odd joint moves
+  EXPECT_EQ(tree.links.size(), static_cast<size_t>(kLinks / 2 + 1));  // the rest are merged
   // Depth-first order: each movable joint's parent is the link made by the joint before it.
   for (size_t q = 1; q < tree.joints.size(); ++q) EXPECT_EQ(tree.joints[q].parent_link, tree.joints[q - 1].child_link);
-  EXPECT_DOUBLE_EQ(tree.links[1].mass_kg, 2.0);     // l1 with l2 fixed to it
+  EXPECT_DOUBLE_EQ(tree.links[1].mass_kg, 2.0);      // l1 with l2 fixed to it
   EXPECT_DOUBLE_EQ(tree.links.back().mass_kg, 1.0);  // l9999 alone
 }
 
@@ -118,8 +119,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{Collision(R"(<sphere radius="nan"/>)"),
                  "malformed URDF: radius [nan] is not a valid float; Could not parse collision element for Link [arm]"},
         BadValue{Collision(R"(<sphere radius="inf"/>)"), "malformed URDF: radius [inf] is not a valid float"},
-        BadValue{Collision(R"(<sphere radius="-0.02"/>)"), "link[arm].collision.sphere.radius: must be a finite positive"},
-        BadValue{Collision(R"(<box size="0.1 -0.1 0.1"/>)"), "link[arm].collision.box.size[1]: must be a finite positive"},
+        BadValue{Collision(R"(<sphere radius="-0.02"/>)"),
+                 "link[arm].collision.sphere.radius: must be a finite positive"},
+        BadValue{Collision(R"(<box size="0.1 -0.1 0.1"/>)"),
+                 "link[arm].collision.box.size[1]: must be a finite positive"},
         BadValue{Collision(R"(<box size="0.1 0.1 0"/>)"), "link[arm].collision.box.size[2]: must be a finite positive"},
         BadValue{Collision(R"(<box size="0.1 nan 0.1"/>)"), "malformed URDF:"},
         BadValue{Collision(R"(<cylinder radius="0.02" length="nan"/>)"), "malformed URDF:"},
@@ -137,8 +140,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{WithInertia(std::string(R"(<mass value="nan"/>)") + kInertia), "malformed URDF:"},
         BadValue{WithInertia(std::string(R"(<mass value="-1"/>)") + kInertia),
                  "link[arm].inertial.mass: must be finite and not negative [kg], got -1"},
-        BadValue{WithInertia(R"(<mass value="1"/><inertia ixx="0.01" ixy="nan" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"),
-                 "malformed URDF:"},
+        BadValue{
+            WithInertia(R"(<mass value="1"/><inertia ixx="0.01" ixy="nan" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>)"),
+            "malformed URDF:"},
         BadValue{WithInertia(std::string(R"(<origin xyz="0 nan 0"/><mass value="1"/>)") + kInertia),
                  "malformed URDF: Unable to parse component [nan] to a double (while parsing a vector value); Could "
                  "not parse inertial element for Link [arm]"}));
@@ -157,23 +161,26 @@ TEST_F(UrdfImportTest, MeshesOutsideTheUrdfFolderAndPackagesAreRefusedWithTheMis
   fs::create_directories(dir_ / "robot/links");
   fs::create_symlink(outside, dir_ / "robot/links/secret.obj");
   const std::string expected = std::string(": ") + kMeshNotFound;
-  for (const std::string& uri : std::vector<std::string>{"../elsewhere/secret.obj", "meshes/../../elsewhere/secret.obj", "../../../../../../etc/passwd",
-        "file:///etc/shadow", "file://" + outside, outside, "links/secret.obj", "meshes/missing.obj"}) {
+  for (const std::string& uri : std::vector<std::string>{
+           "../elsewhere/secret.obj", "meshes/../../elsewhere/secret.obj", "../../../../../../etc/passwd",
+           "file:///etc/shadow", "file://" + outside, outside, "links/secret.obj", "meshes/missing.obj"}) {
     SCOPED_TRACE(uri);
     const std::string path = Write("robot/escape.urdf", ArmUrdf(Collision("<mesh filename=\"" + uri + "\"/>")));
     const std::string message = LoadError(path);
     EXPECT_EQ(message, path + ": link[arm].collision.mesh[" + uri + "]" + expected);
   }
   // Inside the URDF's folder, relative or absolute, the mesh loads.
-  for (const std::string& uri : std::vector<std::string>{"meshes/part.obj", (dir_ / "robot/meshes/part.obj").string(),
-                                                         "file://" + (dir_ / "robot/meshes/../meshes/part.obj").string()}) {
+  for (const std::string& uri :
+       std::vector<std::string>{"meshes/part.obj", (dir_ / "robot/meshes/part.obj").string(),
+                                "file://" + (dir_ / "robot/meshes/../meshes/part.obj").string()}) {
     SCOPED_TRACE(uri);
     const std::string path = Write("robot/inside.urdf", ArmUrdf(Collision("<mesh filename=\"" + uri + "\"/>")));
     EXPECT_EQ(LoadError(path), "(no error)");
   }
   // A package root is a root: the URDF in robot/urdf/ reaches robot/meshes/ through package:// and also through '..'
   // when robot/ is a package, not otherwise.
-  const std::string nested = Write("robot/urdf/nested.urdf", ArmUrdf(Collision(R"(<mesh filename="../meshes/part.obj"/>)")));
+  const std::string nested =
+      Write("robot/urdf/nested.urdf", ArmUrdf(Collision(R"(<mesh filename="../meshes/part.obj"/>)")));
   EXPECT_NE(LoadError(nested).find(kMeshNotFound), std::string::npos);
   LoadOptions with_package;
   with_package.package_dirs = {{"robot", (dir_ / "robot").string()}};
@@ -181,8 +188,8 @@ TEST_F(UrdfImportTest, MeshesOutsideTheUrdfFolderAndPackagesAreRefusedWithTheMis
   const std::string packaged =
       Write("robot/urdf/packaged.urdf", ArmUrdf(Collision(R"(<mesh filename="package://robot/meshes/part.obj"/>)")));
   EXPECT_EQ(LoadError(packaged, with_package), "(no error)");
-  const std::string escaping = Write("robot/urdf/escaping.urdf",
-                                     ArmUrdf(Collision(R"(<mesh filename="package://robot/../elsewhere/secret.obj"/>)")));
+  const std::string escaping = Write(
+      "robot/urdf/escaping.urdf", ArmUrdf(Collision(R"(<mesh filename="package://robot/../elsewhere/secret.obj"/>)")));
   EXPECT_NE(LoadError(escaping, with_package).find(kMeshNotFound), std::string::npos);
 }
 

@@ -2,6 +2,7 @@
 // fixtures, an independent float64 numpy re-implementation for the MuJoCo Playground Go1 policy, and OpenCV dnn as a
 // second C++ evaluator. Agreement required: 1e-5 on every output of 100 random inputs.
 #include <gtest/gtest.h>
+#include <onnx/onnx_pb.h>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,7 @@
 
 #include "common/error.h"
 #include "policies/neural/onnx_model.h"
+#include "policies/neural/onnx_writer.h"
 #include "policies/neural/opencv_onnx.h"
 
 namespace locobench::policies::neural {
@@ -172,6 +174,54 @@ TEST(OnnxModel, WrongInputSizeIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("takes 45 values"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("got 44"), std::string::npos) << e.what();
   }
+}
+
+// Issue 16: input dims of 1e10 and negative initializer dims ended in bad_alloc or a wrapped product (exit 3); a
+// reshape to 2^32 × 2^32 overflowed in Numel. Each is refused naming the tensor or the node, before allocating.
+std::string LoadError(const std::string& bytes, const std::string& source) {
+  try {
+    OnnxModel::FromBytes(bytes, source);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(OnnxModel, HugeOrNegativeDimsAreRefusedNamingTheTensor) {
+  OnnxGraphBuilder huge_input("g", 17);
+  huge_input.AddInput("obs", {1, 10000000000});
+  huge_input.AddOutput("actions", {1, 10000000000});
+  huge_input.AddNode("Relu", "relu", {"obs"}, 1, {}, {"actions"});
+  EXPECT_EQ(LoadError(huge_input.Serialize(), "huge.onnx"),
+            "huge.onnx: input 'obs': 'obs': shape [1, 10000000000] has a negative dim or more than 268435456 elements "
+            "(the 1 GiB limit per tensor)");
+
+  // The writer refuses a negative dim itself: written with a good one, then edited in the protobuf.
+  OnnxGraphBuilder negative("g", 17);
+  negative.AddInput("obs", {1, 3});
+  negative.AddOutput("actions", {1, 3});
+  const std::string bias = negative.AddInitializer("bias", {3}, {1.0f, 2.0f, 3.0f});
+  negative.AddNode("Add", "add", {"obs", bias}, 1, {}, {"actions"});
+  onnx::ModelProto proto;
+  ASSERT_TRUE(proto.ParseFromString(negative.Serialize()));
+  ASSERT_EQ(proto.graph().initializer_size(), 1);
+  proto.mutable_graph()->mutable_initializer(0)->set_dims(0, -3);
+  const std::string message = LoadError(proto.SerializeAsString(), "negative.onnx");
+  EXPECT_EQ(message.rfind("negative.onnx: initializer 'bias': tensor 'bias': shape [-3] has a negative dim", 0), 0u)
+      << message;
+
+  OnnxGraphBuilder reshape("g", 17);
+  reshape.AddInput("obs", {1, 2});
+  reshape.AddOutput("actions", {1, 2});
+  const std::string shape = reshape.AddInitializerInt64("shape", {2}, {4294967296, 4294967296});
+  reshape.AddNode("Reshape", "reshape", {"obs", shape}, 1, {}, {"actions"});
+  const std::string reshaped = LoadError(reshape.Serialize(), "reshape.onnx");
+  EXPECT_EQ(
+      reshaped.rfind("reshape.onnx: node 'reshape' (Reshape): shape [4294967296, 4294967296] has a negative dim or "
+                     "more than 268435456 elements",
+                     0),
+      0u)
+      << reshaped;
 }
 
 TEST(OnnxModel, SessionsOfOneModelAreIndependent) {
