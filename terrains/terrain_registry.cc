@@ -43,9 +43,9 @@ void CheckRange(const ParamField& field, double value, const std::string& field_
   }
 }
 
-// Samples per tile at most: 2^24 (a 409.6 m square at 0.1 m; 40.96 m at 0.01 m). A sample costs about 14 bytes
-// between the heights, the sampler and Bullet's copy (a 400 × 400 m tile at 0.01 m, 1.6·10⁹ samples, took 23 GB and
-// was killed), so this caps a tile near 250 MB; the runner keeps a few alive at once.
+// Samples per tile at most: 2^24 (a 409.6 m square at 0.1 m; 40.96 m at 0.01 m). A sample costs about 15 bytes (a
+// tile of 16.7·10⁶ took 255 MB more in `locobench terrain`, docs/terrains.md; one of 1.6·10⁹ took 23 GB and was
+// killed), so this caps a tile near 250 MB; the runner keeps a few alive at once.
 constexpr double kMaxTileSamples = 16777216.0;
 
 // round(L/cell) + 1 by round(W/cell) + 1 (TileGridBuilder), in double so that nothing overflows before the check.
