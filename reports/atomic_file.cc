@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace locobench::reports {
 
@@ -41,12 +42,6 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
-std::string ReadFileToString(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string ReadFileToString(const std::string& path) { return ReadInputFile(path, "the file"); }
 
 }  // namespace locobench::reports

@@ -181,7 +181,9 @@ TEST(RobotLoaderTest, TruncatedUrdfIsAnErrorNamingTheFile) {
 TEST(RobotLoaderTest, NegativeMassIsAnErrorNamingLinkAndField) {
   const std::string path = WriteTemp("negative_mass.urdf", TinyUrdf("-2"));
   const std::string message = LoadError(path);
-  EXPECT_NE(message.find(path + ": link[base].inertial.mass: must be positive"), std::string::npos) << message;
+  EXPECT_NE(message.find(path + ": link[base].inertial.mass: must be finite and not negative [kg], got -2"),
+            std::string::npos)
+      << message;
 }
 
 TEST(RobotLoaderTest, NonPositiveDefiniteInertiaIsAnError) {
@@ -196,7 +198,7 @@ TEST(RobotLoaderTest, MissingCollisionMeshIsAnErrorNamingTheMesh) {
   const std::string path = WriteTemp("missing_mesh.urdf", TinyUrdf("2", "meshes/nowhere.stl"));
   const std::string message = LoadError(path);
   EXPECT_NE(message.find("link[arm].collision.mesh[meshes/nowhere.stl]"), std::string::npos) << message;
-  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+  EXPECT_NE(message.find("no such mesh file"), std::string::npos) << message;
 }
 
 TEST(RobotLoaderTest, UnknownPackageIsAnErrorForCollisionMeshes) {
@@ -213,7 +215,7 @@ TEST(RobotLoaderTest, RobotJsonRejectsUnknownKeysAndWrongTypes) {
   const std::string nested = WriteTemp("nested.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kP": 30}})");
   EXPECT_NE(LoadError(nested).find("pd_gains.kP: unknown field"), std::string::npos) << LoadError(nested);
   const std::string typed = WriteTemp("typed.json", R"({"urdf": "tiny.urdf", "termination": {"max_tilt_rad": "1"}})");
-  EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: has the wrong type (string)"), std::string::npos)
+  EXPECT_NE(LoadError(typed).find("termination.max_tilt_rad: must be a number, got string"), std::string::npos)
       << LoadError(typed);
   const std::string good = WriteTemp("good.json", R"({"urdf": "tiny.urdf", "pd_gains": {"kp": 30, "kd": 1}, "comment": ["free-form"]})");
   EXPECT_EQ(LoadError(good), "(no error)");
