@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <set>
 
 #include "common/error.h"
 #include "common/input_file.h"
@@ -39,8 +40,21 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path) {
   CapturingHandler handler;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(xml);
   console_bridge::useOutputHandler(previous);
+  // urdfdom links hold their children by shared_ptr: a joint loop (a link its own ancestor) is a reference cycle that
+  // would leak the model (LeakSanitizer, fuzz_urdf). The model handed out cuts every link's child pointers when its
+  // last user lets go, whether the import succeeded or not.
+  urdf::ModelInterfaceSharedPtr model;
+  if (parsed) {
+    model = urdf::ModelInterfaceSharedPtr(parsed.get(), [parsed](urdf::ModelInterface* m) mutable {
+      for (auto& [name, link] : m->links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+      parsed.reset();
+    });
+  }
   // urdfdom logs an error and drops the element for a value it cannot parse ("nan", "inf": a collision shape or an
   // inertial silently gone) yet still returns the model: an error logged is a malformed file too.
   if (!model || handler.errors) {
@@ -93,6 +107,7 @@ class TreeBuilder {
       stack.pop_back();
       Visit(next, &stack);
     }
+    CheckEveryLinkReached(model, root->name);
     for (size_t i = 0; i < tree_.links.size(); ++i) Combine(i);
     return std::move(tree_);
   }
@@ -118,6 +133,20 @@ class TreeBuilder {
                          "is the child of two joints, " + it->second + " and " + name +
                              " (a URDF is a tree: each link has at most one parent joint)");
       }
+    }
+  }
+
+  // urdfdom accepts a joint loop that the root does not reach (a link that is its own ancestor: the fuzzer's
+  // `<parent link="RL_foot"/>` on RL_foot's own joint) and the walk would silently drop that part of the robot.
+  void CheckEveryLinkReached(const urdf::ModelInterface& model, const std::string& root) const {
+    if (tree_.frames.size() == model.links_.size()) return;
+    std::set<std::string> reached;
+    for (const Frame& frame : tree_.frames) reached.insert(frame.name);
+    for (const auto& [name, link] : model.links_) {
+      if (reached.count(name)) continue;
+      throw InputError(path_, "link[" + name + "]",
+                       "is not connected to the root link " + root +
+                           " (its parent joints form a loop; a URDF is a tree)");
     }
   }
 

@@ -14,8 +14,10 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
     -DCMAKE_CXX_FLAGS=-gline-tables-only -DLOCOBENCH_SANITIZE=address,undefined -DLOCOBENCH_FUZZ=ON \
     -DLOCOBENCH_BUILD_BENCHMARKS=OFF ${LOCOBENCH_ASAN_CMAKE_ARGS:-} >/dev/null
 fi
+targets=()
+[[ "${1:-}" == fuzz ]] && targets=(--target "fuzz_$2")  # one target: only what it links
 echo "sanitize: building in $build (log: $build/build.log)" >&2
-if ! cmake --build "$build" -j"$jobs" >"$build/build.log" 2>&1; then
+if ! cmake --build "$build" -j"$jobs" "${targets[@]}" >"$build/build.log" 2>&1; then
   grep -E -A5 "error|Error" "$build/build.log" | head -80 >&2
   exit 1
 fi

@@ -147,6 +147,18 @@ INSTANTIATE_TEST_SUITE_P(
                  "malformed URDF: Unable to parse component [nan] to a double (while parsing a vector value); Could "
                  "not parse inertial element for Link [arm]"}));
 
+// Found by fuzz_urdf (kept as fuzz/corpus/urdf/joint-loop.urdf): a joint whose parent is its own child link forms a
+// loop the root does not reach; urdfdom accepts it, and the walk dropped that part of the robot (Go1 without its
+// rear feet) while leaking urdfdom's model (a shared_ptr cycle).
+TEST_F(UrdfImportTest, AJointLoopIsRefusedNamingTheLink) {
+  const std::string loop = ArmUrdf(kInertial, std::string(R"(<link name="tip">)") + kInertial + R"(</link>
+  <joint name="tip_joint" type="fixed"><parent link="tip"/><child link="tip"/></joint>)");
+  const std::string error = LoadError(Write("loop.urdf", loop));
+  EXPECT_NE(error.find("loop.urdf: link[tip]: is not connected to the root link base (its parent joints form a loop"),
+            std::string::npos)
+      << error;
+}
+
 TEST_F(UrdfImportTest, ShapesWithSizesInRangeLoad) {
   EXPECT_EQ(LoadError(Write("good.urdf", ArmUrdf(Collision(R"(<cylinder radius="0.02" length="0.1"/>)")))),
             "(no error)");
