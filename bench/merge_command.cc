@@ -5,8 +5,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "bench/directory_lock.h"
 #include "bench/command.h"
+#include "bench/directory_lock.h"
 #include "bench/merge.h"
 
 namespace locobench::bench {

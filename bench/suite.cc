@@ -471,8 +471,7 @@ std::vector<EpisodeSpec> ExpandSuite(const Suite& suite) {
                 e.difficulty = difficulty;
                 e.sweep = point;
                 e.seed = suite.seeds[s];
-                const std::string sweep =
-                    point.empty() ? "" : "/" + point.parameter + "=" + FormatNumber(point.value);
+                const std::string sweep = point.empty() ? "" : "/" + point.parameter + "=" + FormatNumber(point.value);
                 e.id = suite.robot_labels[r] + "/" + suite.policies[p].label + "/" + suite.terrains[t].label + "@" +
                        FormatNumber(difficulty) + sweep + "/" + suite.commands[c].name + "/seed" +
                        std::to_string(e.seed);

@@ -61,7 +61,7 @@ struct Suite {
   episodes::InitialRandomisation init;
   episodes::Randomisation randomisation;
   policies::GaitCommand gait;
-  std::vector<Sweep> sweeps;  // each its own set of episodes (bench/sweep.h); empty: none
+  std::vector<Sweep> sweeps;                           // each its own set of episodes (bench/sweep.h); empty: none
   TraceSelection traces = TraceSelection::kFirstSeed;  // kept episodes also get their plots
   reports::EpisodeArtifactOptions artifacts;           // "trace_rate_hz" and "plots": what a kept episode writes
   nlohmann::json resolved;  // the suite with defaults filled in, for results.json's context
@@ -84,7 +84,7 @@ struct EpisodeSpec {
                    // episodes name it after the terrain: ".../stairs_straight@0/step_height_m=0.12/forward_0.4/seed3"
   size_t robot = 0, policy = 0, terrain = 0, command = 0;  // indices into the suite's lists
   double difficulty = 0.0;
-  reports::SweepPoint sweep;  // empty outside sweeps
+  reports::SweepPoint sweep;     // empty outside sweeps
   std::uint64_t seed = 0;        // the suite's seed value
   std::uint64_t episode_seed = 0;  // seeds the episode's generators: the same for every robot and policy
   bool keep_trace = false;

@@ -17,7 +17,7 @@ struct EpisodeParameter {
 
 // Ranges as the suite's randomisation section takes them (episodes/setup_json.h), command_scale up to 5×.
 constexpr EpisodeParameter kEpisodeParameters[] = {
-    {"friction", {0.0, 10.0}},      {"added_mass_kg", {-100.0, 100.0}}, {"motor_strength", {0.0, 10.0}},
+    {"friction", {0.0, 10.0}},          {"added_mass_kg", {-100.0, 100.0}}, {"motor_strength", {0.0, 10.0}},
     {"push_velocity_mps", {0.0, 10.0}}, {"command_scale", {0.0, 5.0}},
 };
 
@@ -44,11 +44,12 @@ void CheckTerrainSweep(const JsonFields& f, const Sweep& sweep, const std::vecto
                        const std::vector<std::vector<double>>& difficulties) {
   for (size_t t = 0; t < terrain_specs.size(); ++t) {
     const auto params = terrains::ResolveTerrain(terrain_specs[t]).params;
-    const bool has = std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.first == sweep.parameter; });
+    const bool has =
+        std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.first == sweep.parameter; });
     if (!has) {
       f.Fail("parameter", "'" + sweep.parameter + "' is not a parameter of terrains[" + std::to_string(t) + "] (" +
-                              terrain_specs[t].type + ") and not an episode parameter (known: " +
-                              KnownParameters(terrain_specs) + ")");
+                              terrain_specs[t].type +
+                              ") and not an episode parameter (known: " + KnownParameters(terrain_specs) + ")");
     }
     for (size_t v = 0; v < sweep.values.size(); ++v) {
       for (double d : difficulties[t]) {
@@ -58,8 +59,8 @@ void CheckTerrainSweep(const JsonFields& f, const Sweep& sweep, const std::vecto
         try {
           terrains::ResolveTerrain(spec);
         } catch (const InputError& error) {
-          f.Fail(IndexedPath("values", v), "for terrains[" + std::to_string(t) + "] (" + spec.type + "): " +
-                                               error.what());
+          f.Fail(IndexedPath("values", v),
+                 "for terrains[" + std::to_string(t) + "] (" + spec.type + "): " + error.what());
         }
       }
     }
@@ -87,7 +88,8 @@ std::vector<Sweep> ParseSweeps(const nlohmann::json& sweeps, const std::string& 
     sweep.values = values.Numbers(0, episode_parameter ? episode_parameter->range : Range{-1e6, 1e6});
     for (size_t v = 0; v < sweep.values.size(); ++v) {
       for (size_t k = 0; k < v; ++k) {
-        if (sweep.values[k] == sweep.values[v]) f.Fail(IndexedPath("values", v), "repeats " + FormatNumber(sweep.values[v]));
+        if (sweep.values[k] == sweep.values[v])
+          f.Fail(IndexedPath("values", v), "repeats " + FormatNumber(sweep.values[v]));
       }
     }
     if (!episode_parameter) {

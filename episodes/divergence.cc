@@ -47,8 +47,8 @@ std::string CheckDivergence(const DivergenceBounds& bounds, const robots::RobotM
                    bounds.height_above_terrain_m, "m");
   }
   if (lowest_m - s.p_WB.z() > bounds.depth_below_terrain_m) {
-    return Crossed("base depth below the terrain's lowest point", lowest_m - s.p_WB.z(),
-                   bounds.depth_below_terrain_m, "m");
+    return Crossed("base depth below the terrain's lowest point", lowest_m - s.p_WB.z(), bounds.depth_below_terrain_m,
+                   "m");
   }
   return "";
 }

@@ -5,8 +5,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    locobench::policies::neural::OnnxModel::FromBytes(
-        std::string(reinterpret_cast<const char*>(data), size), "fuzz.onnx");
+    locobench::policies::neural::OnnxModel::FromBytes(std::string(reinterpret_cast<const char*>(data), size),
+                                                      "fuzz.onnx");
   } catch (const locobench::InputError&) {
   }
   return 0;

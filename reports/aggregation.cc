@@ -1,8 +1,8 @@
 #include "reports/aggregation.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
-#include <algorithm>
 
 #include "common/error.h"
 

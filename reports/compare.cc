@@ -112,8 +112,8 @@ std::map<std::string, const EpisodeRow*> IndexSide(const CompareSide& side, bool
 }
 
 AggregateKey CellOf(const EpisodeRow& e, const std::string& policy_label) {
-  return AggregateKey{e.robot, policy_label.empty() ? e.policy : policy_label, e.terrain_type, e.difficulty,
-                      e.sweep, e.command.name};
+  return AggregateKey{
+      e.robot, policy_label.empty() ? e.policy : policy_label, e.terrain_type, e.difficulty, e.sweep, e.command.name};
 }
 
 // The threshold curves of one side's scored episodes, the policy field set to the cell's label.
@@ -181,7 +181,8 @@ std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRo
     c.axis = key.axis;
     c.at_difficulty = key.at_difficulty;
     if (HarderWhenLower(key.axis)) {
-      const std::vector<AggregateRow> negated_a = NegatedAxis(curves_a.at(key)), negated_b = NegatedAxis(curves_b.at(key));
+      const std::vector<AggregateRow> negated_a = NegatedAxis(curves_a.at(key)),
+                                      negated_b = NegatedAxis(curves_b.at(key));
       c.a = BoundThreshold(NegateThreshold(t.threshold), negated_a);
       c.b = BoundThreshold(NegateThreshold(tb->second), negated_b);
     } else {

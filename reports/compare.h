@@ -83,7 +83,8 @@ struct ThresholdBounds {
 // Per curve: drop = point_A − point_B (a lower bound of the drop when a point lies beyond the tested range), and
 // whether it is significant: B's interval lies wholly below A's (upper_B < lower_A).
 // On a sweep axis that is harder when lower (aggregation.h HarderWhenLower: friction) the drop and its significance
-// are taken on the negated axis (a positive drop is still B worse), and the bounds given back in the parameter's values.
+// are taken on the negated axis (a positive drop is still B worse), and the bounds given back in the parameter's
+// values.
 struct ThresholdComparison {
   std::string robot, policy, terrain_type, command;
   std::string axis = "difficulty";  // ThresholdRow's: the curve's axis, and a sweep curve's difficulty

@@ -22,10 +22,10 @@
 
 namespace locobench::reports {
 
-// A file-name stem for an id that no other id shares: its first kMaxReadableStem characters with every character outside
-// [A-Za-z0-9.-] made '_' (and a leading '.' prefixed), then '-' and 8 hex digits of the whole id's FNV-1a hash
-// ("go1/builtin:trot/flat@0/fwd:0.5/seed3" → "go1_builtin_trot_flat_0_fwd_0.5_seed3-1c9e0f2a"). Two ids share a stem only
-// if their readable parts and 32-bit hashes both agree; at most kMaxReadableStem + 9 characters.
+// A file-name stem for an id that no other id shares: its first kMaxReadableStem characters with every character
+// outside [A-Za-z0-9.-] made '_' (and a leading '.' prefixed), then '-' and 8 hex digits of the whole id's FNV-1a hash
+// ("go1/builtin:trot/flat@0/fwd:0.5/seed3" → "go1_builtin_trot_flat_0_fwd_0.5_seed3-1c9e0f2a"). Two ids share a stem
+// only if their readable parts and 32-bit hashes both agree; at most kMaxReadableStem + 9 characters.
 inline constexpr size_t kMaxReadableStem = 96;
 std::string SafeFileStem(std::string_view id);
 

@@ -49,14 +49,27 @@ std::string EscapeMarkdownCell(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '|': out += "\\|"; break;
-      case '\\': out += "\\\\"; break;
-      case '`': out += "\\`"; break;
-      case '<': out += "&lt;"; break;
-      case '&': out += "&amp;"; break;
+      case '|':
+        out += "\\|";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '`':
+        out += "\\`";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
       case '\r':
-      case '\n': out += ' '; break;
-      default: out += c;
+      case '\n':
+        out += ' ';
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -111,8 +124,8 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
     const std::string sweep_cell =
         a.key.sweep.empty() ? "–" : Escape(a.key.sweep.parameter) + " " + FormatSignificant(a.key.sweep.value, 3);
     md += "| " + Escape(a.key.robot) + " | " + Escape(a.key.policy) + " | " + Escape(a.key.terrain_type) + " | " +
-          difficulty + " | " + (sweeps ? sweep_cell + " | " : "") + Escape(a.key.command) + " | " + std::to_string(a.n_episodes) + " | " + StatusCell(a) +
-          " | " + SuccessCell(a.success_rate) + " |";
+          difficulty + " | " + (sweeps ? sweep_cell + " | " : "") + Escape(a.key.command) + " | " +
+          std::to_string(a.n_episodes) + " | " + StatusCell(a) + " | " + SuccessCell(a.success_rate) + " |";
     for (const std::string& m : options.metric_columns) {
       const auto it = a.metrics.find(m);
       // Appended piecewise: `" " + temporary` trips a false GCC 12 -Wrestrict warning.

@@ -144,9 +144,9 @@ class TreeBuilder {
     for (const Frame& frame : tree_.frames) reached.insert(frame.name);
     for (const auto& [name, link] : model.links_) {
       if (reached.count(name)) continue;
-      throw InputError(path_, "link[" + name + "]",
-                       "is not connected to the root link " + root +
-                           " (its parent joints form a loop; a URDF is a tree)");
+      throw InputError(
+          path_, "link[" + name + "]",
+          "is not connected to the root link " + root + " (its parent joints form a loop; a URDF is a tree)");
     }
   }
 

@@ -24,6 +24,7 @@ fi
 # Leaks are reported by LeakSanitizer at exit; halt on the first error of any sanitizer.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp:print_suppressions=0"  # a third-party leak, explained there
 
 # Seeds per target: the real files of each format (directories; libFuzzer reads every file in them), and the kept
 # findings of fuzz/corpus/<target>/ when there are any.

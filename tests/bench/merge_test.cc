@@ -3,9 +3,9 @@
 // refused with exit 2 naming what is wrong; a shard killed mid-run resumes from its journal.
 #include <gtest/gtest.h>
 
-#include "reports/results_dir.h"
 #include <signal.h>
 #include <unistd.h>
+#include "reports/results_dir.h"
 
 #include <chrono>
 #include <filesystem>

@@ -260,8 +260,9 @@ TEST(RunnerTest, ASecondRunIntoADirectoryInUseIsRefused) {
       ResultsDirectory second(dir.string(), suite, "", false);
       FAIL() << "two runs write one directory";
     } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find("is in use by another locobench run (pid " + std::to_string(::getpid()) + ")"),
-                std::string::npos)
+      EXPECT_NE(
+          std::string(error.what()).find("is in use by another locobench run (pid " + std::to_string(::getpid()) + ")"),
+          std::string::npos)
           << error.what();
     }
   }
@@ -274,15 +275,15 @@ TEST(RunnerTest, AFreshRunRemovesAnEarlierRunsFiles) {
   const fs::path dir = TempDir("fresh");
   fs::create_directories(dir / "traces");
   fs::create_directories(dir / "plots");
-  for (const fs::path& file : {dir / "results.json", dir / "summary.md", dir / "report.html",
-                               dir / "traces" / "old-1234abcd.csv.gz", dir / "plots" / "old-1234abcd_velocity.png",
-                               dir / "notes.txt", dir / "plots" / "README"}) {
+  for (const fs::path& file :
+       {dir / "results.json", dir / "summary.md", dir / "report.html", dir / "traces" / "old-1234abcd.csv.gz",
+        dir / "plots" / "old-1234abcd_velocity.png", dir / "notes.txt", dir / "plots" / "README"}) {
     std::ofstream(file) << "earlier run";
   }
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
   { ResultsDirectory fresh(dir.string(), suite, "", false); }
-  for (const char* gone : {"results.json", "summary.md", "report.html", "traces/old-1234abcd.csv.gz",
-                           "plots/old-1234abcd_velocity.png"}) {
+  for (const char* gone :
+       {"results.json", "summary.md", "report.html", "traces/old-1234abcd.csv.gz", "plots/old-1234abcd_velocity.png"}) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
   }
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));

@@ -295,10 +295,12 @@ TEST(SuiteSweepTest, BadSweepsNameTheFieldAndTheRule) {
             "suite.json: sweeps[0].values: must hold 1 to 1000 numbers");
   EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {-0.5}}}})),
             "suite.json: sweeps[0].values[0]: must be in [0, 10], got -0.5");
-  EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {0.5}}}, {{"parameter", "friction"}, {"values", {1}}}})),
+  EXPECT_EQ(SuiteError(SweepSuite(
+                {{{"parameter", "friction"}, {"values", {0.5}}}, {{"parameter", "friction"}, {"values", {1}}}})),
             "suite.json: sweeps[1].parameter: 'friction' is swept twice");
   EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "step_height_m"}, {"values", {-0.1}}}})),
-            "suite.json: sweeps[0].values[0]: for terrains[0] (stairs_straight): params.step_height_m: must be in [0, 10], got -0.1");
+            "suite.json: sweeps[0].values[0]: for terrains[0] (stairs_straight): params.step_height_m: must be in [0, "
+            "10], got -0.1");
   EXPECT_EQ(SuiteError(SweepSuite({{{"parameter", "friction"}, {"values", {0.5}}, {"value", 1}}})),
             "suite.json: sweeps[0].value: unknown field (known: parameter, values)");
 
