@@ -35,6 +35,10 @@ class CapturingHandler : public console_bridge::OutputHandler {
 
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path) {
   const std::string xml = ReadInputFile(path, "the URDF file");
+  // TinyXML (under urdfdom) steps over a UTF-8 sequence by its lead byte and reads past the end of a file cut inside
+  // one (a heap over-read found by fuzz_urdf, fuzz/corpus/urdf/tinyxml-truncated-utf8.urdf): only text goes to it.
+  CheckUtf8(xml, path, "");
+  if (xml.find('\0') != std::string::npos) throw InputError(path, "", "is not a text file (it holds a NUL byte)");
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   CapturingHandler handler;

@@ -159,6 +159,17 @@ TEST_F(UrdfImportTest, AJointLoopIsRefusedNamingTheLink) {
       << error;
 }
 
+// Found by fuzz_urdf (fuzz/corpus/urdf/tinyxml-truncated-utf8.urdf): TinyXML read past the end of a file cut inside
+// a UTF-8 sequence (a heap over-read under AddressSanitizer). Such a file, and one with a NUL byte, is refused first.
+TEST_F(UrdfImportTest, TextThatIsNotUtf8IsRefusedBeforeTheXmlParser) {
+  const std::string cut = LoadError(Write("cut.urdf", ArmUrdf(kInertial) + "<!-- \xe0"));
+  EXPECT_NE(cut.find("cut.urdf: is not valid UTF-8"), std::string::npos) << cut;
+  std::string nul = ArmUrdf(kInertial);
+  nul.insert(nul.find("<robot"), std::string(1, '\0'));
+  const std::string with_nul = LoadError(Write("nul.urdf", nul));
+  EXPECT_NE(with_nul.find("nul.urdf: is not a text file (it holds a NUL byte)"), std::string::npos) << with_nul;
+}
+
 TEST_F(UrdfImportTest, ShapesWithSizesInRangeLoad) {
   EXPECT_EQ(LoadError(Write("good.urdf", ArmUrdf(Collision(R"(<cylinder radius="0.02" length="0.1"/>)")))),
             "(no error)");
