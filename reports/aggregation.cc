@@ -128,12 +128,7 @@ std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggre
     }
     if (xs.size() < 2) continue;
     ThresholdRow t;
-    t.robot = key.robot;
-    t.policy = key.policy;
-    t.terrain_type = key.terrain_type;
-    t.command = key.command;
-    t.axis = key.axis;
-    t.at_difficulty = key.at_difficulty;
+    AssignCurve(key, &t);
     t.threshold = metrics::SuccessThreshold(points, level);
     if (flip) t.threshold = NegateThreshold(t.threshold);
     if (t.axis != "difficulty") {

@@ -31,6 +31,16 @@ struct CurveKey {
 };
 CurveKey CurveOf(const AggregateKey& key);
 CurveKey CurveOf(const ThresholdRow& row);
+// The curve's fields copied into a row that names one (ThresholdRow, compare's ThresholdComparison).
+template <class Row>
+void AssignCurve(const CurveKey& key, Row* row) {
+  row->robot = key.robot;
+  row->policy = key.policy;
+  row->terrain_type = key.terrain_type;
+  row->command = key.command;
+  row->axis = key.axis;
+  row->at_difficulty = key.at_difficulty;
+}
 double AxisValue(const AggregateKey& key);  // the difficulty, or the sweep point's value
 // Whether a swept parameter makes episodes harder as it falls (friction, motor_strength): their thresholds are where
 // success falls below the level as the value decreases. Every other axis gets harder as its value grows.

@@ -174,12 +174,7 @@ std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRo
       continue;
     }
     ThresholdComparison c;
-    c.robot = key.robot;
-    c.policy = key.policy;
-    c.terrain_type = key.terrain_type;
-    c.command = key.command;
-    c.axis = key.axis;
-    c.at_difficulty = key.at_difficulty;
+    AssignCurve(key, &c);
     if (HarderWhenLower(key.axis)) {
       const std::vector<AggregateRow> negated_a = NegatedAxis(curves_a.at(key)),
                                       negated_b = NegatedAxis(curves_b.at(key));

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer, and each libFuzzer target briefly on its seeds
 # and kept findings (docs/building.md "Sanitizers and fuzzing"). A separate clang build in build-asan/ (or
-# $LOCOBENCH_ASAN_BUILD_DIR). CI runs it after `scripts/setup.sh test` (.ci/run), which installs clang.
+# $LOCOBENCH_ASAN_BUILD_DIR). `scripts/setup.sh test` installs clang and libclang-rt-14-dev.
 #   scripts/sanitize.sh            build, run every test, run each fuzz target for $LOCOBENCH_FUZZ_SECONDS (30) s
 #   scripts/sanitize.sh fuzz T S   build, fuzz target T for S seconds (keeps new corpus in build-asan/fuzz-corpus/T)
 set -euo pipefail
