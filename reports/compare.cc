@@ -145,13 +145,13 @@ std::vector<std::pair<std::string, double>> PerDifficulty(const std::vector<cons
   return out;
 }
 
-// On an axis that is harder when lower (friction), bounds and drops are taken on the negated axis, where every rule
-// of the difficulty axis holds, and the bounds are given back in the parameter's values.
-std::vector<AggregateRow> NegatedAxis(const std::vector<const AggregateRow*>& curve) {
+// The curve's rows; on an axis that is harder when lower (friction) with their values negated, so that bounds and
+// drops are taken where every rule of the difficulty axis holds (NegateBounds gives them back).
+std::vector<AggregateRow> CurveRows(const std::vector<const AggregateRow*>& curve, bool negate) {
   std::vector<AggregateRow> out;
   for (const AggregateRow* r : curve) {
     out.push_back(*r);
-    out.back().key.sweep.value = -r->key.sweep.value;
+    if (negate) out.back().key.sweep.value = -r->key.sweep.value;
   }
   return out;
 }
@@ -175,21 +175,12 @@ std::vector<ThresholdComparison> CompareThresholds(const std::vector<AggregateRo
     }
     ThresholdComparison c;
     AssignCurve(key, &c);
-    if (HarderWhenLower(key.axis)) {
-      const std::vector<AggregateRow> negated_a = NegatedAxis(curves_a.at(key)),
-                                      negated_b = NegatedAxis(curves_b.at(key));
-      c.a = BoundThreshold(NegateThreshold(t.threshold), negated_a);
-      c.b = BoundThreshold(NegateThreshold(tb->second), negated_b);
-    } else {
-      std::vector<AggregateRow> rows_a, rows_b;
-      for (const AggregateRow* r : curves_a.at(key)) rows_a.push_back(*r);
-      for (const AggregateRow* r : curves_b.at(key)) rows_b.push_back(*r);
-      c.a = BoundThreshold(t.threshold, rows_a);
-      c.b = BoundThreshold(tb->second, rows_b);
-    }
+    const bool flip = HarderWhenLower(key.axis);
+    c.a = BoundThreshold(flip ? NegateThreshold(t.threshold) : t.threshold, CurveRows(curves_a.at(key), flip));
+    c.b = BoundThreshold(flip ? NegateThreshold(tb->second) : tb->second, CurveRows(curves_b.at(key), flip));
     c.drop = c.a.point - c.b.point;
     c.significant = c.b.upper < c.a.lower;
-    if (HarderWhenLower(key.axis)) {
+    if (flip) {
       c.a = NegateBounds(c.a, t.threshold);
       c.b = NegateBounds(c.b, tb->second);
     }
