@@ -54,7 +54,7 @@ class FieldPathTracker : public nlohmann::json::json_sax_t {
     return true;
   }
   bool Push(bool array) {
-    levels_.push_back(Level{array});
+    levels_.push_back(Level{array, 0, {}});
     return true;
   }
   bool Pop() {

@@ -53,6 +53,7 @@ class Episode {
   int control_steps() const { return control_steps_; }  // the episode's length in control steps
   double control_dt_s() const { return control_dt_s_; }
   const EpisodeSetup& setup() const { return setup_; }
+  const std::vector<policies::ObsTerm>& terms() const { return terms_; }  // the observation terms it fills
   const Perturbations& perturbations() const { return perturbations_; }
   const robots::RobotState& state() const;
   const sim::World& world() const { return *world_; }

@@ -99,7 +99,7 @@ ReplayPart SpherePart(double radius_m) {
   }
   const int north = static_cast<int>(part.vertices_L.size());
   part.vertices_L.push_back(ToFloat({0.0, 0.0, radius_m}));
-  const auto at = [n](int r, int i) { return 1 + (r - 1) * n + (i % n); };
+  const auto at = [](int r, int i) { return 1 + (r - 1) * n + (i % n); };
   for (int i = 0; i < n; ++i) {
     part.triangles.push_back({0, at(1, i + 1), at(1, i)});
     part.triangles.push_back({north, at(rings - 1, i), at(rings - 1, i + 1)});

@@ -57,7 +57,7 @@ Trace MakeTrace(const metrics::EpisodeRecord& record) {
     for (const char* suffix : {"_q_rad", "_qd_radps", "_tau_nm"}) t.columns.push_back(j + suffix);
   }
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  const auto at = [kNaN](const Eigen::VectorXd& v, Eigen::Index j) { return j < v.size() ? v[j] : kNaN; };
+  const auto at = [](const Eigen::VectorXd& v, Eigen::Index j) { return j < v.size() ? v[j] : kNaN; };
   for (const metrics::EpisodeSample& s : record.samples) {
     const Eigen::Vector3d v_Y = metrics::BaseVelocityInYawFrame(s.state);
     const metrics::RollPitch rp = metrics::RollPitchOf(s.state.R_WB);

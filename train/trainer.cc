@@ -60,9 +60,9 @@ std::int64_t TotalIterations(const TrainingConfig& c) {
 }
 
 double StudentProbability(const DaggerConfig& d, std::int64_t within) {
-  if (d.ramp_iterations <= 0) return 1.0;
+  if (d.ramp_iterations <= 0) return d.student_probability_end;
   const double ramp = std::min(1.0, static_cast<double>(within) / d.ramp_iterations);
-  return d.student_probability_start + (1.0 - d.student_probability_start) * ramp;
+  return d.student_probability_start + (d.student_probability_end - d.student_probability_start) * ramp;
 }
 
 // Calls fn(i) for i in [0, n) on `jobs` threads, i spread round-robin; returns when all are done.
@@ -193,7 +193,8 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
       ppo_.Act(&state_, &b, t);
     }
     ParallelFor(o_.jobs, E, [&](int e) {
-      outcomes[static_cast<size_t>(e)] = envs_[static_cast<size_t>(e)]->Step(b.actions.col(col0 + e).data());
+      outcomes[static_cast<size_t>(e)] =
+          envs_[static_cast<size_t>(e)]->Step(b.actions.col(col0 + e).data(), labels_.col(col0 + e).data());
       if (outcomes[static_cast<size_t>(e)].done && t + 1 < T) begin(e);
     });
     for (int e = 0; e < E; ++e) {

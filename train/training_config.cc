@@ -45,8 +45,10 @@ template <class Archive>
 void Serialize(Archive* a, DaggerConfig* d) {
   a->Visit("iterations", &d->iterations, Bounds{0, 1000000});
   a->Visit("student_probability_start", &d->student_probability_start, Bounds{0.0, 1.0});
+  a->Visit("student_probability_end", &d->student_probability_end, Bounds{0.0, 1.0});
   a->Visit("ramp_iterations", &d->ramp_iterations, Bounds{0, 1000000});
   a->Visit("learning_rate", &d->learning_rate, Bounds{1e-7, 1.0});
+  a->Visit("label_mean", &d->label_mean);
   a->Nested("regression", &d->regression);
 }
 

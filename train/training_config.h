@@ -39,9 +39,15 @@ struct TeacherConfig {
 struct DaggerConfig {
   int iterations = 100;
   // The probability that an episode is driven by the student grows linearly from `student_probability_start` at
-  // iteration 0 to 1 at `ramp_iterations`.
+  // iteration 0 to `student_probability_end` at `ramp_iterations`, and stays there (below 1: the teacher keeps
+  // driving a share of the episodes, which keeps its states in every iteration's data).
   double student_probability_start = 0.0;
+  double student_probability_end = 1.0;
   int ramp_iterations = 50;
+  // The label of a control step: the mean of the teacher's labels at each physics step of it (true), or its label at
+  // the first one (false). The student holds one target for the whole control step; the mean is the constant target
+  // closest in torque to the teacher's over that step.
+  bool label_mean = true;
   RegressionConfig regression;
   double learning_rate = 1e-3;
 };

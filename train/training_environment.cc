@@ -158,7 +158,7 @@ void TrainingEnvironment::Observe(float* actor_obs, float* critic_obs, float* tr
   for (int k = 0; k < label_.size(); ++k) teacher_label[k] = static_cast<float>(label_[k]);
 }
 
-StepOutcome TrainingEnvironment::Step(const float* student_output) {
+StepOutcome TrainingEnvironment::Step(const float* student_output, float* teacher_label) {
   const TrainingConfig& c = *r_.config;
   const int decimation = c.decimation();
   const VelocityCommand command = episode_->observation().command;  // the command this step was asked to follow
@@ -170,9 +170,28 @@ StepOutcome TrainingEnvironment::Step(const float* student_output) {
     action_ = label_.cwiseMax(-1.0).cwiseMin(1.0);
   }
   builder_.SetLastAction(action_);
+  const bool mean_label = teacher_runs_ && c.dagger.label_mean;
+  Eigen::VectorXd label_sum = label_;
+  int label_count = 1;
   for (int substep = 0; substep < decimation && !episode_->done(); ++substep) {
-    if (substep > 0 && teacher_runs_) ActTeacher();  // the teacher keeps its own clock and estimates at its rate
+    if (substep > 0 && teacher_runs_) {
+      ActTeacher();  // the teacher keeps its own clock and estimates at its rate
+      if (mean_label) {
+        label_sum += TeacherLabel(teacher_action_, episode_->state(), r_.student_spec, r_.student_binding);
+        ++label_count;
+      }
+    }
     episode_->Step(student_drives_ ? student : teacher_action_);
+  }
+  if (mean_label) {
+    label_ = label_sum / label_count;
+    if (!student_drives_) {
+      action_ = label_.cwiseMax(-1.0).cwiseMin(1.0);
+      builder_.SetLastAction(action_);
+    }
+    if (teacher_label != nullptr) {
+      for (int k = 0; k < label_.size(); ++k) teacher_label[k] = static_cast<float>(label_[k]);
+    }
   }
 
   StepOutcome outcome;

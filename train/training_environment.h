@@ -74,8 +74,11 @@ class TrainingEnvironment {
   // This control step's inputs: the student's network input (actor_input_size), the critic's (CriticInputSize), the
   // true base velocity v_B (3) and the teacher's label (num_joints, unclipped). Call once per control step.
   void Observe(float* actor_obs, float* critic_obs, float* true_velocity, float* teacher_label);
-  // One control step with the student's network output (num_joints values; ignored when the teacher drives).
-  StepOutcome Step(const float* student_output);
+  // One control step with the student's network output (num_joints values; ignored when the teacher drives). With
+  // DaggerConfig::label_mean and the teacher running, teacher_label (if given) is overwritten with the mean of the
+  // teacher's labels over the control step's physics steps; a teacher-driven step then acts with the first one and
+  // records the mean as its action (last-action observation, action-rate reward).
+  StepOutcome Step(const float* student_output, float* teacher_label = nullptr);
 
   bool student_drives() const { return student_drives_; }
   const episodes::Episode& episode() const { return *episode_; }

@@ -48,7 +48,8 @@ std::vector<Eigen::Vector2d> SamplePoints(const Heightfield& hf, int count, std:
   int skipped = 0;
   const Eigen::Vector2d lo = hf.origin_m().array() + 0.2, hi = (hf.origin_m() + hf.size_m()).array() - 0.2;
   while (static_cast<int>(points.size()) < count) {
-    const Eigen::Vector2d p(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()));
+    const double y = rng.Uniform(lo.y(), hi.y());  // one draw per statement (argument order is unspecified)
+    const Eigen::Vector2d p(rng.Uniform(lo.x(), hi.x()), y);
     if (rest_only && LocalMaxSlope(hf, p, kRadius_m + hf.cell_size_m()) > 1.0) {
       ++skipped;
       LOCO_DEMAND(skipped < 100000, "no restable points");
@@ -175,7 +176,8 @@ TEST(HeightfieldGround, PointsNextToRisersAreMeasuredNotAsserted) {
   std::vector<Eigen::Vector2d> points;
   std::vector<double> expected, start;
   while (points.size() < 100) {
-    const Eigen::Vector2d p(rng.Uniform(-3.8, 3.8), rng.Uniform(-3.8, 3.8));
+    const double y = rng.Uniform(-3.8, 3.8);  // one draw per statement (argument order is unspecified)
+    const Eigen::Vector2d p(rng.Uniform(-3.8, 3.8), y);
     if (LocalMaxSlope(hf, p, kRadius_m + hf.cell_size_m()) <= 1.0) continue;
     points.push_back(p);
     expected.push_back(SphereRestHeight(hf, p, kRadius_m));

@@ -68,7 +68,9 @@ TEST(StepGround, RiserFacesAreVertical) {
                   speed, 1e3 * worst_m, 1e3 * deepest_m);
       // Slow: stopped against the riser, not short of it (as on a ramp). Fast (3 cm per step, more than the radius):
       // pushed back out, never through the riser (it may bounce off).
-      if (speed < 1.0) EXPECT_LT(worst_m, 0.001);
+      if (speed < 1.0) {
+        EXPECT_LT(worst_m, 0.001);
+      }
       EXPECT_LT(deepest_m, 0.001);
     }
     double worst_hf_m = 0.0;
@@ -82,7 +84,11 @@ TEST(StepGround, RiserFacesAreVertical) {
 std::vector<Eigen::Vector2d> Points(int count, std::uint64_t seed) {
   Rng rng(seed);
   std::vector<Eigen::Vector2d> points;
-  for (int i = 0; i < count; ++i) points.emplace_back(rng.Uniform(0.5, 9.0), rng.Uniform(-3.8, 3.8));
+  for (int i = 0; i < count; ++i) {
+    // One draw per statement (argument order is unspecified: GCC and clang differ); y first, as measured.
+    const double y = rng.Uniform(-3.8, 3.8);
+    points.emplace_back(rng.Uniform(0.5, 9.0), y);
+  }
   return points;
 }
 
@@ -179,7 +185,8 @@ TEST(StepGround, SameInputsSameRestingPlaces) {
   std::vector<Eigen::Vector2d> points;
   std::vector<double> start;
   for (int i = 0; i < 50; ++i) {
-    points.emplace_back(rng.Uniform(-3.8, 3.8), rng.Uniform(-3.8, 3.8));
+    const double y = rng.Uniform(-3.8, 3.8);  // one draw per statement (argument order is unspecified)
+    points.emplace_back(rng.Uniform(-3.8, 3.8), y);
     start.push_back(hf.HeightAt(points.back().x(), points.back().y()) + 0.1);
   }
   SphereDropOptions options;

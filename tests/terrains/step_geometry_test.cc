@@ -72,7 +72,7 @@ TEST(StepGeometry, EveryStepperTypeHasItAndItsSamplesAreOnIt) {
     EXPECT_TRUE(sampled == hf.WithoutSteps());
     EXPECT_FALSE(sampled == hf);
   }
-  for (const std::string& type : {"flat", "random_uniform", "pyramid_slope_up", "rough_slope", "waves"}) {
+  for (const std::string type : {"flat", "random_uniform", "pyramid_slope_up", "rough_slope", "waves"}) {
     EXPECT_FALSE(FindTerrainType(type).stepped);
     EXPECT_EQ(MakeTerrain({type, 0.6, {}, 0, 0, 0, ""}, 5).steps(), nullptr);
   }
@@ -103,7 +103,8 @@ TEST(StepGeometry, HeightScanReadsTheExactGeometry) {
   const Heightfield hf = MakeTerrain({"stairs_straight", 0.72, {}, 0, 0, 0, ""}, 0);
   Rng rng(3);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Vector2d p(rng.Uniform(0.0, 4.0), rng.Uniform(-1.0, 1.0));
+    const double y = rng.Uniform(-1.0, 1.0);  // one draw per statement (argument order is unspecified)
+    const Eigen::Vector2d p(rng.Uniform(0.0, 4.0), y);
     const double yaw = rng.Uniform(-3.14, 3.14);
     const auto heights = ScanHeights(hf, p, yaw);
     const auto points = HeightScanPoints_W(p, yaw);
@@ -127,7 +128,7 @@ TEST(StepGeometry, SameSeedSameGeometryOtherSeedsDiffer) {
     ASSERT_TRUE(*a.steps() == *b.steps());
     EXPECT_TRUE(a == b);
   }
-  for (const std::string& type : {"discrete_obstacles", "stepping_stones"}) {
+  for (const std::string type : {"discrete_obstacles", "stepping_stones"}) {
     EXPECT_FALSE(*MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 1).steps() == *MakeTerrain({type, 0.4, {}, 0, 0, 0, ""}, 2).steps());
   }
 }

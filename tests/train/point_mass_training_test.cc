@@ -75,9 +75,12 @@ class PointMasses {
 
  private:
   void Reset(int e) {
-    p_.col(e) = Eigen::Vector2d(rng_.Uniform(-1.5, 1.5), rng_.Uniform(-1.5, 1.5));
+    // One draw per statement (argument order is unspecified: GCC and clang differ); y first, as measured.
+    const double y = rng_.Uniform(-1.5, 1.5);
+    p_.col(e) = Eigen::Vector2d(rng_.Uniform(-1.5, 1.5), y);
     v_.col(e).setZero();
-    target_.col(e) = Eigen::Vector2d(rng_.Uniform(-0.5, 0.5), rng_.Uniform(-0.5, 0.5));
+    const double target_y = rng_.Uniform(-0.5, 0.5);
+    target_.col(e) = Eigen::Vector2d(rng_.Uniform(-0.5, 0.5), target_y);
     steps_[static_cast<size_t>(e)] = 0;
   }
   Rng rng_;

@@ -36,7 +36,7 @@ nlohmann::json TinyConfigJson() {
     "student": {"action_scale": 1.5, "initial_std": 0.2},
     "teacher": {"params": {"use_gait_command": true}},
     "dagger": {"iterations": 2, "ramp_iterations": 1, "student_probability_start": 0.5,
-               "regression": {"epochs": 2, "minibatches": 2}},
+               "student_probability_end": 0.75, "regression": {"epochs": 2, "minibatches": 2}},
     "critic_fit": {"iterations": 1, "regression": {"epochs": 1, "minibatches": 2}},
     "ppo": {"epochs": 1, "minibatches": 2},
     "ppo_iterations": 2,
@@ -89,8 +89,15 @@ TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
   // One log line per iteration, the phases in order, and no line repeated by the resumes.
   std::ifstream log(split + "/train_log.jsonl");
   std::vector<std::string> phases;
-  for (std::string line; std::getline(log, line);) phases.push_back(nlohmann::json::parse(line).at("phase"));
+  std::vector<double> student_probability;
+  for (std::string line; std::getline(log, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    phases.push_back(j.at("phase"));
+    student_probability.push_back(j.at("student_probability"));
+  }
   EXPECT_EQ(phases, (std::vector<std::string>{"dagger", "dagger", "critic_fit", "ppo", "ppo"}));
+  // The DAgger ramp from student_probability_start to student_probability_end, then the student alone.
+  EXPECT_EQ(student_probability, (std::vector<double>{0.5, 0.75, 1.0, 1.0, 1.0}));
   EXPECT_TRUE(fs::exists(split + "/learning_curves.png"));
   EXPECT_TRUE(fs::exists(split + "/policy-distilled/policy.onnx"));
 

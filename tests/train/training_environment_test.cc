@@ -8,6 +8,7 @@
 
 #include "common/random.h"
 #include "episodes/episode.h"
+#include "policies/builtin/builtin_policy.h"
 #include "policies/neural/neural_policy.h"
 #include "robots/robot_loader.h"
 #include "tests/temp_dir.h"
@@ -85,6 +86,63 @@ TEST(TrainingEnvironmentTest, NetworkInputEqualsTheExportedPackagesOnTheSameStat
   }
   EXPECT_GE(steps, 50) << eval.record().termination_detail << " / " << env.episode().record().termination_detail;
   EXPECT_GT(pushes_seen, 0);  // the comparison covered pushes too
+}
+
+// The label of a control step is the mean of the teacher's labels at its four physics steps (DaggerConfig::
+// label_mean): a replica episode stepped at the physics rate with the same held student action and a replica teacher
+// gives the same mean; with label_mean off the label is the first physics step's.
+TEST(TrainingEnvironmentTest, LabelIsTheMeanOfTheTeachersLabelsOverTheControlStep) {
+  for (const bool label_mean : {true, false}) {
+    TrainingConfig config = SmallConfig();
+    config.dagger.label_mean = label_mean;
+    const robots::RobotModel robot = robots::LoadRobot("ask1");
+    const ActorCritic model{ActorCriticConfig{}};
+    Rng rng(3);
+    const std::string dir = TestDir() + (label_mean ? "/mean" : "/first");
+    const policies::neural::PolicySpec spec =
+        WriteStudentPolicy(dir, config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+    const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+    TrainingEnvironment env(resources);
+    const std::uint64_t seed = 7;
+    env.BeginEpisode(seed, /*student_drives=*/true, /*teacher_labels=*/true);
+    auto teacher = policies::builtin::MakeBuiltinPolicy(config.teacher.policy, robot, resources.teacher_params);
+    teacher->Reset(MixSeed(seed, HashName("episode.policy")));
+    episodes::Episode replica(env.episode().setup(), 1, env.episode().terms());
+    ASSERT_EQ(config.decimation(), 4);
+
+    std::vector<float> actor(static_cast<size_t>(model.actor_input_size())),
+        critic(static_cast<size_t>(model.critic_input_size())), velocity(3), first(12), written(12);
+    double largest_change = 0.0;
+    for (int step = 0; step < 40 && !replica.done(); ++step) {
+      env.Observe(actor.data(), critic.data(), velocity.data(), first.data());
+      std::vector<float> network(first.size());
+      for (size_t k = 0; k < first.size(); ++k) network[k] = std::clamp(first[k], -1.0f, 1.0f);
+      const policies::Action student = policies::neural::MapNetworkOutput(spec, resources.student_binding, network.data());
+      Eigen::VectorXd sum = Eigen::VectorXd::Zero(12);
+      int count = 0;
+      for (int substep = 0; substep < 4 && !replica.done(); ++substep) {
+        const policies::Action a = teacher->Act(replica.observation());
+        const Eigen::VectorXd label = TeacherLabel(a, replica.state(), spec, resources.student_binding);
+        if (substep == 0) {
+          for (int k = 0; k < 12; ++k) ASSERT_FLOAT_EQ(first[static_cast<size_t>(k)], static_cast<float>(label[k]));
+        }
+        sum += label;
+        ++count;
+        replica.Step(student);
+      }
+      written = first;
+      const StepOutcome outcome = env.Step(network.data(), written.data());
+      ASSERT_EQ(env.episode().state().p_WB, replica.state().p_WB) << "step " << step;
+      for (int k = 0; k < 12; ++k) {
+        const size_t i = static_cast<size_t>(k);
+        const double expected = label_mean ? sum[k] / count : first[i];
+        ASSERT_NEAR(written[i], expected, 1e-5) << "step " << step << " joint " << k;
+        largest_change = std::max(largest_change, std::abs(sum[k] / count - first[i]));
+      }
+      if (outcome.done) break;
+    }
+    EXPECT_GT(largest_change, 1e-2);  // the teacher's targets change within a control step: the mean is not the first
+  }
 }
 
 TEST(TrainingEnvironmentTest, TeacherLabelGivesTheTeachersTorqueUnderTheStudentsGains) {
