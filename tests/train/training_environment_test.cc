@@ -117,7 +117,8 @@ TEST(TrainingEnvironmentTest, LabelIsTheMeanOfTheTeachersLabelsOverTheControlSte
       env.Observe(actor.data(), critic.data(), velocity.data(), first.data());
       std::vector<float> network(first.size());
       for (size_t k = 0; k < first.size(); ++k) network[k] = std::clamp(first[k], -1.0f, 1.0f);
-      const policies::Action student = policies::neural::MapNetworkOutput(spec, resources.student_binding, network.data());
+      const policies::Action student =
+          policies::neural::MapNetworkOutput(spec, resources.student_binding, network.data());
       Eigen::VectorXd sum = Eigen::VectorXd::Zero(12);
       int count = 0;
       for (int substep = 0; substep < 4 && !replica.done(); ++substep) {
