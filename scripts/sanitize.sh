@@ -9,11 +9,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${LOCOBENCH_ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="$(nproc)"
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  # -O1 (half the compile time of -O3, and ASan's recommended level), line tables for the sanitizers' stack traces, and
-  # no fused multiply-add contraction: clang contracts a*b+c across statements where GCC does not, which moved one of
-  # the contact tests' 100 spheres across a step's edge (docs/building.md).
+  # -O1 (ASan's recommended level; it keeps CI's second build short, docs/building.md) with line tables for the
+  # sanitizers' stack traces.
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++ \
-    "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -ffp-contract=off -DNDEBUG" -DLOCOBENCH_SANITIZE=address,undefined \
+    "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only -DNDEBUG" -DLOCOBENCH_SANITIZE=address,undefined \
     -DLOCOBENCH_FUZZ=ON -DLOCOBENCH_BUILD_BENCHMARKS=OFF ${LOCOBENCH_ASAN_CMAKE_ARGS:-} >/dev/null
 fi
 targets=()
