@@ -171,7 +171,7 @@ StepOutcome TrainingEnvironment::Step(const float* student_output, float* teache
   }
   builder_.SetLastAction(action_);
   const bool mean_label = teacher_runs_ && c.dagger.label_mean;
-  Eigen::VectorXd label_sum = label_;
+  Eigen::VectorXd label_sum = mean_label ? label_ : Eigen::VectorXd();
   int label_count = 1;
   for (int substep = 0; substep < decimation && !episode_->done(); ++substep) {
     if (substep > 0 && teacher_runs_) {
