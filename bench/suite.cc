@@ -84,9 +84,7 @@ terrains::ResolvedTerrain ResolveInSuite(const terrains::TerrainSpec& spec, cons
   try {
     return terrains::ResolveTerrain(spec);
   } catch (const InputError& error) {
-    // what() is "field: message" (ResolveTerrain names no file).
-    const std::string message = std::string(error.what()).substr(error.field().empty() ? 0 : error.field().size() + 2);
-    throw InputError(file, error.field().empty() ? path : FieldPath(path, error.field()), message);
+    throw InputError(file, error.field().empty() ? path : FieldPath(path, error.field()), error.message());
   }
 }
 

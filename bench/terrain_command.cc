@@ -94,8 +94,7 @@ void Run(const TerrainArgs& args) {
     resolved = terrains::ResolveTerrain(spec);
     hf = std::make_unique<terrains::Heightfield>(terrains::MakeTerrain(spec, args.seed));
   } catch (const InputError& error) {
-    const std::string what = error.what();
-    throw InputError("", FlagOf(error.field()), what.substr(error.field().empty() ? 0 : error.field().size() + 2));
+    throw InputError("", FlagOf(error.field()), error.message());
   }
   const terrains::TerrainStatistics stats = terrains::MeasureTerrain(*hf, resolved);
   const Eigen::Vector3d spawn = terrains::SpawnPoint(*hf, hf->centre_m());

@@ -15,10 +15,13 @@ class InputError : public std::runtime_error {
   InputError(const std::string& file, const std::string& field, const std::string& message);
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
+  // The message without the file and field (what() is "file: field: message"), to re-issue it with more context.
+  const std::string& message() const { return message_; }
 
  private:
   std::string file_;
   std::string field_;
+  std::string message_;
 };
 
 class InternalError : public std::logic_error {

@@ -291,10 +291,7 @@ TerrainSpec ParseTerrainSpec(const nlohmann::json& j, const std::string& file, c
   try {
     ResolveTerrain(spec);
   } catch (const InputError& error) {
-    // what() is "field: message"; re-issue with the file and the prefix.
-    const std::string what = error.what();
-    const std::string message = what.substr(error.field().empty() ? 0 : error.field().size() + 2);
-    throw InputError(file, prefix + error.field(), message);
+    throw InputError(file, prefix + error.field(), error.message());  // re-issued with the file and the prefix
   }
   return spec;
 }

@@ -65,9 +65,7 @@ TileGrid MakeTileGrid(const TileGridSpec& spec, std::uint64_t seed) {
           resolved = ResolveTerrain(tile_spec);
           return MakeTerrain(tile_spec, MixSeed(seed, static_cast<std::uint64_t>(level) * 65536u + column));
         } catch (const InputError& error) {
-          const std::string what = error.what();
-          throw InputError("", "columns[" + std::to_string(column) + "]." + error.field(),
-                           what.substr(error.field().empty() ? 0 : error.field().size() + 2));
+          throw InputError("", "columns[" + std::to_string(column) + "]." + error.field(), error.message());
         }
       }();
       LOCO_DEMAND(tile.nx() == tile_cells_x + 1 && tile.ny() == tile_cells_y + 1, "tile sample count");
