@@ -12,16 +12,25 @@ AdamState MakeAdamState(int num_parameters) {
 
 void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
               Eigen::VectorXf* theta) {
+  AdamStep(gradient, learning_rate, settings, state, theta, 0, static_cast<int>(theta->size()));
+}
+
+void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
+              Eigen::VectorXf* theta, int begin, int end) {
   LOCO_DEMAND(gradient.size() == theta->size() && state->m.size() == theta->size(), "Adam: sizes differ");
+  LOCO_DEMAND(0 <= begin && begin <= end && end <= theta->size(), "Adam: parameter range out of bounds");
   state->steps += 1;
   const double t = static_cast<double>(state->steps);
   const float b1 = static_cast<float>(settings.beta1), b2 = static_cast<float>(settings.beta2);
   const float step = static_cast<float>(learning_rate / (1.0 - std::pow(settings.beta1, t)));
   const float root_correction2 = static_cast<float>(std::sqrt(1.0 - std::pow(settings.beta2, t)));
   const float eps = static_cast<float>(settings.epsilon);
-  state->m = b1 * state->m + (1.0f - b1) * gradient;
-  state->v = b2 * state->v + (1.0f - b2) * gradient.cwiseAbs2();
-  theta->array() -= step * state->m.array() / (state->v.array().sqrt() / root_correction2 + eps);
+  const int n = end - begin;
+  auto m = state->m.segment(begin, n), v = state->v.segment(begin, n);
+  const auto g = gradient.segment(begin, n);
+  m = b1 * m + (1.0f - b1) * g;
+  v = b2 * v + (1.0f - b2) * g.cwiseAbs2();
+  theta->segment(begin, n).array() -= step * m.array() / (v.array().sqrt() / root_correction2 + eps);
 }
 
 double ClipGradientNorm(Eigen::VectorXf* gradient, int begin, int end, double max_norm) {

@@ -22,6 +22,12 @@ AdamState MakeAdamState(int num_parameters);
 void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
               Eigen::VectorXf* theta);
 
+// The same step for the parameters [begin, end) only: their moments and values; the others and their moments stay
+// as they are (an optimiser built on that group alone). Without it a parameter whose gradient is zero still moves
+// while its first moment from an earlier phase decays.
+void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
+              Eigen::VectorXf* theta, int begin, int end);
+
 // Scales gradient[begin, end) so that its 2-norm is at most max_norm (coefficient max_norm/(norm + 1e-6), applied
 // only when below 1, as torch does); returns the norm before clipping.
 double ClipGradientNorm(Eigen::VectorXf* gradient, int begin, int end, double max_norm);

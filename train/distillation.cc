@@ -11,10 +11,11 @@ namespace {
 
 enum { kAction, kEstimator, kNumLosses };
 
-// Epochs × minibatches of `loss` with Adam; the gradient groups are clipped as in PPO.
+// Epochs × minibatches of `loss` with Adam on the parameters [begin, end) (the group the loss trains: the others keep
+// their values even where Adam's moments from an earlier phase are not zero); the gradient groups are clipped as in PPO.
 template <typename LossFn>
-RegressionStats Regress(const ActorCritic& model, const RegressionConfig& config, int n, TrainingState* state,
-                        const LossFn& loss_of) {
+RegressionStats Regress(const ActorCritic& model, const RegressionConfig& config, int n, int begin, int end,
+                        TrainingState* state, const LossFn& loss_of) {
   const int batch = n / config.minibatches;
   LOCO_DEMAND(batch > 1, "fewer samples than minibatches");
   const std::vector<int> order = ShuffledIndices(batch * config.minibatches, &state->rng);
@@ -25,7 +26,7 @@ RegressionStats Regress(const ActorCritic& model, const RegressionConfig& config
       RegressionLoss loss = loss_of(state->theta, cols);
       ClipGradientNorm(&loss.gradient, 0, model.critic_offset(), config.max_grad_norm);
       ClipGradientNorm(&loss.gradient, model.critic_offset(), model.num_parameters(), config.max_grad_norm);
-      AdamStep(loss.gradient, state->learning_rate, config.adam, &state->adam, &state->theta);
+      AdamStep(loss.gradient, state->learning_rate, config.adam, &state->adam, &state->theta, begin, end);
       stats.action_loss += loss.action;
       stats.estimator_loss += loss.estimator;
       stats.value_loss += loss.total - loss.action - config.estimator_loss_coef * loss.estimator;
@@ -108,9 +109,11 @@ RegressionStats DistillationUpdate(const ActorCritic& model, const RegressionCon
                   data.actor_obs.cols() == data.true_velocity.cols(),
               "distillation data columns disagree");
   const int n = static_cast<int>(data.actor_obs.cols());
-  RegressionStats stats = Regress(model, config, n, state, [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
-    return BehaviourCloningLoss(model, config, theta, data, c);
-  });
+  RegressionStats stats =
+      Regress(model, config, n, 0, model.critic_offset(), state,
+              [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
+                return BehaviourCloningLoss(model, config, theta, data, c);
+              });
   state->samples += n;
   return stats;
 }
@@ -124,9 +127,10 @@ RegressionStats CriticFitUpdate(const ActorCritic& model, const RegressionConfig
                                    buffer.num_envs(), returns.gamma, returns.lambda);
   RegressionConfig critic_only = config;
   critic_only.estimator_loss_coef = 0.0;
-  return Regress(model, critic_only, buffer.size(), state, [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
-    return ValueRegressionLoss(model, critic_only, theta, buffer.critic_obs, gae.returns, c);
-  });
+  return Regress(model, critic_only, buffer.size(), model.critic_offset(), model.num_parameters(), state,
+                 [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
+                   return ValueRegressionLoss(model, critic_only, theta, buffer.critic_obs, gae.returns, c);
+                 });
 }
 
 }  // namespace locobench::train

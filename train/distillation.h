@@ -56,11 +56,12 @@ struct RegressionStats {
   double action_loss = 0, estimator_loss = 0, value_loss = 0;  // means over the minibatch steps
 };
 
-// Epochs × minibatches of behaviour cloning over data (one permutation from state->rng), Adam at state->learning_rate.
+// Epochs × minibatches of behaviour cloning over data (one permutation from state->rng), Adam at state->learning_rate
+// on the actor group only (the critic, and its moments, are untouched).
 RegressionStats DistillationUpdate(const ActorCritic& model, const RegressionConfig& config,
                                    const DistillationData& data, TrainingState* state);
 // The critic regressed on the GAE(γ, λ) returns of a rollout of the (distilled) policy, bootstrapped with the current
-// critic; the actor is untouched.
+// critic; Adam on the critic group only: the actor, and its moments from DAgger, are untouched.
 RegressionStats CriticFitUpdate(const ActorCritic& model, const RegressionConfig& config, const PpoConfig& returns,
                                 const RolloutBuffer& buffer, const Eigen::MatrixXf& last_critic_obs,
                                 TrainingState* state);

@@ -199,9 +199,12 @@ TEST(DistillationTest, BehaviourCloningFitsATeacherAndTheCriticFitsReturns) {
     data.true_velocity.col(c) = data.actor_obs.col(c).head(2) * 0.7f;
   }
   RegressionConfig config;
+  const int actor_group = model.critic_offset(), critic_group = model.num_parameters() - actor_group;
+  const Eigen::VectorXf critic_before = state.theta.tail(critic_group);
   const RegressionStats first = DistillationUpdate(model, config, data, &state);
   RegressionStats last;
   for (int i = 0; i < 30; ++i) last = DistillationUpdate(model, config, data, &state);
+  EXPECT_EQ(state.theta.tail(critic_group), critic_before);
   EXPECT_LT(last.action_loss, 0.2 * first.action_loss) << first.action_loss << " → " << last.action_loss;
   EXPECT_LT(last.estimator_loss, 0.2 * first.estimator_loss);
   EXPECT_EQ(state.samples, 31 * 512);
@@ -211,12 +214,20 @@ TEST(DistillationTest, BehaviourCloningFitsATeacherAndTheCriticFitsReturns) {
   buffer.critic_obs = Random(5, 512, &rng, 1.0);
   buffer.rewards.setConstant(0.02f);
   PpoConfig returns;
+  // The actor's Adam moments are not zero after behaviour cloning; fitting the critic must still leave the actor as
+  // distilled (it once kept moving it for ~50 steps while those moments decayed).
+  ASSERT_GT(state.adam.m.head(actor_group).cwiseAbs().maxCoeff(), 0.0f);
+  const Eigen::VectorXf actor_distilled = state.theta.head(actor_group);
+  const Eigen::VectorXf actor_moment = state.adam.m.head(actor_group);
   RegressionStats critic_first = CriticFitUpdate(model, config, returns, buffer, buffer.critic_obs.leftCols(8), &state);
   RegressionStats critic_last;
   for (int i = 0; i < 20; ++i) {
     critic_last = CriticFitUpdate(model, config, returns, buffer, buffer.critic_obs.leftCols(8), &state);
   }
   EXPECT_LT(critic_last.value_loss, critic_first.value_loss);
+  EXPECT_EQ(state.theta.head(actor_group), actor_distilled);
+  EXPECT_EQ(state.adam.m.head(actor_group), actor_moment);
+  EXPECT_NE(state.theta.tail(critic_group), critic_before);
 }
 
 }  // namespace

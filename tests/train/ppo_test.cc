@@ -38,6 +38,28 @@ TEST(AdamTest, FirstStepsMatchTorchFormula) {
   EXPECT_EQ(state.steps, 2);
 }
 
+TEST(AdamTest, ARangeStepMovesOnlyThatRangeAsAnOptimiserOfItAlone) {
+  Eigen::VectorXf theta = Eigen::VectorXf::LinSpaced(4, 1.0f, 4.0f), gradient(4);
+  AdamState state = MakeAdamState(4);
+  gradient << 1.0f, -2.0f, 0.5f, 3.0f;
+  AdamStep(gradient, 0.1, AdamSettings{}, &state, &theta);  // every moment is non-zero now
+  const Eigen::VectorXf after_full = theta, m_full = state.m, v_full = state.v;
+  // A zero gradient on [0, 2): a full step would still move those parameters (their first moment decays).
+  gradient << 0.0f, 0.0f, -1.0f, 1.0f;
+  Eigen::VectorXf theta_full = theta;
+  AdamState state_full = state;
+  AdamStep(gradient, 0.1, AdamSettings{}, &state_full, &theta_full);
+  EXPECT_NE(theta_full(0), after_full(0));
+  AdamStep(gradient, 0.1, AdamSettings{}, &state, &theta, 2, 4);
+  EXPECT_EQ(theta.head(2), after_full.head(2));
+  EXPECT_EQ(state.m.head(2), m_full.head(2));
+  EXPECT_EQ(state.v.head(2), v_full.head(2));
+  // [2, 4) takes exactly the full step's values (same step count, same moments there).
+  EXPECT_EQ(theta.tail(2), theta_full.tail(2));
+  EXPECT_EQ(state.m.tail(2), state_full.m.tail(2));
+  EXPECT_EQ(state.steps, 2);
+}
+
 TEST(AdamTest, ClipGradientNormScalesOnlyTheRangeAndOnlyWhenAbove) {
   Eigen::VectorXf g(4);
   g << 3.0f, 4.0f, 10.0f, 0.1f;
