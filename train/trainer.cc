@@ -14,6 +14,8 @@
 #include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/random.h"
+#include "policies/neural/ask1_actor.h"
+#include "policies/neural/onnx_model.h"
 #include "reports/atomic_file.h"
 #include "reports/plots.h"
 #include "train/checkpoint.h"
@@ -123,6 +125,7 @@ class TrainingRun {
     return r;
   }
   json Provenance(const std::string& phase) const;
+  void StartFromPackage(const std::string& dir);
   json Iterate(Phase phase, std::int64_t within);
   void Collect(Phase phase, std::int64_t within, json* log);
   void SaveCheckpoint();
@@ -156,6 +159,21 @@ json TrainingRun::Provenance(const std::string& phase) const {
           {"config", c_.source},
           {"dagger_iterations", std::min<std::int64_t>(state_.iteration, c_.dagger.iterations)},
           {"ppo_iterations", std::max<std::int64_t>(0, state_.iteration - c_.dagger.iterations - c_.critic_fit.iterations)}};
+}
+
+void TrainingRun::StartFromPackage(const std::string& dir) {
+  const std::string policy_json = dir + "/policy.json";
+  const json package = ParseJson(ReadInputFile(policy_json, "the initial policy (student.initial_policy)"), policy_json);
+  // The weights mean something only for the same inputs, outputs and action interface.
+  const json student = StudentPolicyJson(c_, robot_, json::object());
+  for (const char* key : {"robot", "joints", "observation", "action", "control_dt_s"}) {
+    if (package.value(key, json()) != student[key]) {
+      throw InputError(policy_json, key, "differs from this config's student (" + student[key].dump() +
+                                             "): student.initial_policy must be a package of the same interface");
+    }
+  }
+  const auto onnx = policies::neural::OnnxModel::Load(dir + "/" + package.at("model").value("onnx", kStudentOnnxFile));
+  model_.SetFromAsk1ActorWeights(policies::neural::ReadAsk1ActorWeights(model_.config().actor, *onnx), &state_.theta);
 }
 
 void TrainingRun::WritePolicy(const std::string& dir, const std::string& phase) const {
@@ -353,6 +371,7 @@ TrainerResult TrainingRun::Run() {
       throw InputError(o_.out_dir, "", "holds a training run already: pass --resume to continue it, or another --out");
     }
     state_ = MakeTrainingState(model_, c_.seed, c_.dagger.learning_rate);
+    if (!c_.student.initial_policy.empty()) StartFromPackage(c_.student.initial_policy);
   }
   reports::WriteFileAtomically(o_.out_dir + "/config.json", c_.source.dump(2) + "\n");
   {

@@ -31,6 +31,7 @@ void Serialize(Archive* a, StudentConfig* s) {
   a->Visit("kp", &s->kp, Bounds{0.0, 1e4});
   a->Visit("kd", &s->kd, Bounds{0.0, 1e3});
   a->Visit("initial_std", &s->initial_std, Bounds{1e-3, 10.0});
+  a->Visit("initial_policy", &s->initial_policy);
 }
 
 template <class Archive>

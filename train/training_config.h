@@ -29,6 +29,9 @@ struct StudentConfig {
   double kp = 20.0, kd = 0.5;  // the paper's gains (Section III-A)
   double initial_std = 0.3;    // σ of the action noise PPO starts from (rsl_rl's init_noise_std is 1.0: for a
                                // policy that already walks that would undo the warm start)
+  // A policy package (a directory, as a suite names it) whose actor a fresh run starts from instead of torch's
+  // initialisation: e.g. a distilled policy to fine-tune with PPO. Its interface must be this config's student's.
+  std::string initial_policy;
 };
 
 struct TeacherConfig {

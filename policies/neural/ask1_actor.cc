@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/random.h"
+#include "policies/neural/onnx_model.h"
 #include "policies/neural/onnx_writer.h"
 
 namespace locobench::policies::neural {
@@ -59,15 +60,58 @@ std::string AddMlp(OnnxGraphBuilder* g, const std::string& prefix, const std::ve
   return x;
 }
 
+// Reads the layers `prefix`.0 … of widths hidden + [out] on `in` inputs.
+std::vector<LinearLayer> ReadMlp(const OnnxModel& model, const std::string& prefix, int in,
+                                 const std::vector<int>& hidden, int out) {
+  std::vector<int> widths = hidden;
+  widths.push_back(out);
+  std::vector<LinearLayer> layers;
+  int fan_in = in;
+  for (size_t k = 0; k < widths.size(); ++k) {
+    const std::string name = prefix + "." + std::to_string(k);
+    auto read = [&](const std::string& field, std::vector<std::int64_t> shape) -> const std::vector<float>& {
+      const Tensor* t = model.FindConstant(name + field);
+      if (t == nullptr || t->type != Tensor::Type::kFloat || t->shape != shape) {
+        std::string want;
+        for (std::int64_t d : shape) want += (want.empty() ? "" : ", ") + std::to_string(d);
+        throw InputError(model.source(), "initializer '" + name + field + "'",
+                         t == nullptr ? "missing: not a graph of the Ask1 actor (policies/neural/ask1_actor.h)"
+                                      : "is not float32 of shape [" + want + "] (another network size)");
+      }
+      return t->f;
+    };
+    const int width = widths[k];
+    const std::vector<float>& w = read(".weight", {width, fan_in});
+    const std::vector<float>& b = read(".bias", {width});
+    LinearLayer layer{Eigen::MatrixXf(width, fan_in), Eigen::VectorXf(width)};
+    for (int r = 0; r < width; ++r) {
+      for (int c = 0; c < fan_in; ++c) layer.W(r, c) = w[static_cast<size_t>(r * fan_in + c)];
+      layer.b(r) = b[static_cast<size_t>(r)];
+    }
+    layers.push_back(std::move(layer));
+    fan_in = width;
+  }
+  return layers;
+}
+
+int ActorInputSize(const Ask1ActorConfig& c) { return c.latent_size + c.velocity_size + c.command_size + c.gait_size; }
+
 }  // namespace
+
+Ask1ActorWeights ReadAsk1ActorWeights(const Ask1ActorConfig& config, const OnnxModel& model) {
+  Ask1ActorWeights w;
+  w.encoder = ReadMlp(model, "encoder", config.history_size(), config.encoder_hidden, config.latent_size);
+  w.estimator = ReadMlp(model, "estimator", config.history_size(), config.estimator_hidden, config.velocity_size);
+  w.actor = ReadMlp(model, "actor", ActorInputSize(config), config.actor_hidden, config.action_size);
+  return w;
+}
 
 Ask1ActorWeights InitAsk1ActorWeights(const Ask1ActorConfig& config, std::uint64_t seed, float actor_output_gain) {
   Rng rng(seed);
   Ask1ActorWeights w;
   w.encoder = InitMlp(config.history_size(), config.encoder_hidden, config.latent_size, &rng);
   w.estimator = InitMlp(config.history_size(), config.estimator_hidden, config.velocity_size, &rng);
-  const int actor_in = config.latent_size + config.velocity_size + config.command_size + config.gait_size;
-  w.actor = InitMlp(actor_in, config.actor_hidden, config.action_size, &rng);
+  w.actor = InitMlp(ActorInputSize(config), config.actor_hidden, config.action_size, &rng);
   w.actor.back().W *= actor_output_gain;
   w.actor.back().b *= actor_output_gain;
   return w;

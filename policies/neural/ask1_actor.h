@@ -18,6 +18,8 @@
 
 namespace locobench::policies::neural {
 
+class OnnxModel;
+
 struct Ask1ActorConfig {
   int proprio_size = 30;   // projected gravity 3 + base angular velocity 3 + joint positions 12 + joint velocities 12
   int history_frames = 5;  // o_{i-4} … o_i
@@ -53,6 +55,10 @@ Ask1ActorWeights InitAsk1ActorWeights(const Ask1ActorConfig& config, std::uint64
 // The graph as ONNX bytes (opset 17), with `metadata` as key/value provenance.
 std::string WriteAsk1ActorOnnx(const Ask1ActorConfig& config, const Ask1ActorWeights& weights,
                                const std::vector<std::pair<std::string, std::string>>& metadata, int opset = 17);
+
+// The weights of a graph WriteAsk1ActorOnnx wrote (its initializers 'encoder.K.weight' …), for the layer sizes of
+// `config`; a missing initializer or another shape is an InputError naming the model and the initializer.
+Ask1ActorWeights ReadAsk1ActorWeights(const Ask1ActorConfig& config, const OnnxModel& model);
 
 // Direct Eigen evaluation of the same network (float32), independent of ONNX: the tests compare the two.
 struct Ask1ActorOutput {

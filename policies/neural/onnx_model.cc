@@ -688,6 +688,13 @@ int OnnxModel::FindOutput(const std::string& name) const {
   return -1;
 }
 
+const Tensor* OnnxModel::FindConstant(const std::string& name) const {
+  for (size_t v = 0; v < value_names_.size(); ++v) {
+    if (value_names_[v] == name && is_constant_[v]) return &constants_[v];
+  }
+  return nullptr;
+}
+
 std::shared_ptr<const OnnxModel> OnnxModel::Load(const std::string& path) {
   return FromBytes(ReadInputFile(path, "the ONNX file"), path);
 }

@@ -61,6 +61,9 @@ class OnnxModel {
   // Index of a named input or output; -1 when absent.
   int FindInput(const std::string& name) const;
   int FindOutput(const std::string& name) const;
+  // A named constant value (an initializer, or a result folded from constants); nullptr when absent or computed at
+  // run time. Trainers read stored weights back through it.
+  const Tensor* FindConstant(const std::string& name) const;
 
   // Implementation detail shared with OnnxSession (public so the evaluator's free functions can see it).
   enum class Op {

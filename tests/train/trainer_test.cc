@@ -7,7 +7,9 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "policies/neural/ask1_actor.h"
 #include "policies/neural/neural_policy.h"
+#include "policies/neural/onnx_model.h"
 #include "robots/robot_loader.h"
 #include "tests/temp_dir.h"
 #include "train/checkpoint.h"
@@ -108,6 +110,40 @@ TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
   EXPECT_EQ(provenance.at("iterations"), 5);
   EXPECT_EQ(provenance.at("samples"), 180);
   EXPECT_EQ(provenance.at("phase"), "final");
+}
+
+TEST(TrainerTest, StartsFromAPackagesActorAndRefusesAnotherInterface) {
+  const TrainingConfig first = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
+  const std::string trained = TestDir("trained"), tuned = TestDir("tuned"), other = TestDir("other");
+  Train(first, trained, 1, false, 0);
+
+  // Only a critic fit after the start: the exported actor is the package's, weight for weight.
+  nlohmann::json doc = TinyConfigJson();
+  doc["student"]["initial_policy"] = trained + "/policy";
+  doc["dagger"]["iterations"] = 0;
+  doc["ppo_iterations"] = 0;
+  Train(ParseTrainingConfig(doc, "tuned.json"), tuned, 1, false, 0);
+  const policies::neural::Ask1ActorConfig actor;
+  const auto read = [&](const std::string& dir) {
+    return policies::neural::ReadAsk1ActorWeights(actor, *policies::neural::OnnxModel::Load(dir + "/policy.onnx"));
+  };
+  const policies::neural::Ask1ActorWeights a = read(trained + "/policy"), b = read(tuned + "/policy");
+  for (size_t k = 0; k < a.actor.size(); ++k) {
+    EXPECT_EQ(a.actor[k].W, b.actor[k].W) << k;
+    EXPECT_EQ(a.encoder[k].b, b.encoder[k].b) << k;
+    EXPECT_EQ(a.estimator[k].W, b.estimator[k].W) << k;
+  }
+  const Checkpoint start = ReadCheckpoint(tuned + "/checkpoint.lbtrain");
+  EXPECT_EQ(start.state.iteration, 1);
+
+  doc["student"]["action_scale"] = 1.0;  // the package was trained with 1.5
+  try {
+    Train(ParseTrainingConfig(doc, "other.json"), other, 1, false, 0);
+    FAIL() << "a package of another action interface must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.json: action"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("student.initial_policy"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TrainerTest, RefusesToOverwriteARunAndToResumeNothing) {

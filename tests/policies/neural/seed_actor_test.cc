@@ -6,6 +6,7 @@
 #include <random>
 
 #include "test_util.h"
+#include "common/error.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/neural_policy.h"
 #include "policies/neural/onnx_model.h"
@@ -77,6 +78,46 @@ TEST(SeedActor, OnnxGraphMatchesDirectEvaluation) {
   }
   RecordProperty("max_abs_error", std::to_string(max_error * 1e6) + "e-6");
   EXPECT_LT(max_error, 1e-5);
+}
+
+TEST(SeedActor, WeightsReadBackFromTheGraphExactly) {
+  const Ask1ActorConfig config;
+  const Ask1ActorWeights w = InitAsk1ActorWeights(config, 9, /*actor_output_gain=*/1.0f);
+  const auto model = OnnxModel::FromBytes(WriteAsk1ActorOnnx(config, w, {}), "ask1_actor");
+  const Ask1ActorWeights back = ReadAsk1ActorWeights(config, *model);
+  for (const auto& [a, b] : {std::pair{&w.encoder, &back.encoder}, std::pair{&w.estimator, &back.estimator},
+                             std::pair{&w.actor, &back.actor}}) {
+    ASSERT_EQ(a->size(), b->size());
+    for (size_t k = 0; k < a->size(); ++k) {
+      EXPECT_EQ((*a)[k].W, (*b)[k].W) << k;
+      EXPECT_EQ((*a)[k].b, (*b)[k].b) << k;
+    }
+  }
+  // Another network size: the first layer whose shape differs is named.
+  Ask1ActorConfig wider = config;
+  wider.actor_hidden = {512, 128, 64};
+  try {
+    ReadAsk1ActorWeights(wider, *model);
+    FAIL() << "a graph of other layer sizes must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("initializer 'actor.0.weight'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[512, 50]"), std::string::npos) << e.what();
+  }
+  // The shipped untrained package reads back as the weights it was made from.
+  const auto seed_model = OnnxModel::FromBytes(SeedInitOnnxBytes(), "seed");
+  EXPECT_EQ(ReadAsk1ActorWeights(config, *seed_model).actor[3].W,
+            InitAsk1ActorWeights(config, kSeedInitWeightsSeed).actor[3].W);
+  // A graph that is not the Ask1 actor: the Playground policy's layers have other names.
+  const auto playground =
+      OnnxModel::Load(std::string(LOCOBENCH_SOURCE_DIR) + "/policies/playground-go1/go1_policy.onnx");
+  try {
+    ReadAsk1ActorWeights(config, *playground);
+    FAIL() << "the Playground graph is not an Ask1 actor";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'encoder.0.weight': missing"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(model->FindConstant("no_such_tensor"), nullptr);
+  EXPECT_EQ(model->FindConstant("obs"), nullptr);  // an input, computed at run time
 }
 
 TEST(SeedActor, ShippedFileIsWhatTheWriterMakes) {
