@@ -4,12 +4,19 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 namespace locobench::train {
 
 struct AdamState {
   Eigen::VectorXf m, v;    // first and second moments, one per parameter
-  std::int64_t steps = 0;  // t
+  std::int64_t steps = 0;  // AdamStep calls
+  // t of each parameter, for the bias corrections. torch counts steps per parameter and skips a parameter without a
+  // gradient, so a group first trained late (the critic after DAgger, the actor after a critic fit) starts at t = 1;
+  // one shared t would make its first steps up to ~6× the learning rate. A step covers a range, so the counts are
+  // piecewise constant: [segment_begin[k], segment_begin[k + 1]) (the last to the end) has segment_steps[k].
+  std::vector<int> segment_begin{0};
+  std::vector<std::int64_t> segment_steps{0};
 };
 
 struct AdamSettings {
@@ -18,7 +25,8 @@ struct AdamSettings {
 
 AdamState MakeAdamState(int num_parameters);
 
-// θ ← θ − lr·m̂/(√v̂ + ε), in torch's form: step = lr/(1 − β1^t), denominator √v/√(1 − β2^t) + ε.
+// θ ← θ − lr·m̂/(√v̂ + ε), in torch's form: step = lr/(1 − β1^t), denominator √v/√(1 − β2^t) + ε, t the
+// parameter's own step count.
 void AdamStep(const Eigen::VectorXf& gradient, double learning_rate, const AdamSettings& settings, AdamState* state,
               Eigen::VectorXf* theta);
 

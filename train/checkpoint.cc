@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "common/error.h"
 #include "reports/atomic_file.h"
@@ -35,6 +36,10 @@ class Writer {
   void Int(const std::string& name, std::int64_t value) {
     Header(name, kInt64, 1);
     Raw(value);
+  }
+  void Ints(const std::string& name, const std::vector<std::int64_t>& values) {
+    Header(name, kInt64, values.size());
+    for (std::int64_t v : values) Raw(v);
   }
   void Bytes(const std::string& name, const std::string& bytes) {
     Header(name, kBytes, bytes.size());
@@ -82,6 +87,13 @@ class Reader {
     if (Header(name, kInt64) != 1) Fail(name, "expected one value");
     return Raw<std::int64_t>(name);
   }
+  std::vector<std::int64_t> Ints(const std::string& name) {
+    const std::uint64_t n = Header(name, kInt64);
+    if (n > (data_.size() - at_) / sizeof(std::int64_t)) Fail(name, "file is truncated");
+    std::vector<std::int64_t> values(n);
+    for (std::int64_t& v : values) v = Raw<std::int64_t>(name);
+    return values;
+  }
   std::string Bytes(const std::string& name) {
     const std::uint64_t n = Header(name, kBytes);
     std::string out(n, '\0');
@@ -126,6 +138,8 @@ void WriteCheckpoint(const std::string& path, const Checkpoint& c) {
   w.Floats("adam_m", s.adam.m);
   w.Floats("adam_v", s.adam.v);
   w.Int("adam_steps", s.adam.steps);
+  w.Ints("adam_segment_begin", std::vector<std::int64_t>(s.adam.segment_begin.begin(), s.adam.segment_begin.end()));
+  w.Ints("adam_segment_steps", s.adam.segment_steps);
   w.Double("learning_rate", s.learning_rate);
   w.Int("iteration", s.iteration);
   w.Int("samples", s.samples);
@@ -142,7 +156,7 @@ Checkpoint ReadCheckpoint(const std::string& path) {
   for (char& ch : magic) ch = r.Raw<char>("");
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.Fail("", "not a locobench training checkpoint");
   const auto version = r.Raw<std::uint32_t>("schema_version");
-  if (version != kCheckpointSchemaVersion) {
+  if (version != kCheckpointSchemaVersion && version != 1) {
     r.Fail("schema_version", "version " + std::to_string(version) + ", this build reads " +
                                  std::to_string(kCheckpointSchemaVersion));
   }
@@ -152,6 +166,17 @@ Checkpoint ReadCheckpoint(const std::string& path) {
   s.adam.m = r.Floats("adam_m", s.theta.size());
   s.adam.v = r.Floats("adam_v", s.theta.size());
   s.adam.steps = r.Int("adam_steps");
+  if (version == 1) {
+    s.adam.segment_steps = {s.adam.steps};  // version 1 kept one t for every parameter
+  } else {
+    const std::vector<std::int64_t> begin = r.Ints("adam_segment_begin");
+    s.adam.segment_steps = r.Ints("adam_segment_steps");
+    bool ordered = !begin.empty() && begin[0] == 0 && begin.size() == s.adam.segment_steps.size();
+    for (size_t k = 1; ordered && k < begin.size(); ++k) ordered = begin[k - 1] < begin[k] && begin[k] < s.theta.size();
+    for (std::int64_t t : s.adam.segment_steps) ordered = ordered && 0 <= t && t <= s.adam.steps;
+    if (!ordered) r.Fail("adam_segment_begin", "step-count segments are not ordered ranges of the parameters");
+    s.adam.segment_begin.assign(begin.begin(), begin.end());
+  }
   s.learning_rate = r.Double("learning_rate");
   s.iteration = r.Int("iteration");
   s.samples = r.Int("samples");

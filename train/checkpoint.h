@@ -1,10 +1,11 @@
 // The whole training state in one small binary file, written atomically (temporary file + rename) so that a run
 // stopped at any moment resumes from the last complete checkpoint, bit for bit.
 //
-// Format (docs/training.md, "Checkpoints"), little-endian: the 8 bytes "LBTRAIN\n", u32 schema version (1), then
+// Format (docs/training.md, "Checkpoints"), little-endian: the 8 bytes "LBTRAIN\n", u32 schema version (2), then
 // named sections in a fixed order, each u32 name length, name, u8 type (1 float32 array, 2 float64, 3 int64, 4 bytes),
 // u64 element count, the elements. Sections: parameters, adam_m, adam_v (float32, one per parameter), adam_steps,
-// learning_rate, iteration, samples, rng (the learner's generator, as text), generators (the caller's generators: a
+// adam_segment_begin and adam_segment_steps (int64 arrays: Adam's t per parameter range; version 1 files lack them and
+// read as one t = adam_steps for all), learning_rate, iteration, samples, rng (the learner's generator, as text), generators (the caller's generators: a
 // count, then one bytes section each), caller_state (opaque bytes: curriculum, environment counters). No rollout data.
 #pragma once
 
@@ -16,7 +17,7 @@
 
 namespace locobench::train {
 
-inline constexpr int kCheckpointSchemaVersion = 1;
+inline constexpr int kCheckpointSchemaVersion = 2;  // 2: Adam's step counts per parameter range; 1 is read too
 
 struct Checkpoint {
   TrainingState state;

@@ -68,6 +68,8 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   c.state.adam.m = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-3);
   c.state.adam.v = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-6).cwiseAbs();
   c.state.adam.steps = 123;
+  c.state.adam.segment_begin = {0, 40};
+  c.state.adam.segment_steps = {100, 23};
   c.state.iteration = 7;
   c.state.samples = 7 * 4096;
   c.state.rng.Next();
@@ -82,6 +84,8 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   EXPECT_EQ(r.state.adam.m, c.state.adam.m);
   EXPECT_EQ(r.state.adam.v, c.state.adam.v);
   EXPECT_EQ(r.state.adam.steps, 123);
+  EXPECT_EQ(r.state.adam.segment_begin, (std::vector<int>{0, 40}));
+  EXPECT_EQ(r.state.adam.segment_steps, (std::vector<std::int64_t>{100, 23}));
   EXPECT_EQ(r.state.learning_rate, 3e-4);
   EXPECT_EQ(r.state.iteration, 7);
   EXPECT_EQ(r.state.samples, 7 * 4096);
@@ -123,10 +127,19 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   ExpectReadError(path, "{\"json\": true}", "not a locobench training checkpoint");
   ExpectReadError(path, good.substr(0, good.size() / 2), "truncated");
   std::string newer = good;
-  newer[8] = 2;  // schema version 2
-  ExpectReadError(path, newer, "version 2, this build reads 1");
+  newer[8] = 3;  // schema version 3
+  ExpectReadError(path, newer, "version 3, this build reads 2");
   ExpectReadError(path, good + "x", "data after the last section");
   EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
+}
+
+TEST(CheckpointTest, ReadsVersionOneWithOneStepCountForAllParameters) {
+  // The shipped run's checkpoint was written by schema version 1 (one Adam t for every parameter).
+  const Checkpoint c = ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/train/runs/ask1-seed/checkpoint.lbtrain");
+  EXPECT_EQ(c.state.iteration, 160);
+  EXPECT_GT(c.state.adam.steps, 0);
+  EXPECT_EQ(c.state.adam.segment_begin, (std::vector<int>{0}));
+  EXPECT_EQ(c.state.adam.segment_steps, (std::vector<std::int64_t>{c.state.adam.steps}));
 }
 
 TEST(DistillationTest, LabelsOutsideTheTanhRangeAreClippedAndCounted) {

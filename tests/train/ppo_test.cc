@@ -58,6 +58,30 @@ TEST(AdamTest, ARangeStepMovesOnlyThatRangeAsAnOptimiserOfItAlone) {
   EXPECT_EQ(theta.tail(2), theta_full.tail(2));
   EXPECT_EQ(state.m.tail(2), state_full.m.tail(2));
   EXPECT_EQ(state.steps, 2);
+  EXPECT_EQ(state.segment_begin, (std::vector<int>{0, 2}));
+  EXPECT_EQ(state.segment_steps, (std::vector<std::int64_t>{1, 2}));
+}
+
+TEST(AdamTest, AGroupFirstSteppedLateStartsAtItsOwnFirstStep) {
+  // torch skips a parameter without a gradient, step count included: a group trained only from step 301 on takes
+  // the size of a first step, lr·sign(g), not lr·m̂/√v̂ with t = 301 (which is 0.1/√(0.001/(1 − 0.999³⁰¹)) ≈ 1.6 × lr).
+  Eigen::VectorXf theta = Eigen::VectorXf::Zero(4), gradient(4);
+  AdamState state = MakeAdamState(4);
+  gradient << 1.0f, -1.0f, 0.0f, 0.0f;
+  for (int k = 0; k < 300; ++k) AdamStep(gradient, 1e-3, AdamSettings{}, &state, &theta, 0, 2);
+  EXPECT_EQ(theta.tail(2), Eigen::Vector2f::Zero());
+  gradient << 0.0f, 0.0f, 2.0f, -0.5f;
+  AdamStep(gradient, 1e-3, AdamSettings{}, &state, &theta, 2, 4);
+  EXPECT_NEAR(theta(2), -1e-3, 1e-8);  // float32 rounding; a shared t would give 1.6e-3
+  EXPECT_NEAR(theta(3), 1e-3, 1e-8);
+  EXPECT_EQ(state.segment_steps, (std::vector<std::int64_t>{300, 1}));
+  // A step of everything: each group advances its own count; equal counts merge back into one segment.
+  AdamStep(gradient, 1e-3, AdamSettings{}, &state, &theta);
+  EXPECT_EQ(state.segment_steps, (std::vector<std::int64_t>{301, 2}));
+  for (int k = 0; k < 299; ++k) AdamStep(gradient, 1e-3, AdamSettings{}, &state, &theta, 2, 4);
+  EXPECT_EQ(state.segment_begin, (std::vector<int>{0}));
+  EXPECT_EQ(state.segment_steps, (std::vector<std::int64_t>{301}));
+  EXPECT_EQ(state.steps, 601);
 }
 
 TEST(AdamTest, ClipGradientNormScalesOnlyTheRangeAndOnlyWhenAbove) {
