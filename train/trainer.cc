@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -142,6 +143,8 @@ class TrainingRun {
   std::vector<std::unique_ptr<TrainingEnvironment>> envs_;
   std::unique_ptr<RolloutBuffer> buffer_;
   Eigen::MatrixXf labels_;
+  // The terrain curriculum: each environment's terrain (column) and level; empty without one.
+  std::vector<int> column_, level_;
   double wall_time_s_ = 0.0;  // of earlier calls (from the checkpoint) plus this one's finished iterations
   std::vector<json> log_;
 };
@@ -190,7 +193,21 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   auto begin = [&](int e) {
     const std::uint64_t seed = MixSeed(MixSeed(iteration_seed, e), episode_index[static_cast<size_t>(e)]++);
     Rng driver(MixSeed(seed, HashName("train.driver")));
-    envs_[static_cast<size_t>(e)]->BeginEpisode(seed, driver.Uniform(0.0, 1.0) < p_student, dagger);
+    const int terrain = level_.empty() ? -1
+                                       : column_[static_cast<size_t>(e)] * c_.curriculum.levels +
+                                             level_[static_cast<size_t>(e)];
+    envs_[static_cast<size_t>(e)]->BeginEpisode(seed, driver.Uniform(0.0, 1.0) < p_student, dagger, terrain);
+  };
+  // legged_gym moves an environment's level when its episode ends (not when the iteration cuts it).
+  std::vector<int> ups(static_cast<size_t>(E), 0), downs(static_cast<size_t>(E), 0);
+  auto promote = [&](int e, const StepOutcome& o) {
+    if (level_.empty()) return;
+    const auto k = static_cast<size_t>(e);
+    Rng rng(MixSeed(MixSeed(iteration_seed, e), HashName("train.curriculum") + static_cast<std::uint64_t>(episode_index[k])));
+    const int before = level_[k];
+    level_[k] = NextLevel(before, o.distance, c_.curriculum, &rng);
+    ups[k] += level_[k] > before ? 1 : 0;
+    downs[k] += level_[k] < before ? 1 : 0;
   };
   ParallelFor(o_.jobs, E, begin);
 
@@ -213,6 +230,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
     ParallelFor(o_.jobs, E, [&](int e) {
       outcomes[static_cast<size_t>(e)] =
           envs_[static_cast<size_t>(e)]->Step(b.actions.col(col0 + e).data(), labels_.col(col0 + e).data());
+      if (outcomes[static_cast<size_t>(e)].done) promote(e, outcomes[static_cast<size_t>(e)]);
       if (outcomes[static_cast<size_t>(e)].done && t + 1 < T) begin(e);
     });
     for (int e = 0; e < E; ++e) {
@@ -231,6 +249,10 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   const double samples = static_cast<double>(b.size());
   for (int k = 0; k < kNumRewardTerms; ++k) {
     terms[RewardTermName(static_cast<RewardTerm>(k))] = term_sums[k] / samples / c_.control_dt_s;
+  }
+  if (!level_.empty()) {
+    (*log)["terrain_moves"] = {{"up", std::accumulate(ups.begin(), ups.end(), 0)},
+                               {"down", std::accumulate(downs.begin(), downs.end(), 0)}};
   }
   (*log)["student_probability"] = p_student;
   (*log)["reward_per_s"] = terms;
@@ -294,12 +316,33 @@ json TrainingRun::Iterate(Phase phase, std::int64_t within) {
   log["update_s"] = update_s;
   log["samples_per_s"] = static_cast<double>(b.size()) / (collect_s + update_s);
   log["wall_time_s"] = wall_time_s_;
-  log["terrain_level"] = nullptr;  // no curriculum in these phases (issue 13)
+  if (level_.empty()) {
+    log["terrain_level"] = nullptr;
+  } else {
+    // Mean level over all environments, and per terrain (column) as the config lists them.
+    json per_terrain = json::array();
+    double sum = 0.0;
+    for (size_t k = 0; k < c_.terrains.size(); ++k) {
+      double column_sum = 0.0;
+      int count = 0;
+      for (size_t e = 0; e < level_.size(); ++e) {
+        if (column_[e] != static_cast<int>(k)) continue;
+        column_sum += level_[e];
+        ++count;
+      }
+      per_terrain.push_back(count > 0 ? json(column_sum / count) : json(nullptr));
+      sum += column_sum;
+    }
+    log["terrain_level"] = sum / static_cast<double>(level_.size());
+    log["terrain_level_per_terrain"] = per_terrain;
+  }
   return log;
 }
 
 void TrainingRun::SaveCheckpoint() {
-  Checkpoint checkpoint{state_, {}, json{{"wall_time_s", wall_time_s_}}.dump()};
+  json caller{{"wall_time_s", wall_time_s_}};
+  if (!level_.empty()) caller["terrain_levels"] = level_;
+  Checkpoint checkpoint{state_, {}, caller.dump()};
   WriteCheckpoint(o_.out_dir + "/checkpoint.lbtrain", checkpoint);
 }
 
@@ -363,7 +406,14 @@ TrainerResult TrainingRun::Run() {
       throw InputError(checkpoint_path, "parameters", "does not match this config's networks");
     }
     state_ = std::move(checkpoint.state);
-    wall_time_s_ = ParseJson(checkpoint.caller_state, checkpoint_path).value("wall_time_s", 0.0);
+    const json caller = ParseJson(checkpoint.caller_state, checkpoint_path);
+    wall_time_s_ = caller.value("wall_time_s", 0.0);
+    if (c_.curriculum.enabled) {
+      if (!caller.contains("terrain_levels") || caller["terrain_levels"].size() != static_cast<size_t>(c_.environments)) {
+        throw InputError(checkpoint_path, "caller_state", "no terrain levels for this config's curriculum");
+      }
+      level_ = caller["terrain_levels"].get<std::vector<int>>();
+    }
     // Lines of iterations after the checkpoint were not kept: they are run again.
     log_ = ReadLog(log_path, state_.iteration);
   } else {
@@ -372,6 +422,15 @@ TrainerResult TrainingRun::Run() {
     }
     state_ = MakeTrainingState(model_, c_.seed, c_.dagger.learning_rate);
     if (!c_.student.initial_policy.empty()) StartFromPackage(c_.student.initial_policy);
+    if (c_.curriculum.enabled) {
+      Rng rng(MixSeed(c_.seed, HashName("train.curriculum")));
+      level_ = InitialLevels(c_.environments, c_.curriculum, &rng);
+    }
+  }
+  if (c_.curriculum.enabled) {
+    std::vector<double> weights;
+    for (const WeightedTerrain& t : c_.terrains) weights.push_back(t.weight);
+    column_ = AssignColumns(weights, c_.environments);
   }
   reports::WriteFileAtomically(o_.out_dir + "/config.json", c_.source.dump(2) + "\n");
   {

@@ -61,6 +61,12 @@ void Serialize(Archive* a, CriticFitConfig* c) {
 }
 
 template <class Archive>
+void Serialize(Archive* a, CurriculumConfig* c) {
+  a->Visit("levels", &c->levels, Bounds{1, 1000});
+  a->Visit("initial_max_level", &c->initial_max_level, Bounds{0, 999});
+}
+
+template <class Archive>
 void Serialize(Archive* a, PpoConfig* p) {
   a->Visit("clip", &p->clip, Bounds{0.0, 10.0});
   a->Visit("gamma", &p->gamma, Bounds{0.0, 1.0});
@@ -86,7 +92,7 @@ int TrainingConfig::control_steps_per_episode() const {
 TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
                {"schema_version", "name", "robot", "description", "seed", "environments", "steps_per_environment",
-                "episode_length_s", "physics_dt_s", "control_dt_s", "terrains", "commands", "initial", "randomisation",
+                "episode_length_s", "physics_dt_s", "control_dt_s", "terrains", "curriculum", "commands", "initial", "randomisation",
                 "student", "teacher", "dagger", "critic_fit", "ppo", "ppo_iterations", "ppo_learning_rate", "checkpoint_interval"});
   if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1)
     f.Fail("schema_version", "must be 1 (this build reads version 1)");
@@ -110,12 +116,24 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   if (!f.Has("terrains") || !f.At("terrains").is_array() || f.At("terrains").empty()) {
     f.Fail("terrains", "must be a non-empty array of {\"terrain\": {...}, \"weight\": w}");
   }
+  if (f.Has("curriculum")) {
+    ReadJsonObject(f.At("curriculum"), file, "curriculum", &c.curriculum);
+    c.curriculum.enabled = true;
+    if (c.curriculum.initial_max_level >= c.curriculum.levels) {
+      JsonFields(f.At("curriculum"), file, "curriculum")
+          .Fail("initial_max_level", "must be below levels (" + std::to_string(c.curriculum.levels) + ")");
+    }
+  }
   const json& terrains = f.At("terrains");
   for (size_t i = 0; i < terrains.size(); ++i) {
     const std::string path = IndexedPath("terrains", i);
     JsonFields t(terrains[i], file, path, {"terrain", "weight"});
     WeightedTerrain w;
     if (!t.Has("terrain")) t.Fail("terrain", "is required");
+    if (c.curriculum.enabled && t.At("terrain").is_object() && t.At("terrain").contains("difficulty")) {
+      JsonFields(t.At("terrain"), file, FieldPath(path, "terrain"))
+          .Fail("difficulty", "is set by the curriculum's level (level / levels): leave it out");
+    }
     w.terrain = terrains::ParseTerrainSpec(t.At("terrain"), file, FieldPath(path, "terrain"));
     w.weight = t.Number("weight", 1.0, 1e-9, 1e9);
     c.terrains.push_back(w);

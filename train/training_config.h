@@ -15,6 +15,7 @@
 #include "train/distillation.h"
 #include "train/ppo.h"
 #include "train/reward.h"
+#include "train/terrain_curriculum.h"
 
 namespace locobench::train {
 
@@ -74,6 +75,9 @@ struct TrainingConfig {
   double physics_dt_s = 0.005;
   double control_dt_s = 0.02;  // the student's (the paper's 50 Hz)
   std::vector<WeightedTerrain> terrains;
+  // With a curriculum the terrains are its columns (weights: their shares of the environments) and the difficulty
+  // is each environment's level's; without one every episode draws a terrain by weight.
+  CurriculumConfig curriculum;
   CommandRanges commands;
   episodes::InitialRandomisation initial;
   episodes::Randomisation randomisation;

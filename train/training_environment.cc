@@ -39,12 +39,19 @@ TrainingResources MakeTrainingResources(const TrainingConfig& config, const robo
   r.teacher_params = policies::builtin::MergeBuiltinParams(
       config.teacher.policy, policies::builtin::LoadBuiltinParams(data_root, robot.name()), config.teacher.params);
   double total = 0.0;
+  const int levels = config.curriculum.enabled ? config.curriculum.levels : 1;
   for (size_t i = 0; i < config.terrains.size(); ++i) {
-    const terrains::TerrainSpec& spec = config.terrains[i].terrain;
-    // Flat ground is Bullet's plane, as suites get it.
-    r.terrains.push_back(spec.type == "flat" ? nullptr
-                                             : std::make_shared<terrains::Heightfield>(terrains::MakeTerrain(
-                                                   spec, MixSeed(config.seed, HashName("train.terrain") + i))));
+    for (int level = 0; level < levels; ++level) {
+      terrains::TerrainSpec spec = config.terrains[i].terrain;
+      if (config.curriculum.enabled) spec.difficulty = LevelDifficulty(level, config.curriculum);
+      const size_t index = i * static_cast<size_t>(levels) + static_cast<size_t>(level);
+      // Flat ground is Bullet's plane, as suites get it. (Index i alone without a curriculum: the seeds as before.)
+      r.terrains.push_back(spec.type == "flat" ? nullptr
+                                               : std::make_shared<terrains::Heightfield>(terrains::MakeTerrain(
+                                                     spec, MixSeed(config.seed, HashName("train.terrain") + index))));
+      const terrains::TileGeometry tile = terrains::ResolveTerrain(spec).geometry;
+      r.terrain_tile_m.push_back(std::min(tile.length_m, tile.width_m));
+    }
     total += config.terrains[i].weight;
     r.terrain_cumulative_weight.push_back(total);
   }
@@ -83,13 +90,21 @@ TrainingEnvironment::TrainingEnvironment(const TrainingResources& resources)
 
 TrainingEnvironment::~TrainingEnvironment() = default;
 
-void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels) {
+void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels,
+                                       int terrain_index) {
   const TrainingConfig& c = *r_.config;
   Rng rng(MixSeed(episode_seed, HashName("train.episode")));
-  const double pick = rng.Uniform(0.0, r_.terrain_cumulative_weight.back());
+  const double pick = rng.Uniform(0.0, r_.terrain_cumulative_weight.back());  // drawn either way: same later draws
   size_t terrain = 0;
-  while (terrain + 1 < r_.terrains.size() && pick >= r_.terrain_cumulative_weight[terrain]) ++terrain;
+  while (terrain + 1 < r_.terrain_cumulative_weight.size() && pick >= r_.terrain_cumulative_weight[terrain]) ++terrain;
+  if (terrain_index >= 0) {
+    LOCO_DEMAND(static_cast<size_t>(terrain_index) < r_.terrains.size(), "terrain index out of range");
+    terrain = static_cast<size_t>(terrain_index);
+  } else {
+    LOCO_DEMAND(!c.curriculum.enabled, "with a curriculum the caller picks the terrain");
+  }
   terrain_ = r_.terrains[terrain].get();
+  terrain_tile_m_ = r_.terrain_tile_m[terrain];
 
   episodes::EpisodeSetup setup;
   setup.robot = r_.robot;
@@ -109,6 +124,12 @@ void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_
   for (double t = c.commands.resample_interval_s; t < c.episode_length_s - 1e-9; t += c.commands.resample_interval_s) {
     setup.commands.push_back({t, SampleCommand(ranges, &rng).velocity});
   }
+  commanded_distance_m_ = 0.0;
+  for (size_t k = 0; k < setup.commands.size(); ++k) {
+    const double end_s = k + 1 < setup.commands.size() ? setup.commands[k + 1].start_s : c.episode_length_s;
+    const VelocityCommand& v = setup.commands[k].command;
+    commanded_distance_m_ += std::hypot(v.vx_mps, v.vy_mps) * std::max(0.0, end_s - setup.commands[k].start_s);
+  }
   episode_ = std::make_unique<episodes::Episode>(setup, 1, EpisodeTerms(r_.student_spec, *teacher_));
   const std::uint64_t policy_seed = MixSeed(episode_seed, HashName("episode.policy"));
   builder_.Reset(policy_seed);
@@ -119,6 +140,7 @@ void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_
   action_ = Eigen::VectorXd::Zero(n);
   previous_action_ = Eigen::VectorXd::Zero(n);
   state_before_ = episode_->state();
+  p_spawn_W_ = state_before_.p_WB.head<2>();
   episode_return_ = 0.0;
   episode_steps_ = 0;
 }
@@ -226,6 +248,7 @@ StepOutcome TrainingEnvironment::Step(const float* student_output, float* teache
     outcome.episode_return = episode_return_;
     outcome.episode_steps = episode_steps_;
     outcome.student_drove = student_drives_;
+    outcome.distance = {(now.p_WB.head<2>() - p_spawn_W_).norm(), commanded_distance_m_, terrain_tile_m_};
   }
   return outcome;
 }

@@ -21,6 +21,7 @@
 #include "robots/robot_model.h"
 #include "terrains/heightfield.h"
 #include "train/reward.h"
+#include "train/terrain_curriculum.h"
 #include "train/training_config.h"
 
 namespace locobench::train {
@@ -32,8 +33,11 @@ struct TrainingResources {
   policies::neural::PolicySpec student_spec;
   policies::neural::PolicyBinding student_binding;
   nlohmann::json teacher_params;                         // the teacher's tuning, merged (MergeBuiltinParams)
-  std::vector<std::shared_ptr<terrains::Heightfield>> terrains;  // one per config terrain; null: flat plane
-  std::vector<double> terrain_cumulative_weight;
+  // One per config terrain, or with a curriculum one per (terrain, level) at index terrain · levels + level;
+  // null: flat plane.
+  std::vector<std::shared_ptr<terrains::Heightfield>> terrains;
+  std::vector<double> terrain_tile_m;              // each one's shorter side (the curriculum's half-tile rule)
+  std::vector<double> terrain_cumulative_weight;   // without a curriculum: the draw's
 };
 
 // Builds the shared resources: terrains generated from the config's seed, the teacher's tuning from data_root.
@@ -59,6 +63,7 @@ struct StepOutcome {
   double episode_return = 0.0;  // when done: Σ reward.total of the episode
   int episode_steps = 0;        // when done: its control steps
   bool student_drove = false;   // when done: who drove it
+  EpisodeDistance distance;     // when done: what it walked and was asked to (the terrain curriculum's input)
 };
 
 class TrainingEnvironment {
@@ -68,8 +73,9 @@ class TrainingEnvironment {
 
   // Starts an episode from its seed (terrain, spawn, commands, gait, randomisation, observation noise all drawn
   // from it); the student drives it when `student_drives`, else the teacher. Without `teacher_labels` (and with the
-  // student driving) the teacher is not run at all and the labels are zero.
-  void BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels = true);
+  // student driving) the teacher is not run at all and the labels are zero. `terrain` ≥ 0 picks
+  // TrainingResources::terrains[terrain] (the curriculum's cell) instead of the weighted draw.
+  void BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels = true, int terrain = -1);
 
   // This control step's inputs: the student's network input (actor_input_size), the critic's (CriticInputSize), the
   // true base velocity v_B (3) and the teacher's label (num_joints, unclipped). Call once per control step.
@@ -97,6 +103,9 @@ class TrainingEnvironment {
   Eigen::VectorXd action_, previous_action_;
   Eigen::VectorXd label_;
   const terrains::Heightfield* terrain_ = nullptr;
+  double terrain_tile_m_ = 0.0;
+  Eigen::Vector2d p_spawn_W_ = Eigen::Vector2d::Zero();
+  double commanded_distance_m_ = 0.0;
   double commanded_body_height_m_ = 0.0;
   double episode_return_ = 0.0;
   int episode_steps_ = 0;

@@ -146,6 +146,56 @@ TEST(TrainerTest, StartsFromAPackagesActorAndRefusesAnotherInterface) {
   }
 }
 
+TEST(TrainerTest, CurriculumLevelsMoveAreCheckpointedAndResumeExactly) {
+  nlohmann::json doc = TinyConfigJson();
+  doc["terrains"] = nlohmann::json::parse(R"([
+      {"terrain": {"type": "flat", "length_m": 4, "width_m": 4}, "weight": 1},
+      {"terrain": {"type": "pyramid_stairs_up", "length_m": 4, "width_m": 4}, "weight": 2}])");
+  doc["curriculum"] = {{"levels", 4}, {"initial_max_level", 2}};
+  doc["environments"] = 6;
+  doc["steps_per_environment"] = 30;  // episodes of 0.2 s end within an iteration, so levels move
+  const TrainingConfig config = ParseTrainingConfig(doc, "curriculum.json");
+  const std::string whole = TestDir("whole"), split = TestDir("split");
+  Train(config, whole, 2, false, 0);
+  EXPECT_FALSE(Train(config, split, 1, false, 2).finished);
+  EXPECT_TRUE(Train(config, split, 1, true, 0).finished);
+  ExpectSameState(whole, split);
+  const auto levels = [](const std::string& dir) {
+    return nlohmann::json::parse(ReadCheckpoint(dir + "/checkpoint.lbtrain").caller_state).at("terrain_levels");
+  };
+  EXPECT_EQ(levels(whole), levels(split));
+  EXPECT_EQ(levels(whole).size(), 6u);
+
+  std::ifstream log(whole + "/train_log.jsonl");
+  int downs = 0;
+  for (std::string line; std::getline(log, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ASSERT_TRUE(j.at("terrain_level").is_number()) << line;
+    // Episodes of 0.2 s walk less than half of what they are asked (0.2–0.5 m/s): levels go down, and none can walk
+    // the 2 m to go up.
+    EXPECT_EQ(j.at("terrain_moves").at("up"), 0);
+    downs += j.at("terrain_moves").at("down").get<int>();
+    ASSERT_EQ(j.at("terrain_level_per_terrain").size(), 2u);
+    for (const auto& level : j.at("terrain_level_per_terrain")) {
+      EXPECT_GE(level.get<double>(), 0.0);
+      EXPECT_LE(level.get<double>(), 3.0);
+    }
+  }
+  EXPECT_GT(downs, 0) << "the levels never moved";
+
+  // A difficulty under a curriculum is refused: the level sets it.
+  doc["terrains"][1]["terrain"]["difficulty"] = 0.5;
+  try {
+    ParseTrainingConfig(doc, "curriculum.json");
+    FAIL() << "difficulty with a curriculum must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("terrains[1].terrain.difficulty"), std::string::npos) << e.what();
+  }
+  doc["terrains"][1]["terrain"].erase("difficulty");
+  doc["curriculum"]["initial_max_level"] = 4;
+  EXPECT_THROW(ParseTrainingConfig(doc, "curriculum.json"), InputError);
+}
+
 TEST(TrainerTest, RefusesToOverwriteARunAndToResumeNothing) {
   const TrainingConfig config = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
   const std::string out = TestDir("run");
