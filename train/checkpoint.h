@@ -5,8 +5,9 @@
 // named sections in a fixed order, each u32 name length, name, u8 type (1 float32 array, 2 float64, 3 int64, 4 bytes),
 // u64 element count, the elements. Sections: parameters, adam_m, adam_v (float32, one per parameter), adam_steps,
 // adam_segment_begin and adam_segment_steps (int64 arrays: Adam's t per parameter range; version 1 files lack them and
-// read as one t = adam_steps for all), learning_rate, iteration, samples, rng (the learner's generator, as text), generators (the caller's generators: a
-// count, then one bytes section each), caller_state (opaque bytes: curriculum, environment counters). No rollout data.
+// read as one t = adam_steps for all), learning_rate, iteration, samples, rng (the learner's generator, as text),
+// generators (the caller's generators: a count, then one bytes section each), caller_state (opaque bytes: curriculum,
+// environment counters). No rollout data.
 #pragma once
 
 #include <string>

@@ -12,7 +12,8 @@ namespace {
 enum { kAction, kEstimator, kNumLosses };
 
 // Epochs × minibatches of `loss` with Adam on the parameters [begin, end) (the group the loss trains: the others keep
-// their values even where Adam's moments from an earlier phase are not zero); the gradient groups are clipped as in PPO.
+// their values even where Adam's moments from an earlier phase are not zero); the gradient groups are clipped as in
+// PPO.
 template <typename LossFn>
 RegressionStats Regress(const ActorCritic& model, const RegressionConfig& config, int n, int begin, int end,
                         TrainingState* state, const LossFn& loss_of) {
@@ -109,11 +110,10 @@ RegressionStats DistillationUpdate(const ActorCritic& model, const RegressionCon
                   data.actor_obs.cols() == data.true_velocity.cols(),
               "distillation data columns disagree");
   const int n = static_cast<int>(data.actor_obs.cols());
-  RegressionStats stats =
-      Regress(model, config, n, 0, model.critic_offset(), state,
-              [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
-                return BehaviourCloningLoss(model, config, theta, data, c);
-              });
+  RegressionStats stats = Regress(model, config, n, 0, model.critic_offset(), state,
+                                  [&](const Eigen::VectorXf& theta, const std::vector<int>& c) {
+                                    return BehaviourCloningLoss(model, config, theta, data, c);
+                                  });
   state->samples += n;
   return stats;
 }

@@ -166,13 +166,15 @@ json TrainingRun::Provenance(const std::string& phase) const {
 
 void TrainingRun::StartFromPackage(const std::string& dir) {
   const std::string policy_json = dir + "/policy.json";
-  const json package = ParseJson(ReadInputFile(policy_json, "the initial policy (student.initial_policy)"), policy_json);
+  const json package =
+      ParseJson(ReadInputFile(policy_json, "the initial policy (student.initial_policy)"), policy_json);
   // The weights mean something only for the same inputs, outputs and action interface.
   const json student = StudentPolicyJson(c_, robot_, json::object());
   for (const char* key : {"robot", "joints", "observation", "action", "control_dt_s"}) {
     if (package.value(key, json()) != student[key]) {
-      throw InputError(policy_json, key, "differs from this config's student (" + student[key].dump() +
-                                             "): student.initial_policy must be a package of the same interface");
+      throw InputError(policy_json, key,
+                       "differs from this config's student (" + student[key].dump() +
+                           "): student.initial_policy must be a package of the same interface");
     }
   }
   const auto onnx = policies::neural::OnnxModel::Load(dir + "/" + package.at("model").value("onnx", kStudentOnnxFile));
@@ -193,9 +195,8 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   auto begin = [&](int e) {
     const std::uint64_t seed = MixSeed(MixSeed(iteration_seed, e), episode_index[static_cast<size_t>(e)]++);
     Rng driver(MixSeed(seed, HashName("train.driver")));
-    const int terrain = level_.empty() ? -1
-                                       : column_[static_cast<size_t>(e)] * c_.curriculum.levels +
-                                             level_[static_cast<size_t>(e)];
+    const int terrain =
+        level_.empty() ? -1 : column_[static_cast<size_t>(e)] * c_.curriculum.levels + level_[static_cast<size_t>(e)];
     envs_[static_cast<size_t>(e)]->BeginEpisode(seed, driver.Uniform(0.0, 1.0) < p_student, dagger, terrain);
   };
   // legged_gym moves an environment's level when its episode ends (not when the iteration cuts it).
@@ -203,7 +204,8 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   auto promote = [&](int e, const StepOutcome& o) {
     if (level_.empty()) return;
     const auto k = static_cast<size_t>(e);
-    Rng rng(MixSeed(MixSeed(iteration_seed, e), HashName("train.curriculum") + static_cast<std::uint64_t>(episode_index[k])));
+    Rng rng(MixSeed(MixSeed(iteration_seed, e),
+                    HashName("train.curriculum") + static_cast<std::uint64_t>(episode_index[k])));
     const int before = level_[k];
     level_[k] = NextLevel(before, o.distance, c_.curriculum, &rng);
     ups[k] += level_[k] > before ? 1 : 0;
@@ -409,7 +411,8 @@ TrainerResult TrainingRun::Run() {
     const json caller = ParseJson(checkpoint.caller_state, checkpoint_path);
     wall_time_s_ = caller.value("wall_time_s", 0.0);
     if (c_.curriculum.enabled) {
-      if (!caller.contains("terrain_levels") || caller["terrain_levels"].size() != static_cast<size_t>(c_.environments)) {
+      if (!caller.contains("terrain_levels") ||
+          caller["terrain_levels"].size() != static_cast<size_t>(c_.environments)) {
         throw InputError(checkpoint_path, "caller_state", "no terrain levels for this config's curriculum");
       }
       level_ = caller["terrain_levels"].get<std::vector<int>>();

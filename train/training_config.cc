@@ -91,9 +91,29 @@ int TrainingConfig::control_steps_per_episode() const {
 
 TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
-               {"schema_version", "name", "robot", "description", "seed", "environments", "steps_per_environment",
-                "episode_length_s", "physics_dt_s", "control_dt_s", "terrains", "curriculum", "commands", "initial", "randomisation",
-                "student", "teacher", "dagger", "critic_fit", "ppo", "ppo_iterations", "ppo_learning_rate", "checkpoint_interval"});
+               {"schema_version",
+                "name",
+                "robot",
+                "description",
+                "seed",
+                "environments",
+                "steps_per_environment",
+                "episode_length_s",
+                "physics_dt_s",
+                "control_dt_s",
+                "terrains",
+                "curriculum",
+                "commands",
+                "initial",
+                "randomisation",
+                "student",
+                "teacher",
+                "dagger",
+                "critic_fit",
+                "ppo",
+                "ppo_iterations",
+                "ppo_learning_rate",
+                "checkpoint_interval"});
   if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1)
     f.Fail("schema_version", "must be 1 (this build reads version 1)");
   TrainingConfig c;

@@ -36,8 +36,8 @@ struct TrainingResources {
   // One per config terrain, or with a curriculum one per (terrain, level) at index terrain · levels + level;
   // null: flat plane.
   std::vector<std::shared_ptr<terrains::Heightfield>> terrains;
-  std::vector<double> terrain_tile_m;              // each one's shorter side (the curriculum's half-tile rule)
-  std::vector<double> terrain_cumulative_weight;   // without a curriculum: the draw's
+  std::vector<double> terrain_tile_m;             // each one's shorter side (the curriculum's half-tile rule)
+  std::vector<double> terrain_cumulative_weight;  // without a curriculum: the draw's
 };
 
 // Builds the shared resources: terrains generated from the config's seed, the teacher's tuning from data_root.

@@ -45,7 +45,7 @@ TEST(TerrainCurriculumTest, WalkingOffTheLastLevelGoesToARandomLevel) {
     EXPECT_LT(next, 10);
     seen.insert(next);
   }
-  EXPECT_EQ(seen.size(), 10u);  // every level reached
+  EXPECT_EQ(seen.size(), 10u);                           // every level reached
   EXPECT_EQ(NextLevel(9, {1.0, 1.0, 8.0}, c, &rng), 9);  // not promoted: stays on the last level
 }
 

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <random>
 
-#include "test_util.h"
 #include "common/error.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/neural_policy.h"
@@ -13,6 +12,7 @@
 #include "policies/neural/opencv_onnx.h"
 #include "policies/neural/seed_policy.h"
 #include "robots/robot_loader.h"
+#include "test_util.h"
 
 namespace locobench::policies::neural {
 namespace {
