@@ -98,8 +98,14 @@ const robots::RobotState& Episode::state() const { return world_->state(); }
 void Episode::PrepareObservation() {
   Observe(world_->state(), terms_, setup_.terrain, &obs_);
   command_segment_ = SegmentAt(setup_.commands, obs_.time_s);
-  obs_.command =
-      setup_.commands.empty() ? VelocityCommand{} : setup_.commands[static_cast<size_t>(command_segment_)].command;
+  obs_.command = VelocityCommand{};
+  if (!setup_.commands.empty()) {
+    const CommandSegment& segment = setup_.commands[static_cast<size_t>(command_segment_)];
+    obs_.command = segment.command;
+    if (segment.heading_rad) {
+      obs_.command.yaw_rate_radps = HeadingYawRate(*segment.heading_rad, robots::YawOf(world_->state().R_WB));
+    }
+  }
   obs_.gait = setup_.gait;
 }
 

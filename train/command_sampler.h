@@ -5,6 +5,7 @@
 // pronk, trot, pace, bound) and legged_gym's resampling time (10 s). Pure functions of the caller's generator.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "policies/gait_clock.h"
@@ -30,15 +31,22 @@ struct CommandRanges {
   // walk-these-ways trains all four.
   std::vector<policies::Gait> gaits{policies::Gait::kTrot};
   double resample_interval_s = 10.0;
+  // legged_gym's heading mode: each draw also takes a world heading, and the episode turns the yaw-rate command
+  // towards it at every control step (CommandSegment::heading_rad), so the robot walks straight lines; the drawn yaw
+  // rate is then not used.
+  bool heading_command = false;
+  Range heading_rad{-3.141592653589793, 3.141592653589793};
 };
 
 struct LocomotionCommand {
   VelocityCommand velocity;
   policies::GaitCommand gait;  // body_height_m absolute [m]
+  std::optional<double> heading_rad;  // with heading_command
 };
 
 // One draw: each field uniform in its range (a range with lo == hi gives that value), in a fixed order (vx, vy, yaw
-// rate, gait, frequency, stance ratio, body height, swing height) so that a seed gives the same commands everywhere.
+// rate, gait, frequency, stance ratio, body height, swing height, then the heading with heading_command) so that a
+// seed gives the same commands everywhere.
 LocomotionCommand SampleCommand(const CommandRanges& ranges, Rng* rng);
 
 // True at the control steps where a new command is drawn within an episode: every resample_interval_s (step 0 is the

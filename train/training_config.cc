@@ -23,6 +23,8 @@ void Serialize(Archive* a, CommandRanges* r) {
   a->VisitInterval("body_height_offset_m", &r->body_height_offset_m.lo, &r->body_height_offset_m.hi, Bounds{-1.0, 1.0});
   a->VisitInterval("swing_height_m", &r->swing_height_m.lo, &r->swing_height_m.hi, Bounds{0.0, 1.0});
   a->Visit("resample_interval_s", &r->resample_interval_s, Bounds{0.02, 3600.0});
+  a->Visit("heading_command", &r->heading_command);
+  a->VisitInterval("heading_rad", &r->heading_rad.lo, &r->heading_rad.hi, Bounds{-10.0, 10.0});
 }
 
 template <class Archive>

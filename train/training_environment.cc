@@ -120,9 +120,10 @@ void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_
   const LocomotionCommand first = SampleCommand(ranges, &rng);
   setup.gait = first.gait;  // one gait per episode; the velocity command is resampled
   commanded_body_height_m_ = first.gait.body_height_m;
-  setup.commands.push_back({0.0, first.velocity});
+  setup.commands.push_back({0.0, first.velocity, first.heading_rad});
   for (double t = c.commands.resample_interval_s; t < c.episode_length_s - 1e-9; t += c.commands.resample_interval_s) {
-    setup.commands.push_back({t, SampleCommand(ranges, &rng).velocity});
+    const LocomotionCommand next = SampleCommand(ranges, &rng);
+    setup.commands.push_back({t, next.velocity, next.heading_rad});
   }
   commanded_distance_m_ = 0.0;
   for (size_t k = 0; k < setup.commands.size(); ++k) {

@@ -188,6 +188,30 @@ TEST(EpisodeTest, AnUnusableActionEndsTheEpisodeAsDiverged) {
   EXPECT_EQ(episode.record().termination_detail, "the policy's action is not finite");
 }
 
+// legged_gym's heading mode: the observed yaw-rate command is recomputed from the base's yaw at every control step,
+// and the trot, following it, turns to the heading and holds it.
+TEST(EpisodeTest, AHeadingCommandTurnsTheRobotToTheHeading) {
+  const robots::RobotModel& robot = Robot("go1");
+  EpisodeSetup setup = Walk(robot, nullptr, 8.0);
+  setup.randomisation = Randomisation{};
+  setup.commands = {{0.0, {0.4, 0.0, 0.0}, 1.2}};  // face 1.2 rad
+  const auto trot = policies::builtin::MakeBuiltinPolicy("trot", robot, Tuning("go1"));
+  Episode episode(setup, ControlDecimation(*trot, setup.world.dt_s, setup.fallback_decimation), trot->required_terms());
+  trot->Reset(1);
+  int steps = 0;
+  while (!episode.done()) {
+    const double yaw = robots::YawOf(episode.state().R_WB);
+    EXPECT_DOUBLE_EQ(episode.observation().command.yaw_rate_radps, HeadingYawRate(1.2, yaw)) << steps;
+    episode.Step(trot->Act(episode.observation()));
+    ++steps;
+  }
+  ASSERT_EQ(episode.record().termination, metrics::Termination::kNone);
+  // The spawn faces about 0 (joint noise tilts it a little), so the first command turns hard towards 1.2 rad.
+  EXPECT_GT(episode.record().samples.front().command.yaw_rate_radps, 0.45);
+  EXPECT_NEAR(robots::YawOf(episode.state().R_WB), 1.2, 0.1);
+  EXPECT_LT(std::abs(episode.record().samples.back().command.yaw_rate_radps), 0.05);
+}
+
 // A robot that trots past the edge of a small tile ends as left_terrain when its first foot is over the edge, before
 // it can fall off (which would be charged to the policy as a fall).
 TEST(EpisodeTest, WalkingOffASmallTileEndsAsLeftTerrainNotAFall) {

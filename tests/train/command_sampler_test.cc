@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/error.h"
+#include "common/velocity_command.h"
 
 namespace locobench::train {
 namespace {
@@ -32,6 +35,37 @@ TEST(CommandSamplerTest, DrawsStayInTheirRangesAndCoverThem) {
   EXPECT_GT(vx_max, 0.99);
   EXPECT_GT(pace, 900);
   EXPECT_LT(pace, 1100);
+}
+
+TEST(CommandSamplerTest, HeadingModeAddsAHeadingAfterTheOtherDraws) {
+  CommandRanges plain, heading;
+  heading.heading_command = true;
+  Rng a(4), b(4);
+  double lo = 10, hi = -10;
+  for (int i = 0; i < 500; ++i) {
+    const LocomotionCommand x = SampleCommand(plain, &a), y = SampleCommand(heading, &b);
+    EXPECT_FALSE(x.heading_rad.has_value());
+    ASSERT_TRUE(y.heading_rad.has_value());
+    lo = std::min(lo, *y.heading_rad);
+    hi = std::max(hi, *y.heading_rad);
+    if (i == 0) {  // the draws before the heading are the plain mode's
+      EXPECT_EQ(x.velocity.vx_mps, y.velocity.vx_mps);
+      EXPECT_EQ(x.gait.swing_height_m, y.gait.swing_height_m);
+    }
+    a.Next();  // keep the two streams aligned: the heading took one draw
+  }
+  EXPECT_GE(lo, -M_PI);
+  EXPECT_LT(lo, -3.0);
+  EXPECT_LE(hi, M_PI);
+  EXPECT_GT(hi, 3.0);
+}
+
+TEST(CommandSamplerTest, HeadingYawRateIsLeggedGymsClippedWrappedError) {
+  EXPECT_DOUBLE_EQ(HeadingYawRate(0.4, 0.2), 0.5 * 0.2);
+  EXPECT_NEAR(HeadingYawRate(M_PI - 0.1, -M_PI + 0.1), 0.5 * -0.2, 1e-12);  // the short way round, through ±π
+  EXPECT_DOUBLE_EQ(HeadingYawRate(3.0, 0.0), 1.0);                          // 1.5 clipped
+  EXPECT_DOUBLE_EQ(HeadingYawRate(-3.0, 0.0), -1.0);
+  EXPECT_DOUBLE_EQ(HeadingYawRate(1.0, 1.0), 0.0);
 }
 
 TEST(CommandSamplerTest, SameSeedSameCommands) {
