@@ -135,7 +135,7 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
 
 TEST(CheckpointTest, ReadsVersionOneWithOneStepCountForAllParameters) {
   // The shipped run's checkpoint was written by schema version 1 (one Adam t for every parameter).
-  const Checkpoint c = ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/train/runs/ask1-seed/checkpoint.lbtrain");
+  const Checkpoint c = ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/train/runs/ask1-seed-distilled/checkpoint.lbtrain");
   EXPECT_EQ(c.state.iteration, 160);
   EXPECT_GT(c.state.adam.steps, 0);
   EXPECT_EQ(c.state.adam.segment_begin, (std::vector<int>{0}));
