@@ -41,4 +41,15 @@ int NextLevel(int level, const EpisodeDistance& episode, const CurriculumConfig&
   return std::max(0, next);
 }
 
+std::vector<double> MeanLevelPerColumn(const std::vector<int>& column, const std::vector<int>& level, int columns) {
+  LOCO_DEMAND(column.size() == level.size(), "one column and one level per environment");
+  std::vector<double> sum(static_cast<size_t>(columns), 0.0), count(static_cast<size_t>(columns), 0.0);
+  for (size_t e = 0; e < column.size(); ++e) {
+    sum[static_cast<size_t>(column[e])] += level[e];
+    count[static_cast<size_t>(column[e])] += 1.0;
+  }
+  for (size_t k = 0; k < sum.size(); ++k) sum[k] = count[k] > 0.0 ? sum[k] / count[k] : std::nan("");
+  return sum;
+}
+
 }  // namespace locobench::train

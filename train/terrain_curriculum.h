@@ -42,4 +42,7 @@ struct EpisodeDistance {
 // The level after an episode at `level` (legged_gym's rule); rng draws the random level after the last one.
 int NextLevel(int level, const EpisodeDistance& episode, const CurriculumConfig& config, Rng* rng);
 
+// The mean level of the environments of each of `columns` columns (NaN for a column without one).
+std::vector<double> MeanLevelPerColumn(const std::vector<int>& column, const std::vector<int>& level, int columns);
+
 }  // namespace locobench::train

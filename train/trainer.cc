@@ -323,19 +323,10 @@ json TrainingRun::Iterate(Phase phase, std::int64_t within) {
   } else {
     // Mean level over all environments, and per terrain (column) as the config lists them.
     json per_terrain = json::array();
-    double sum = 0.0;
-    for (size_t k = 0; k < c_.terrains.size(); ++k) {
-      double column_sum = 0.0;
-      int count = 0;
-      for (size_t e = 0; e < level_.size(); ++e) {
-        if (column_[e] != static_cast<int>(k)) continue;
-        column_sum += level_[e];
-        ++count;
-      }
-      per_terrain.push_back(count > 0 ? json(column_sum / count) : json(nullptr));
-      sum += column_sum;
+    for (double mean : MeanLevelPerColumn(column_, level_, static_cast<int>(c_.terrains.size()))) {
+      per_terrain.push_back(std::isnan(mean) ? json(nullptr) : json(mean));
     }
-    log["terrain_level"] = sum / static_cast<double>(level_.size());
+    log["terrain_level"] = std::accumulate(level_.begin(), level_.end(), 0.0) / static_cast<double>(level_.size());
     log["terrain_level_per_terrain"] = per_terrain;
   }
   return log;
@@ -411,7 +402,7 @@ TrainerResult TrainingRun::Run() {
     const json caller = ParseJson(checkpoint.caller_state, checkpoint_path);
     wall_time_s_ = caller.value("wall_time_s", 0.0);
     if (c_.curriculum.enabled) {
-      if (!caller.contains("terrain_levels") ||
+      if (!caller.contains("terrain_levels") || !caller["terrain_levels"].is_array() ||
           caller["terrain_levels"].size() != static_cast<size_t>(c_.environments)) {
         throw InputError(checkpoint_path, "caller_state", "no terrain levels for this config's curriculum");
       }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "train/terrain_curriculum.h"
@@ -65,6 +66,14 @@ TEST(TerrainCurriculumTest, ColumnsAreBlocksInProportionToTheWeights) {
   EXPECT_EQ(std::count(columns.begin(), columns.end(), 0), 5);
   EXPECT_EQ(std::count(columns.begin(), columns.end(), 1), 6);  // round(16 · 2/3) = 11
   EXPECT_EQ(std::count(columns.begin(), columns.end(), 2), 5);
+}
+
+TEST(TerrainCurriculumTest, MeanLevelPerColumnAveragesEachColumnsEnvironments) {
+  const std::vector<double> means = MeanLevelPerColumn({0, 0, 1, 1, 1}, {2, 4, 0, 3, 3}, 3);
+  ASSERT_EQ(means.size(), 3u);
+  EXPECT_DOUBLE_EQ(means[0], 3.0);
+  EXPECT_DOUBLE_EQ(means[1], 2.0);
+  EXPECT_TRUE(std::isnan(means[2]));  // no environment there
 }
 
 }  // namespace
