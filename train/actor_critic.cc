@@ -33,8 +33,7 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config) : config_(config) {
   const int history = a.history_size();
   encoder_ = Mlp(history, a.encoder_hidden, a.latent_size, OutputActivation::kLinear, 0);
   estimator_ = Mlp(history, a.estimator_hidden, a.velocity_size, OutputActivation::kLinear, encoder_.end());
-  const int actor_in = a.latent_size + a.velocity_size + a.command_size + a.gait_size;
-  actor_ = Mlp(actor_in, a.actor_hidden, a.action_size, OutputActivation::kTanh, estimator_.end());
+  actor_ = Mlp(a.actor_input_size(), a.actor_hidden, a.action_size, OutputActivation::kTanh, estimator_.end());
   log_std_offset_ = actor_.end();
   critic_ = Mlp(config.critic_input_size, config.critic_hidden, 1, OutputActivation::kLinear,
                 log_std_offset_ + a.action_size);

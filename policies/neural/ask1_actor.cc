@@ -94,15 +94,13 @@ std::vector<LinearLayer> ReadMlp(const OnnxModel& model, const std::string& pref
   return layers;
 }
 
-int ActorInputSize(const Ask1ActorConfig& c) { return c.latent_size + c.velocity_size + c.command_size + c.gait_size; }
-
 }  // namespace
 
 Ask1ActorWeights ReadAsk1ActorWeights(const Ask1ActorConfig& config, const OnnxModel& model) {
   Ask1ActorWeights w;
   w.encoder = ReadMlp(model, "encoder", config.history_size(), config.encoder_hidden, config.latent_size);
   w.estimator = ReadMlp(model, "estimator", config.history_size(), config.estimator_hidden, config.velocity_size);
-  w.actor = ReadMlp(model, "actor", ActorInputSize(config), config.actor_hidden, config.action_size);
+  w.actor = ReadMlp(model, "actor", config.actor_input_size(), config.actor_hidden, config.action_size);
   return w;
 }
 
@@ -111,7 +109,7 @@ Ask1ActorWeights InitAsk1ActorWeights(const Ask1ActorConfig& config, std::uint64
   Ask1ActorWeights w;
   w.encoder = InitMlp(config.history_size(), config.encoder_hidden, config.latent_size, &rng);
   w.estimator = InitMlp(config.history_size(), config.estimator_hidden, config.velocity_size, &rng);
-  w.actor = InitMlp(ActorInputSize(config), config.actor_hidden, config.action_size, &rng);
+  w.actor = InitMlp(config.actor_input_size(), config.actor_hidden, config.action_size, &rng);
   w.actor.back().W *= actor_output_gain;
   w.actor.back().b *= actor_output_gain;
   return w;
@@ -153,7 +151,7 @@ Ask1ActorOutput EvaluateAsk1Actor(const Ask1ActorConfig& config, const Ask1Actor
   Ask1ActorOutput out;
   out.latent = RunMlp(weights.encoder, history);
   out.estimated_base_velocity = RunMlp(weights.estimator, history);
-  Eigen::VectorXf x(config.latent_size + config.velocity_size + obs.size() - config.history_size());
+  Eigen::VectorXf x(config.actor_input_size());
   x << out.latent, out.estimated_base_velocity, obs.tail(obs.size() - config.history_size());
   out.actions = RunMlp(weights.actor, x).array().tanh();
   return out;

@@ -34,6 +34,7 @@ struct Ask1ActorConfig {
 
   int history_size() const { return proprio_size * history_frames; }
   int obs_size() const { return history_size() + command_size + gait_size; }
+  int actor_input_size() const { return latent_size + velocity_size + command_size + gait_size; }  // [h, v̂, c, g]
 };
 
 // One affine layer y = W x + b, W (out × in).
