@@ -20,6 +20,7 @@
 #include "reports/atomic_file.h"
 #include "reports/plots.h"
 #include "train/checkpoint.h"
+#include "train/command_curriculum.h"
 #include "train/student_policy.h"
 #include "train/training_environment.h"
 
@@ -105,7 +106,13 @@ struct EpisodeTally {
 class TrainingRun {
  public:
   TrainingRun(const TrainingConfig& config, const robots::RobotModel& robot, const TrainerOptions& options)
-      : c_(config), robot_(robot), o_(options), model_(ModelConfig(config)), ppo_(model_, PpoWithThreads(config, options)) {}
+      : c_(config),
+        robot_(robot),
+        o_(options),
+        model_(ModelConfig(config)),
+        ppo_(model_, PpoWithThreads(config, options)) {
+    vx_mps_ = config.commands.vx_mps;
+  }
 
   TrainerResult Run();
 
@@ -145,6 +152,7 @@ class TrainingRun {
   Eigen::MatrixXf labels_;
   // The terrain curriculum: each environment's terrain (column) and level; empty without one.
   std::vector<int> column_, level_;
+  Range vx_mps_;              // the commands' v_x range: the config's, widened by the command curriculum
   double wall_time_s_ = 0.0;  // of earlier calls (from the checkpoint) plus this one's finished iterations
   std::vector<json> log_;
 };
@@ -197,7 +205,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
     Rng driver(MixSeed(seed, HashName("train.driver")));
     const int terrain =
         level_.empty() ? -1 : column_[static_cast<size_t>(e)] * c_.curriculum.levels + level_[static_cast<size_t>(e)];
-    envs_[static_cast<size_t>(e)]->BeginEpisode(seed, driver.Uniform(0.0, 1.0) < p_student, dagger, terrain);
+    envs_[static_cast<size_t>(e)]->BeginEpisode(seed, driver.Uniform(0.0, 1.0) < p_student, dagger, terrain, vx_mps_);
   };
   // legged_gym moves an environment's level when its episode ends (not when the iteration cuts it).
   std::vector<int> ups(static_cast<size_t>(E), 0), downs(static_cast<size_t>(E), 0);
@@ -255,6 +263,14 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   if (!level_.empty()) {
     (*log)["terrain_moves"] = {{"up", std::accumulate(ups.begin(), ups.end(), 0)},
                                {"down", std::accumulate(downs.begin(), downs.end(), 0)}};
+  }
+  if (c_.command_curriculum.enabled) {
+    // The mean tracking_lin_vel value (weighted = weight · dt · value), in [0, 1].
+    const auto k = static_cast<size_t>(RewardTerm::kLinearVelocityTracking);
+    const double fraction = term_sums[k] / samples / (c_.reward.weight[k] * c_.control_dt_s);
+    (*log)["command_vx_mps"] = {vx_mps_.lo, vx_mps_.hi};
+    (*log)["tracking_lin_vel_fraction"] = fraction;
+    vx_mps_ = NextVxRange(vx_mps_, fraction, c_.command_curriculum);
   }
   (*log)["student_probability"] = p_student;
   (*log)["reward_per_s"] = terms;
@@ -335,6 +351,7 @@ json TrainingRun::Iterate(Phase phase, std::int64_t within) {
 void TrainingRun::SaveCheckpoint() {
   json caller{{"wall_time_s", wall_time_s_}};
   if (!level_.empty()) caller["terrain_levels"] = level_;
+  if (c_.command_curriculum.enabled) caller["command_vx_mps"] = {vx_mps_.lo, vx_mps_.hi};
   Checkpoint checkpoint{state_, {}, caller.dump()};
   WriteCheckpoint(o_.out_dir + "/checkpoint.lbtrain", checkpoint);
 }
@@ -407,6 +424,14 @@ TrainerResult TrainingRun::Run() {
         throw InputError(checkpoint_path, "caller_state", "no terrain levels for this config's curriculum");
       }
       level_ = caller["terrain_levels"].get<std::vector<int>>();
+    }
+    // A run may take up the command curriculum when resumed: it starts from the config's range.
+    if (c_.command_curriculum.enabled && caller.contains("command_vx_mps")) {
+      const json& vx = caller["command_vx_mps"];
+      if (!vx.is_array() || vx.size() != 2 || !vx[0].is_number() || !vx[1].is_number()) {
+        throw InputError(checkpoint_path, "caller_state", "command_vx_mps must be [lo, hi]");
+      }
+      vx_mps_ = {vx[0].get<double>(), vx[1].get<double>()};
     }
     // Lines of iterations after the checkpoint were not kept: they are run again.
     log_ = ReadLog(log_path, state_.iteration);

@@ -69,6 +69,13 @@ void Serialize(Archive* a, CurriculumConfig* c) {
 }
 
 template <class Archive>
+void Serialize(Archive* a, CommandCurriculumConfig* c) {
+  a->VisitInterval("vx_limits_mps", &c->vx_limits_mps.lo, &c->vx_limits_mps.hi, Bounds{-5.0, 5.0});
+  a->Visit("step_mps", &c->step_mps, Bounds{1e-3, 5.0});
+  a->Visit("reward_fraction", &c->reward_fraction, Bounds{0.0, 1.0});
+}
+
+template <class Archive>
 void Serialize(Archive* a, PpoConfig* p) {
   a->Visit("clip", &p->clip, Bounds{0.0, 10.0});
   a->Visit("gamma", &p->gamma, Bounds{0.0, 1.0});
@@ -106,6 +113,7 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
                 "terrains",
                 "curriculum",
                 "commands",
+                "command_curriculum",
                 "initial",
                 "randomisation",
                 "student",
@@ -162,6 +170,17 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   }
   episodes::RandomisationSection randomisation = episodes::ToSection(c.randomisation);
   if (f.Has("commands")) ReadJsonObject(f.At("commands"), file, "commands", &c.commands);
+  if (f.Has("command_curriculum")) {
+    ReadJsonObject(f.At("command_curriculum"), file, "command_curriculum", &c.command_curriculum);
+    c.command_curriculum.enabled = true;
+    const Range& limits = c.command_curriculum.vx_limits_mps;
+    // legged_gym's clip would otherwise narrow a range that starts wider than the limits.
+    if (c.commands.vx_mps.lo < limits.lo || c.commands.vx_mps.hi > limits.hi) {
+      JsonFields(f.At("command_curriculum"), file, "command_curriculum")
+          .Fail("vx_limits_mps", "must contain commands.vx_mps [" + FormatNumber(c.commands.vx_mps.lo) + ", " +
+                                     FormatNumber(c.commands.vx_mps.hi) + "]");
+    }
+  }
   if (f.Has("initial")) ReadJsonObject(f.At("initial"), file, "initial", &c.initial);
   if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
   if (f.Has("student")) ReadJsonObject(f.At("student"), file, "student", &c.student);

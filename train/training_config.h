@@ -11,6 +11,7 @@
 
 #include "episodes/episode_setup.h"
 #include "terrains/terrain_registry.h"
+#include "train/command_curriculum.h"
 #include "train/command_sampler.h"
 #include "train/distillation.h"
 #include "train/ppo.h"
@@ -79,6 +80,7 @@ struct TrainingConfig {
   // is each environment's level's; without one every episode draws a terrain by weight.
   CurriculumConfig curriculum;
   CommandRanges commands;
+  CommandCurriculumConfig command_curriculum;  // widens commands.vx_mps during the run
   episodes::InitialRandomisation initial;
   episodes::Randomisation randomisation;
   StudentConfig student;

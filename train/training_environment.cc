@@ -91,7 +91,7 @@ TrainingEnvironment::TrainingEnvironment(const TrainingResources& resources)
 TrainingEnvironment::~TrainingEnvironment() = default;
 
 void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels,
-                                       int terrain_index) {
+                                       int terrain_index, std::optional<Range> vx_mps) {
   const TrainingConfig& c = *r_.config;
   Rng rng(MixSeed(episode_seed, HashName("train.episode")));
   const double pick = rng.Uniform(0.0, r_.terrain_cumulative_weight.back());  // drawn either way: same later draws
@@ -117,6 +117,7 @@ void TrainingEnvironment::BeginEpisode(std::uint64_t episode_seed, bool student_
   setup.record_samples = false;
   CommandRanges ranges = c.commands;
   ranges.nominal_body_height_m = r_.robot->config().nominal_base_height_m;
+  if (vx_mps) ranges.vx_mps = *vx_mps;
   const LocomotionCommand first = SampleCommand(ranges, &rng);
   setup.gait = first.gait;  // one gait per episode; the velocity command is resampled
   commanded_body_height_m_ = first.gait.body_height_m;

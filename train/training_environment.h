@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "episodes/episode.h"
@@ -74,8 +75,10 @@ class TrainingEnvironment {
   // Starts an episode from its seed (terrain, spawn, commands, gait, randomisation, observation noise all drawn
   // from it); the student drives it when `student_drives`, else the teacher. Without `teacher_labels` (and with the
   // student driving) the teacher is not run at all and the labels are zero. `terrain` ≥ 0 picks
-  // TrainingResources::terrains[terrain] (the curriculum's cell) instead of the weighted draw.
-  void BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels = true, int terrain = -1);
+  // TrainingResources::terrains[terrain] (the curriculum's cell) instead of the weighted draw; `vx_mps` replaces the
+  // config's v_x range (the command curriculum's).
+  void BeginEpisode(std::uint64_t episode_seed, bool student_drives, bool teacher_labels = true, int terrain = -1,
+                    std::optional<Range> vx_mps = std::nullopt);
 
   // This control step's inputs: the student's network input (actor_input_size), the critic's (CriticInputSize), the
   // true base velocity v_B (3) and the teacher's label (num_joints, unclipped). Call once per control step.

@@ -196,6 +196,46 @@ TEST(TrainerTest, CurriculumLevelsMoveAreCheckpointedAndResumeExactly) {
   EXPECT_THROW(ParseTrainingConfig(doc, "curriculum.json"), InputError);
 }
 
+TEST(TrainerTest, CommandCurriculumWidensVxIsCheckpointedAndCanBeTakenUpOnResume) {
+  nlohmann::json doc = TinyConfigJson();
+  // Any tracking widens: the range grows by 0.5 per iteration from [0.2, 0.5] to the limits.
+  doc["command_curriculum"] = {{"vx_limits_mps", {-1.0, 1.5}}, {"step_mps", 0.5}, {"reward_fraction", 0.0}};
+  const TrainingConfig config = ParseTrainingConfig(doc, "commands.json");
+  const std::string whole = TestDir("whole"), split = TestDir("split");
+  Train(config, whole, 1, false, 0);
+  std::ifstream log(whole + "/train_log.jsonl");
+  std::vector<nlohmann::json> ranges;
+  for (std::string line; std::getline(log, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    ranges.push_back(j.at("command_vx_mps"));
+    EXPECT_GT(j.at("tracking_lin_vel_fraction").get<double>(), 0.0);
+    EXPECT_LE(j.at("tracking_lin_vel_fraction").get<double>(), 1.0);
+  }
+  const nlohmann::json expected = nlohmann::json::parse("[[0.2,0.5],[-0.3,1.0],[-0.8,1.5],[-1.0,1.5],[-1.0,1.5]]");
+  ASSERT_EQ(ranges.size(), expected.size());
+  for (size_t i = 0; i < ranges.size(); ++i) {
+    EXPECT_NEAR(ranges[i][0].get<double>(), expected[i][0].get<double>(), 1e-12) << "iteration " << i;
+    EXPECT_NEAR(ranges[i][1].get<double>(), expected[i][1].get<double>(), 1e-12) << "iteration " << i;
+  }
+
+  // A run started without it takes it up on resume, from the config's range; the range is in the checkpoint.
+  const TrainingConfig without = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
+  EXPECT_FALSE(Train(without, split, 1, false, 2).finished);
+  EXPECT_TRUE(Train(config, split, 1, true, 0).finished);
+  const nlohmann::json caller = nlohmann::json::parse(ReadCheckpoint(split + "/checkpoint.lbtrain").caller_state);
+  EXPECT_EQ(caller.at("command_vx_mps"), nlohmann::json::parse("[-1.0, 1.5]"));
+
+  doc["command_curriculum"]["vx_limits_mps"] = {0.3, 1.5};  // does not contain commands.vx_mps [0.2, 0.5]
+  try {
+    ParseTrainingConfig(doc, "commands.json");
+    FAIL() << "limits that do not contain the start range must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("command_curriculum.vx_limits_mps: must contain commands.vx_mps"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(TrainerTest, RefusesToOverwriteARunAndToResumeNothing) {
   const TrainingConfig config = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
   const std::string out = TestDir("run");

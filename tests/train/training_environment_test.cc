@@ -88,6 +88,32 @@ TEST(TrainingEnvironmentTest, NetworkInputEqualsTheExportedPackagesOnTheSameStat
   EXPECT_GT(pushes_seen, 0);  // the comparison covered pushes too
 }
 
+// The command curriculum's range replaces the config's v_x range in every command of the episode.
+TEST(TrainingEnvironmentTest, EpisodeCommandsComeFromTheGivenVxRange) {
+  const TrainingConfig config = SmallConfig();
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  const ActorCritic model{ActorCriticConfig{}};
+  Rng rng(5);
+  const std::string dir = TestDir();
+  const policies::neural::PolicySpec spec =
+      WriteStudentPolicy(dir, config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  TrainingEnvironment env(resources);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    env.BeginEpisode(seed, true, false);
+    ASSERT_EQ(env.episode().setup().commands.size(), 4u);  // 4 s, resampled every second
+    for (const auto& segment : env.episode().setup().commands) {
+      EXPECT_GE(segment.command.vx_mps, 0.3);
+      EXPECT_LE(segment.command.vx_mps, 0.6);
+    }
+    env.BeginEpisode(seed, true, false, -1, Range{1.2, 1.4});
+    for (const auto& segment : env.episode().setup().commands) {
+      EXPECT_GE(segment.command.vx_mps, 1.2);
+      EXPECT_LE(segment.command.vx_mps, 1.4);
+    }
+  }
+}
+
 // The label of a control step is the mean of the teacher's labels at its four physics steps (DaggerConfig::
 // label_mean): a replica episode stepped at the physics rate with the same held student action and a replica teacher
 // gives the same mean; with label_mean off the label is the first physics step's.
