@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "policies/builtin/dense_qp.h"
+
 namespace locobench::policies::builtin {
 namespace {
 
@@ -13,12 +15,47 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   return S;
 }
 
+// min ½ fᵀH f − gᵀf (the least squares above) under f_z ≥ 0, |f_x|, |f_y| ≤ μ f_z and fraction · the torque bounds, in
+// units of the unconstrained solution's largest component so that the QP is of unit magnitude.
+Eigen::VectorXd ConstrainedForces(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, int n,
+                                  const std::array<int, kNumFeet>& active,
+                                  const std::array<FootTorqueMap, kNumFeet>& torque, const StanceForceParams& params) {
+  constexpr int kRows = 11;  // per foot, as A f ≥ b: f_z ≥ 0, four pyramid faces, three joint torques each way
+  const double unit_n = std::max(1.0, H.ldlt().solve(g).cwiseAbs().maxCoeff());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(kRows * n, 3 * n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(kRows * n);
+  const double mu = params.friction_coefficient;
+  for (int k = 0; k < n; ++k) {
+    const int r = kRows * k, c = 3 * k;
+    A(r, c + 2) = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int side = 0; side < 2; ++side) {  // μ f_z ∓ f_axis ≥ 0
+        A(r + 1 + 2 * axis + side, c + 2) = mu;
+        A(r + 1 + 2 * axis + side, c + axis) = side == 0 ? -1.0 : 1.0;
+      }
+    }
+    const FootTorqueMap& map = torque[static_cast<size_t>(active[static_cast<size_t>(k)])];
+    const double scale = params.torque_limit_fraction / unit_n;
+    A.block<3, 3>(r + 5, c) = -map.tau_per_force;  // τ ≤ fraction · upper
+    b.segment<3>(r + 5) = -scale * map.upper_nm;
+    A.block<3, 3>(r + 8, c) = map.tau_per_force;  // τ ≥ fraction · lower
+    b.segment<3>(r + 8) = scale * map.lower_nm;
+  }
+  // Start from a small upward force on every foot, strictly inside the pyramids (a degenerate vertex at f = 0 would
+  // cost the active-set method extra iterations), unless a torque bound is that tight.
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(3 * n);
+  for (int k = 0; k < n; ++k) start[3 * k + 2] = 0.01;
+  if (((A * start - b).array() < 0.0).any()) start.setZero();
+  return unit_n * SolveDenseQp(H, -g / unit_n, A, b, start).x;
+}
+
 }  // namespace
 
 std::array<Eigen::Vector3d, kNumFeet> DistributeStanceForces(const BodyWrench& wrench,
-                                                            const std::array<Eigen::Vector3d, kNumFeet>& p_CF_H,
-                                                            const std::array<double, kNumFeet>& stance_weight,
-                                                            const StanceForceParams& params) {
+                                                             const std::array<Eigen::Vector3d, kNumFeet>& p_CF_H,
+                                                             const std::array<double, kNumFeet>& stance_weight,
+                                                             const StanceForceParams& params,
+                                                             const std::array<FootTorqueMap, kNumFeet>* torque) {
   std::array<Eigen::Vector3d, kNumFeet> f;
   f.fill(Eigen::Vector3d::Zero());
   std::array<int, kNumFeet> active{};
@@ -40,6 +77,11 @@ std::array<Eigen::Vector3d, kNumFeet> DistributeStanceForces(const BodyWrench& w
   for (int k = 0; k < n; ++k) {
     const double wk = stance_weight[static_cast<size_t>(active[static_cast<size_t>(k)])];
     H.block<3, 3>(3 * k, 3 * k) += (params.regularisation / wk) * Eigen::Matrix3d::Identity();
+  }
+  if (params.torque_limit_fraction > 0.0 && torque != nullptr) {
+    const Eigen::VectorXd x = ConstrainedForces(H, A.transpose() * w, n, active, *torque, params);
+    for (int k = 0; k < n; ++k) f[static_cast<size_t>(active[static_cast<size_t>(k)])] = x.segment<3>(3 * k);
+    return f;
   }
   const Eigen::VectorXd x = H.ldlt().solve(A.transpose() * w);
 

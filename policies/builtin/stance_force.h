@@ -19,6 +19,19 @@ struct StanceForceParams {
   double regularisation = 1e-4;       // λ: weight of Σ‖f_i‖²/w_i against the squared wrench error (biases Σf by ~λ)
   double min_weight = 0.05;           // feet with stance weight below this carry no force
   double moment_weight = 1.0;         // relative weight of the moment rows in the least-squares fit
+  // > 0: the same least squares as a QP (dense_qp.h) whose constraints are the friction pyramid and each stance
+  // joint's feed-forward torque within this fraction of its bounds (FootTorqueMap; builtin:trot's: ± the effort
+  // limit), so that a leg at its limit hands load to the others instead of saturating;
+  // 0: least squares, then each force projected (no torque bound).
+  double torque_limit_fraction = 0.0;
+};
+
+// The joint torques of one leg's force, τ = tau_per_force · f_H, and their bounds lower_nm ≤ τ ≤ upper_nm (lower ≤ 0
+// ≤ upper, so that f = 0 is feasible), scaled by StanceForceParams::torque_limit_fraction.
+struct FootTorqueMap {
+  Eigen::Matrix3d tau_per_force = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d lower_nm = Eigen::Vector3d::Constant(-1e9);
+  Eigen::Vector3d upper_nm = Eigen::Vector3d::Constant(1e9);
 };
 
 // Desired body wrench about C in H.
@@ -30,11 +43,12 @@ struct BodyWrench {
 // Weighted least squares: minimise ‖A f − w‖² + λ Σ ‖f_i‖² / w_i over the feet with stance weight w_i ≥ min_weight
 // (A stacks [I; [p_i]×]), then project each f_i onto f_z ≥ 0 and the friction pyramid |f_x|, |f_y| ≤ μ f_z.
 // Feet out of stance get zero. λ > 0 keeps the system well posed with two stance feet (a trot), where the moment about
-// the line joining them cannot be produced.
-std::array<Eigen::Vector3d, kNumFeet> DistributeStanceForces(const BodyWrench& wrench,
-                                                            const std::array<Eigen::Vector3d, kNumFeet>& p_CF_H,
-                                                            const std::array<double, kNumFeet>& stance_weight,
-                                                            const StanceForceParams& params);
+// the line joining them cannot be produced. With params.torque_limit_fraction > 0 and `torque` given, the same
+// objective under the pyramid and the torque bounds as constraints, solved as a QP.
+std::array<Eigen::Vector3d, kNumFeet> DistributeStanceForces(
+    const BodyWrench& wrench, const std::array<Eigen::Vector3d, kNumFeet>& p_CF_H,
+    const std::array<double, kNumFeet>& stance_weight, const StanceForceParams& params,
+    const std::array<FootTorqueMap, kNumFeet>* torque = nullptr);
 
 // Gains of the body PD that sets the wrench.
 struct BodyPdGains {

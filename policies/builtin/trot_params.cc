@@ -30,6 +30,7 @@ void Serialize(Archive* a, StanceForceParams* p) {
   a->Visit("regularisation", &p->regularisation, kGain);
   a->Visit("min_weight", &p->min_weight, Range{0.0, 1.0});
   a->Visit("moment_weight", &p->moment_weight, kGain);
+  a->Visit("torque_limit_fraction", &p->torque_limit_fraction, Range{0.0, 1.0});
 }
 
 template <class Archive>
@@ -63,6 +64,7 @@ template <class Archive>
 void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("frequency_hz", &p->frequency_hz, Range{0.0, 10.0});
   a->Visit("kp_attitude", &p->kp_attitude, kGain);
+  a->Visit("torque_limit_fraction", &p->torque_limit_fraction, Range{0.0, 1.0});
   a->Nested("foothold", &p->foothold);
   a->Visit("foothold_freeze_progress", &p->foothold_freeze_progress, Range{0.0, 1.0});
   a->Visit("foothold_hysteresis_m", &p->foothold_hysteresis_m, Range{0.0, 1.0});

@@ -20,6 +20,9 @@ struct PerceptionParams {
   // frequency_hz and body.kp_attitude): a robot may need a quicker step and a stiffer trunk on a flight.
   double frequency_hz = 0.0;
   double kp_attitude = 0.0;
+  // The perceptive mode's force.torque_limit_fraction (0: the blind mode's): climbing high risers loads the rear
+  // knees to their effort limit, where the torque-bounded force split hands load to the front feet.
+  double torque_limit_fraction = 0.0;
   FootholdSearchParams foothold;
   // The touchdown foothold is searched again each step until this swing progress; a foothold chosen before is kept
   // while it stays clear and no more than foothold_hysteresis_m further from the target than the best new one.

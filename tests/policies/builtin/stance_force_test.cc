@@ -59,6 +59,69 @@ TEST(StanceForce, ForcesStayInTheFrictionPyramid) {
   }
 }
 
+// Torque maps of a leg whose joints see τ = M f: here the knee (row 2) takes 0.2 N m per newton of f_z.
+std::array<FootTorqueMap, 4> KneeLoadedByFz(double limit_nm) {
+  std::array<FootTorqueMap, 4> maps;
+  for (auto& m : maps) {
+    m.tau_per_force << 0.0, 0.1, 0.0, -0.1, 0.0, 0.05, 0.0, 0.0, 0.2;
+    m.upper_nm = Eigen::Vector3d(50.0, 50.0, limit_nm);
+    m.lower_nm = -m.upper_nm;
+  }
+  return maps;
+}
+
+TEST(StanceForce, TorqueBoundedQpEqualsTheLeastSquaresWhenNoBoundIsReached) {
+  BodyWrench w;
+  w.force_H = Eigen::Vector3d(10.0, -4.0, 120.0);
+  w.moment_H = Eigen::Vector3d(0.5, -1.0, 0.2);
+  StanceForceParams qp;
+  qp.torque_limit_fraction = 0.9;
+  const auto maps = KneeLoadedByFz(100.0);  // 30 N on a foot: 6 N m, far from 90
+  const auto expected = DistributeStanceForces(w, Feet(0.19, 0.13, -0.3), {1, 1, 1, 1}, StanceForceParams{});
+  const auto f = DistributeStanceForces(w, Feet(0.19, 0.13, -0.3), {1, 1, 1, 1}, qp, &maps);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(f[static_cast<size_t>(i)].isApprox(expected[static_cast<size_t>(i)], 1e-3))
+        << i << ": " << f[static_cast<size_t>(i)].transpose() << " vs " << expected[static_cast<size_t>(i)].transpose();
+  }
+}
+
+TEST(StanceForce, AKneeAtItsLimitHandsLoadToTheOtherFeet) {
+  BodyWrench w;
+  w.force_H = Eigen::Vector3d(0, 0, 120.0);
+  StanceForceParams qp;
+  qp.torque_limit_fraction = 0.8;
+  auto maps = KneeLoadedByFz(100.0);
+  maps[2].upper_nm.z() = 5.0;  // the rear-left knee: 0.8 · 5 = 4 N m, so f_z ≤ 20 N (least squares gives 30)
+  const auto f = DistributeStanceForces(w, Feet(0.19, 0.13, -0.3), {1, 1, 1, 1}, qp, &maps);
+  EXPECT_LE((maps[2].tau_per_force * f[2]).z(), 4.0 + 1e-9);
+  EXPECT_NEAR(f[2].z(), 20.0, 1e-6);
+  double total = 0.0;
+  for (const auto& fi : f) total += fi.z();
+  EXPECT_NEAR(total, 120.0, 0.5);  // the weight is still carried
+  // by the others, so that the moments still balance: the diagonal partner (FR) takes as little, the other diagonal
+  // (FL, RR) the rest (Σ f_z x = Σ f_z y = 0 on the rectangle).
+  EXPECT_NEAR(f[1].z(), 20.0, 0.5);
+  EXPECT_NEAR(f[0].z(), 40.0, 0.5);
+  EXPECT_NEAR(f[3].z(), 40.0, 0.5);
+  // Without the bound the same foot takes its even share.
+  EXPECT_NEAR(DistributeStanceForces(w, Feet(0.19, 0.13, -0.3), {1, 1, 1, 1}, StanceForceParams{})[2].z(), 30.0, 0.1);
+}
+
+TEST(StanceForce, TorqueBoundedQpKeepsTheFrictionPyramid) {
+  BodyWrench w;
+  w.force_H = Eigen::Vector3d(200.0, 0, 100.0);
+  StanceForceParams qp;
+  qp.friction_coefficient = 0.5;
+  qp.torque_limit_fraction = 1.0;
+  const auto maps = KneeLoadedByFz(100.0);
+  const auto f = DistributeStanceForces(w, Feet(0.19, 0.13, -0.3), {1, 1, 1, 1}, qp, &maps);
+  for (const auto& fi : f) {
+    EXPECT_GE(fi.z(), -1e-9);
+    EXPECT_LE(std::abs(fi.x()), 0.5 * fi.z() + 1e-9);
+    EXPECT_LE(std::abs(fi.y()), 0.5 * fi.z() + 1e-9);
+  }
+}
+
 TEST(StanceForce, BodyPdCarriesTheWeightAndResistsTilt) {
   BodyPdGains gains;
   BodyPdInput in;
