@@ -26,7 +26,10 @@ LocomotionCommand SampleCommand(const CommandRanges& ranges, Rng* rng) {
   c.gait.stance_ratio = Draw(ranges.stance_ratio, rng);
   c.gait.body_height_m = ranges.nominal_body_height_m + Draw(ranges.body_height_offset_m, rng);
   c.gait.swing_height_m = Draw(ranges.swing_height_m, rng);
-  if (ranges.heading_command) c.heading_rad = Draw(ranges.heading_rad, rng);
+  if (ranges.heading_command) {
+    c.heading_rad = Draw(ranges.heading_rad, rng);
+    if (ranges.heading_probability < 1.0 && rng->Uniform(0.0, 1.0) >= ranges.heading_probability) c.heading_rad.reset();
+  }
   return c;
 }
 

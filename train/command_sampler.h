@@ -36,6 +36,9 @@ struct CommandRanges {
   // rate is then not used.
   bool heading_command = false;
   Range heading_rad{-3.141592653589793, 3.141592653589793};
+  // With heading_command, the share of draws in heading mode; the others keep their drawn yaw rate (walk-these-ways'
+  // mode), so that a policy trained for straight paths still learns to turn on command.
+  double heading_probability = 1.0;
 };
 
 struct LocomotionCommand {
@@ -45,8 +48,8 @@ struct LocomotionCommand {
 };
 
 // One draw: each field uniform in its range (a range with lo == hi gives that value), in a fixed order (vx, vy, yaw
-// rate, gait, frequency, stance ratio, body height, swing height, then the heading with heading_command) so that a
-// seed gives the same commands everywhere.
+// rate, gait, frequency, stance ratio, body height, swing height, then the heading with heading_command, then with
+// heading_probability < 1 the draw that keeps it) so that a seed gives the same commands everywhere.
 LocomotionCommand SampleCommand(const CommandRanges& ranges, Rng* rng);
 
 // True at the control steps where a new command is drawn within an episode: every resample_interval_s (step 0 is the

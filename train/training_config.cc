@@ -25,6 +25,7 @@ void Serialize(Archive* a, CommandRanges* r) {
   a->Visit("resample_interval_s", &r->resample_interval_s, Bounds{0.02, 3600.0});
   a->Visit("heading_command", &r->heading_command);
   a->VisitInterval("heading_rad", &r->heading_rad.lo, &r->heading_rad.hi, Bounds{-10.0, 10.0});
+  a->Visit("heading_probability", &r->heading_probability, Bounds{0.0, 1.0});
 }
 
 template <class Archive>

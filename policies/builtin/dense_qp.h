@@ -1,6 +1,6 @@
 // A small dense strictly convex QP, min ½ xᵀP x + qᵀx subject to A x ≥ b, solved exactly by the primal active-set
 // method (Nocedal & Wright, Numerical Optimization, 2nd ed., Algorithm 16.3) from a feasible start. The stance forces
-// of a few feet (≤ 12 variables, ≤ 32 rows) need no more; an active-set method, unlike a first-order one, also
+// of a few feet (≤ 12 variables, ≤ 44 rows) need no more; an active-set method, unlike a first-order one, also
 // settles the directions of P's smallest curvature (the regularisation λ ~ 1e-4 of the force split), and it keeps
 // the controller deterministic and free of a QP library.
 #pragma once

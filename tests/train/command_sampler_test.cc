@@ -60,6 +60,17 @@ TEST(CommandSamplerTest, HeadingModeAddsAHeadingAfterTheOtherDraws) {
   EXPECT_GT(hi, 3.0);
 }
 
+TEST(CommandSamplerTest, HeadingProbabilityMixesHeadingAndYawRateDraws) {
+  CommandRanges mixed;
+  mixed.heading_command = true;
+  mixed.heading_probability = 0.3;
+  Rng rng(9);
+  int with_heading = 0;
+  for (int i = 0; i < 2000; ++i) with_heading += SampleCommand(mixed, &rng).heading_rad.has_value() ? 1 : 0;
+  EXPECT_GT(with_heading, 520);  // 600 ± 4.5 σ
+  EXPECT_LT(with_heading, 680);
+}
+
 TEST(CommandSamplerTest, HeadingYawRateIsLeggedGymsClippedWrappedError) {
   EXPECT_DOUBLE_EQ(HeadingYawRate(0.4, 0.2), 0.5 * 0.2);
   EXPECT_NEAR(HeadingYawRate(M_PI - 0.1, -M_PI + 0.1), 0.5 * -0.2, 1e-12);  // the short way round, through ±π
