@@ -7,9 +7,12 @@ add_executable(train_update_benchmark train_update_benchmark.cc)
 target_link_libraries(train_update_benchmark PRIVATE locobench_train benchmark::benchmark)
 add_executable(train_collect_benchmark train_collect_benchmark.cc)
 target_link_libraries(train_collect_benchmark PRIVATE locobench_train benchmark::benchmark)
+add_executable(stance_force_benchmark stance_force_benchmark.cc)
+target_link_libraries(stance_force_benchmark PRIVATE locobench_policies benchmark::benchmark)
 add_executable(ground_benchmark ground_benchmark.cc)
 target_link_libraries(ground_benchmark PRIVATE locobench_episodes locobench_policies locobench_sim benchmark::benchmark)
-set(benchmark_targets episode_benchmark onnx_benchmark ground_benchmark train_update_benchmark train_collect_benchmark)
+set(benchmark_targets episode_benchmark onnx_benchmark ground_benchmark train_update_benchmark train_collect_benchmark
+    stance_force_benchmark)
 # mujoco_benchmark compares Bullet with MuJoCo and is the only program that links it: built when Debian's
 # libmujoco-dev is installed, skipped otherwise. Nothing else may depend on MuJoCo. Found by header and library, not by
 # Debian's mujocoConfig.cmake, whose target names a qhull include directory the package does not install.
