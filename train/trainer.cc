@@ -110,9 +110,8 @@ class TrainingRun {
         robot_(robot),
         o_(options),
         model_(ModelConfig(config)),
-        ppo_(model_, PpoWithThreads(config, options)) {
-    vx_mps_ = config.commands.vx_mps;
-  }
+        ppo_(model_, PpoWithThreads(config, options)),
+        vx_mps_(config.commands.vx_mps) {}
 
   TrainerResult Run();
 

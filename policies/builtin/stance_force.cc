@@ -15,13 +15,14 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   return S;
 }
 
-// min ½ fᵀH f − gᵀf (the least squares above) under f_z ≥ 0, |f_x|, |f_y| ≤ μ f_z and fraction · the torque bounds, in
-// units of the unconstrained solution's largest component so that the QP is of unit magnitude.
-Eigen::VectorXd ConstrainedForces(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, int n,
-                                  const std::array<int, kNumFeet>& active,
+// min ½ fᵀH f − gᵀf (the least squares above, whose unconstrained minimum is `unconstrained`) under f_z ≥ 0,
+// |f_x|, |f_y| ≤ μ f_z and fraction · the torque bounds, in units of the unconstrained minimum's largest component so
+// that the QP is of unit magnitude.
+Eigen::VectorXd ConstrainedForces(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                                  const Eigen::VectorXd& unconstrained, int n, const std::array<int, kNumFeet>& active,
                                   const std::array<FootTorqueMap, kNumFeet>& torque, const StanceForceParams& params) {
   constexpr int kRows = 11;  // per foot, as A f ≥ b: f_z ≥ 0, four pyramid faces, three joint torques each way
-  const double unit_n = std::max(1.0, H.ldlt().solve(g).cwiseAbs().maxCoeff());
+  const double unit_n = std::max(1.0, unconstrained.cwiseAbs().maxCoeff());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(kRows * n, 3 * n);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(kRows * n);
   const double mu = params.friction_coefficient;
@@ -78,12 +79,13 @@ std::array<Eigen::Vector3d, kNumFeet> DistributeStanceForces(const BodyWrench& w
     const double wk = stance_weight[static_cast<size_t>(active[static_cast<size_t>(k)])];
     H.block<3, 3>(3 * k, 3 * k) += (params.regularisation / wk) * Eigen::Matrix3d::Identity();
   }
+  const Eigen::VectorXd g = A.transpose() * w;
+  const Eigen::VectorXd x = H.ldlt().solve(g);
   if (params.torque_limit_fraction > 0.0 && torque != nullptr) {
-    const Eigen::VectorXd x = ConstrainedForces(H, A.transpose() * w, n, active, *torque, params);
-    for (int k = 0; k < n; ++k) f[static_cast<size_t>(active[static_cast<size_t>(k)])] = x.segment<3>(3 * k);
+    const Eigen::VectorXd fc = ConstrainedForces(H, g, x, n, active, *torque, params);
+    for (int k = 0; k < n; ++k) f[static_cast<size_t>(active[static_cast<size_t>(k)])] = fc.segment<3>(3 * k);
     return f;
   }
-  const Eigen::VectorXd x = H.ldlt().solve(A.transpose() * w);
 
   for (int k = 0; k < n; ++k) {
     Eigen::Vector3d fk = x.segment<3>(3 * k);

@@ -331,19 +331,23 @@ Action TrotPolicy::Act(const Observation& obs) {
   // The torque-bounded split keeps each stance joint's force feed-forward within ± torque_limit_fraction of its
   // effort limit. (Bounding the whole joint torque, the PD's predicted share included, left the forces too little:
   // 1 of 10 at 180 mm against 8, with fraction 0.9.)
-  std::array<FootTorqueMap, kNumFeet> torque;
-  for (size_t i = 0; i < kNumFeet; ++i) {
-    torque[i].tau_per_force = -J[i].transpose() * att.R_HB.transpose();  // the feed-forward below
-    for (size_t k = 0; k < 3; ++k) {
-      torque[i].upper_nm[static_cast<int>(k)] = model.config().effort_limit[robot_.leg(static_cast<int>(i)).q_index[k]];
-    }
-    torque[i].lower_nm = -torque[i].upper_nm;
-  }
   StanceForceParams force = params_.force;
   if (params_.perceptive && perception.torque_limit_fraction > 0.0) {
     force.torque_limit_fraction = perception.torque_limit_fraction;
   }
-  const auto f_H = DistributeStanceForces(wrench, p_CF_H, stance_weight, force, &torque);
+  std::array<FootTorqueMap, kNumFeet> torque;
+  if (force.torque_limit_fraction > 0.0) {
+    for (size_t i = 0; i < kNumFeet; ++i) {
+      torque[i].tau_per_force = -J[i].transpose() * att.R_HB.transpose();  // the feed-forward below
+      for (size_t k = 0; k < 3; ++k) {
+        torque[i].upper_nm[static_cast<int>(k)] =
+            model.config().effort_limit[robot_.leg(static_cast<int>(i)).q_index[k]];
+      }
+      torque[i].lower_nm = -torque[i].upper_nm;
+    }
+  }
+  const auto f_H = DistributeStanceForces(wrench, p_CF_H, stance_weight, force,
+                                          force.torque_limit_fraction > 0.0 ? &torque : nullptr);
 
   // Joint targets, gains and feed-forward.
   Action a;
