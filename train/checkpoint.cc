@@ -27,7 +27,8 @@ class Writer {
   }
   void Floats(const std::string& name, const Eigen::VectorXf& v) {
     Header(name, kFloat32, static_cast<std::uint64_t>(v.size()));
-    out_.append(reinterpret_cast<const char*>(v.data()), sizeof(float) * static_cast<size_t>(v.size()));
+    if (v.size() > 0)
+      out_.append(reinterpret_cast<const char*>(v.data()), sizeof(float) * static_cast<size_t>(v.size()));
   }
   void Double(const std::string& name, double value) {
     Header(name, kFloat64, 1);
@@ -108,6 +109,7 @@ class Reader {
  private:
   void Take(void* out, std::uint64_t n, const std::string& section) {
     if (n > data_.size() - at_) Fail(section, "file is truncated");
+    if (n == 0) return;  // an empty section's vector has no storage
     std::memcpy(out, data_.data() + at_, n);
     at_ += n;
   }
@@ -143,6 +145,7 @@ void WriteCheckpoint(const std::string& path, const Checkpoint& c) {
   w.Double("learning_rate", s.learning_rate);
   w.Int("iteration", s.iteration);
   w.Int("samples", s.samples);
+  w.Floats("actor_average", s.actor_average);
   w.Bytes("rng", s.rng.State());
   w.Int("generators", static_cast<std::int64_t>(c.generators.size()));
   for (const Rng& g : c.generators) w.Bytes("generator", g.State());
@@ -156,7 +159,7 @@ Checkpoint ReadCheckpoint(const std::string& path) {
   for (char& ch : magic) ch = r.Raw<char>("");
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.Fail("", "not a locobench training checkpoint");
   const auto version = r.Raw<std::uint32_t>("schema_version");
-  if (version != kCheckpointSchemaVersion && version != 1) {
+  if (version < 1 || version > kCheckpointSchemaVersion) {
     r.Fail("schema_version", "version " + std::to_string(version) + ", this build reads " +
                                  std::to_string(kCheckpointSchemaVersion));
   }
@@ -180,6 +183,10 @@ Checkpoint ReadCheckpoint(const std::string& path) {
   s.learning_rate = r.Double("learning_rate");
   s.iteration = r.Int("iteration");
   s.samples = r.Int("samples");
+  if (version >= 3) {
+    s.actor_average = r.Floats("actor_average", -1);
+    if (s.actor_average.size() > s.theta.size()) r.Fail("actor_average", "longer than the parameters");
+  }
   s.rng = GeneratorFrom(r.Bytes("rng"), &r, "rng");
   const std::int64_t generators = r.Int("generators");
   if (generators < 0) r.Fail("generators", "negative count");

@@ -5,7 +5,8 @@
 // named sections in a fixed order, each u32 name length, name, u8 type (1 float32 array, 2 float64, 3 int64, 4 bytes),
 // u64 element count, the elements. Sections: parameters, adam_m, adam_v (float32, one per parameter), adam_steps,
 // adam_segment_begin and adam_segment_steps (int64 arrays: Adam's t per parameter range; version 1 files lack them and
-// read as one t = adam_steps for all), learning_rate, iteration, samples, rng (the learner's generator, as text),
+// read as one t = adam_steps for all), learning_rate, iteration, samples, actor_average (float32, DAgger's moving
+// average of the actor group, empty without one; versions 1 and 2 lack it), rng (the learner's generator, as text),
 // generators (the caller's generators: a count, then one bytes section each), caller_state (opaque bytes: curriculum,
 // environment counters). No rollout data.
 #pragma once
@@ -18,7 +19,8 @@
 
 namespace locobench::train {
 
-inline constexpr int kCheckpointSchemaVersion = 2;  // 2: Adam's step counts per parameter range; 1 is read too
+// 2: Adam's step counts per parameter range; 3: the actor average. Versions 1 and 2 are read too.
+inline constexpr int kCheckpointSchemaVersion = 3;
 
 struct Checkpoint {
   TrainingState state;

@@ -39,9 +39,9 @@ Eigen::VectorXf Ppo::Values(const TrainingState& state, const Eigen::MatrixXf& c
   return critic.output().row(0).transpose();
 }
 
-Eigen::MatrixXf Ppo::MeanActions(const TrainingState& state, const Eigen::MatrixXf& actor_obs) const {
+Eigen::MatrixXf Ppo::MeanActions(const Eigen::VectorXf& theta, const Eigen::MatrixXf& actor_obs) const {
   ActorPass pass;
-  model_.ActorForward(state.theta, actor_obs, &pass);
+  model_.ActorForward(theta, actor_obs, &pass);
   return pass.mean();
 }
 

@@ -68,7 +68,7 @@ class Ppo {
   // V(critic_obs), one per column.
   Eigen::VectorXf Values(const TrainingState& state, const Eigen::MatrixXf& critic_obs) const;
   // The deterministic action μ (what the exported policy outputs).
-  Eigen::MatrixXf MeanActions(const TrainingState& state, const Eigen::MatrixXf& actor_obs) const;
+  Eigen::MatrixXf MeanActions(const Eigen::VectorXf& theta, const Eigen::MatrixXf& actor_obs) const;
 
   // GAE from the buffer and V(last_critic_obs), then the epochs; advances state (θ, Adam, learning rate, rng,
   // iteration, samples).

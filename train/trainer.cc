@@ -136,6 +136,8 @@ class TrainingRun {
   json Iterate(Phase phase, std::int64_t within);
   void Collect(Phase phase, std::int64_t within, json* log);
   void SaveCheckpoint();
+  // The actor the student acts with and the run exports: DAgger's average when it keeps one.
+  Eigen::VectorXf StudentTheta() const;
   void WritePolicy(const std::string& dir, const std::string& phase) const;
   void PlotCurves() const;
 
@@ -189,7 +191,13 @@ void TrainingRun::StartFromPackage(const std::string& dir) {
 }
 
 void TrainingRun::WritePolicy(const std::string& dir, const std::string& phase) const {
-  WriteStudentPolicy(dir, c_, robot_, model_, state_.theta, Provenance(phase));
+  WriteStudentPolicy(dir, c_, robot_, model_, StudentTheta(), Provenance(phase));
+}
+
+Eigen::VectorXf TrainingRun::StudentTheta() const {
+  Eigen::VectorXf theta = state_.theta;
+  if (state_.actor_average.size() > 0) theta.head(state_.actor_average.size()) = state_.actor_average;
+  return theta;
 }
 
 void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
@@ -220,6 +228,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
   };
   ParallelFor(o_.jobs, E, begin);
 
+  const Eigen::VectorXf student_theta = dagger ? StudentTheta() : Eigen::VectorXf();
   std::vector<StepOutcome> outcomes(static_cast<size_t>(E));
   std::array<double, kNumRewardTerms> term_sums{};
   double total_sum = 0.0;  // the rewards themselves (the buffer's have the time-outs' bootstrap added)
@@ -232,7 +241,7 @@ void TrainingRun::Collect(Phase phase, std::int64_t within, json* log) {
                                              b.true_velocity.col(col0 + e).data(), labels_.col(col0 + e).data());
     });
     if (dagger) {
-      b.StepBlock(b.actions, t) = ppo_.MeanActions(state_, b.StepBlock(b.actor_obs, t));
+      b.StepBlock(b.actions, t) = ppo_.MeanActions(student_theta, b.StepBlock(b.actor_obs, t));
     } else {
       ppo_.Act(&state_, &b, t);
     }
@@ -300,7 +309,13 @@ json TrainingRun::Iterate(Phase phase, std::int64_t within) {
     DistillationData data{b.actor_obs, labels_, b.true_velocity};
     const int clipped = ClipToActionRange(&data.teacher_actions);
     state_.learning_rate = c_.dagger.learning_rate;
+    Eigen::VectorXf& average = state_.actor_average;
+    const double d = c_.dagger.average_decay;
+    if (d > 0.0 && average.size() == 0) average = state_.theta.head(model_.critic_offset());
     const RegressionStats s = DistillationUpdate(model_, WithThreads(c_.dagger.regression), data, &state_);
+    if (average.size() > 0) {
+      average = static_cast<float>(d) * average + static_cast<float>(1.0 - d) * state_.theta.head(average.size());
+    }
     state_.iteration += 1;
     log["clipped_label_fraction"] = static_cast<double>(clipped) / static_cast<double>(data.teacher_actions.size());
     log["action_loss"] = s.action_loss;
@@ -459,7 +474,7 @@ TrainerResult TrainingRun::Run() {
 
   // The package the environments read their input layout from is the one the run exports.
   const std::string policy_dir = o_.out_dir + "/policy";
-  WriteStudentPolicy(policy_dir, c_, robot_, model_, state_.theta, Provenance("start"));
+  WritePolicy(policy_dir, "start");
   resources_ = MakeTrainingResources(c_, robot_, policies::neural::LoadPolicySpec(policy_dir + "/policy.json"),
                                      o_.data_root);
   LOCO_DEMAND(CriticInputSize(resources_.student_spec) == model_.critic_input_size(),
@@ -480,6 +495,11 @@ TrainerResult TrainingRun::Run() {
     std::int64_t within = 0;
     const Phase phase = PhaseOf(c_, state_.iteration, &within);
     if (phase == Phase::kCriticFit && within == 0) {
+      // The distilled actor is the average, when DAgger kept one; the critic fit and PPO go on from it.
+      if (state_.actor_average.size() > 0) {
+        state_.theta.head(state_.actor_average.size()) = state_.actor_average;
+        state_.actor_average.resize(0);
+      }
       WritePolicy(o_.out_dir + "/policy-distilled", "distilled");
       // PPO's exploration noise starts here; the critic learns the returns of the policy PPO will sample.
       state_.theta.segment(model_.log_std_offset(), model_.action_size()).setConstant(

@@ -53,6 +53,7 @@ void Serialize(Archive* a, DaggerConfig* d) {
   a->Visit("ramp_iterations", &d->ramp_iterations, Bounds{0, 1000000});
   a->Visit("learning_rate", &d->learning_rate, Bounds{1e-7, 1.0});
   a->Visit("label_mean", &d->label_mean);
+  a->Visit("average_decay", &d->average_decay, Bounds{0.0, 0.999});
   a->Nested("regression", &d->regression);
 }
 
@@ -153,6 +154,13 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
     if (c.curriculum.initial_max_level >= c.curriculum.levels) {
       JsonFields(f.At("curriculum"), file, "curriculum")
           .Fail("initial_max_level", "must be below levels (" + std::to_string(c.curriculum.levels) + ")");
+    }
+    // Every iteration starts fresh episodes and cuts the running ones: with shorter rollouts no episode runs to its
+    // end, and the levels could only fall (measured: 64 x 250 steps took the stairs level from 1.1 to 0.07).
+    if (c.steps_per_environment > 0 && c.steps_per_environment < c.control_steps_per_episode()) {
+      f.Fail("steps_per_environment", "must be at least one episode (" + std::to_string(c.control_steps_per_episode()) +
+                                          " control steps) with a curriculum: every iteration starts new episodes, so "
+                                          "shorter rollouts would end none by time and levels could only fall");
     }
   }
   const json& terrains = f.At("terrains");

@@ -53,6 +53,11 @@ struct DaggerConfig {
   // the first one (false). The student holds one target for the whole control step; the mean is the constant target
   // closest in torque to the teacher's over that step.
   bool label_mean = true;
+  // > 0: the student acts with, and the run exports, an exponential moving average of the actor's parameters,
+  // ā ← d·ā + (1 − d)·θ after each update (0: the last update's parameters). Each update clones one iteration's
+  // samples only, and a policy fitted to one iteration's states can fail on the next one's; the average changes
+  // by 1 − d of an update.
+  double average_decay = 0.0;
   RegressionConfig regression;
   double learning_rate = 1e-3;
 };

@@ -16,6 +16,8 @@ struct TrainingState {
   AdamState adam;
   double learning_rate = 1e-3;   // PPO adapts it to the KL target
   Rng rng{0};          // action noise and minibatch order
+  // DAgger's moving average of the actor group, theta[0, critic_offset) (empty when the run keeps none).
+  Eigen::VectorXf actor_average;
   std::int64_t iteration = 0;    // updates done
   std::int64_t samples = 0;      // environment steps learned from
 };

@@ -72,13 +72,16 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   c.state.adam.segment_steps = {100, 23};
   c.state.iteration = 7;
   c.state.samples = 7 * 4096;
+  c.state.actor_average = Random(model.critic_offset(), 1, &noise, 0.1);
   c.state.rng.Next();
   c.generators[1].Normal();
   const std::string path = (dir / "ckpt.bin").string();
   WriteCheckpoint(path, c);
   EXPECT_FALSE(fs::exists(path + ".tmp-" + std::to_string(::getpid())));
-  // float32 throughout: three parameter-sized arrays, three generator states (about 6.5 kB of text each), little else.
-  EXPECT_LT(fs::file_size(path), 3 * 4 * static_cast<std::uintmax_t>(c.state.theta.size()) + 24 * 1024);
+  // float32 throughout: three parameter-sized arrays, the actor's average, three generator states (about 6.5 kB of
+  // text each), little else.
+  EXPECT_LT(fs::file_size(path),
+            4 * static_cast<std::uintmax_t>(3 * c.state.theta.size() + c.state.actor_average.size()) + 24 * 1024);
   const Checkpoint r = ReadCheckpoint(path);
   EXPECT_EQ(r.state.theta, c.state.theta);
   EXPECT_EQ(r.state.adam.m, c.state.adam.m);
@@ -89,6 +92,7 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
   EXPECT_EQ(r.state.learning_rate, 3e-4);
   EXPECT_EQ(r.state.iteration, 7);
   EXPECT_EQ(r.state.samples, 7 * 4096);
+  EXPECT_EQ(r.state.actor_average, c.state.actor_average);
   EXPECT_EQ(r.caller_state, c.caller_state);
   ASSERT_EQ(r.generators.size(), 2u);
   // The generators continue where they were.
@@ -127,8 +131,8 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   ExpectReadError(path, "{\"json\": true}", "not a locobench training checkpoint");
   ExpectReadError(path, good.substr(0, good.size() / 2), "truncated");
   std::string newer = good;
-  newer[8] = 3;  // schema version 3
-  ExpectReadError(path, newer, "version 3, this build reads 2");
+  newer[8] = 4;  // schema version 4
+  ExpectReadError(path, newer, "version 4, this build reads 3");
   ExpectReadError(path, good + "x", "data after the last section");
   EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
 }
@@ -140,6 +144,17 @@ TEST(CheckpointTest, ReadsVersionOneWithOneStepCountForAllParameters) {
   EXPECT_GT(c.state.adam.steps, 0);
   EXPECT_EQ(c.state.adam.segment_begin, (std::vector<int>{0}));
   EXPECT_EQ(c.state.adam.segment_steps, (std::vector<std::int64_t>{c.state.adam.steps}));
+  EXPECT_EQ(c.state.actor_average.size(), 0);
+}
+
+TEST(CheckpointTest, ReadsVersionTwoWithoutAnActorAverage) {
+  // Written by schema version 2 (Adam's t per parameter range, no actor average).
+  const Checkpoint c =
+      ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/train/runs/ask1-seed-stairs/checkpoint.lbtrain");
+  EXPECT_EQ(c.state.iteration, 604);
+  EXPECT_GT(c.state.adam.segment_steps.size(), 1u);
+  EXPECT_EQ(c.state.actor_average.size(), 0);
+  EXPECT_FALSE(c.caller_state.empty());
 }
 
 TEST(DistillationTest, LabelsOutsideTheTanhRangeAreClippedAndCounted) {

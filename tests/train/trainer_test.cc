@@ -69,6 +69,7 @@ void ExpectSameState(const std::string& a_dir, const std::string& b_dir) {
   EXPECT_EQ(a.state.adam.steps, b.state.adam.steps);
   EXPECT_EQ(a.state.learning_rate, b.state.learning_rate);
   EXPECT_EQ(a.state.rng.State(), b.state.rng.State());
+  EXPECT_TRUE(a.state.actor_average == b.state.actor_average);
 }
 
 TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
@@ -110,6 +111,58 @@ TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
   EXPECT_EQ(provenance.at("iterations"), 5);
   EXPECT_EQ(provenance.at("samples"), 180);
   EXPECT_EQ(provenance.at("phase"), "final");
+}
+
+TEST(TrainerTest, DaggerAverageIsWhatTheStudentExportsResumesExactlyAndStartsTheCriticFit) {
+  nlohmann::json doc = TinyConfigJson();
+  doc["dagger"]["average_decay"] = 0.75;
+  doc["ppo_iterations"] = 0;
+  const TrainingConfig config = ParseTrainingConfig(doc, "average.json");
+  const std::string whole = TestDir("whole"), split = TestDir("split");
+  const auto checkpoint = [&](int iterations) {
+    EXPECT_FALSE(Train(config, split, 1, iterations > 1, 1).finished);
+    return ReadCheckpoint(split + "/checkpoint.lbtrain").state;
+  };
+  const TrainingState first = checkpoint(1), second = checkpoint(2);
+  const Eigen::Index n = second.actor_average.size();
+  ASSERT_GT(n, 0);
+  ASSERT_LT(n, second.theta.size());
+  // ā₂ = 0.75·ā₁ + 0.25·θ₂ over the actor group, and it is not the last update's parameters.
+  const Eigen::VectorXf expected = 0.75f * first.actor_average + 0.25f * second.theta.head(n);
+  EXPECT_LT((second.actor_average - expected).cwiseAbs().maxCoeff(), 1e-7f);
+  EXPECT_GT((second.actor_average - second.theta.head(n)).cwiseAbs().maxCoeff(), 1e-4f);
+
+  // The package written after DAgger holds the average, weight for weight.
+  const policies::neural::Ask1ActorConfig actor;
+  const auto weights_of = [&](const std::string& dir) {
+    return policies::neural::ReadAsk1ActorWeights(actor, *policies::neural::OnnxModel::Load(dir + "/policy.onnx"));
+  };
+  const policies::neural::Ask1ActorWeights exported = weights_of(split + "/policy");
+  ActorCriticConfig model_config;
+  model_config.actor = actor;
+  const ActorCritic model(model_config);
+  Eigen::VectorXf theta = second.theta;
+  model.SetFromAsk1ActorWeights(exported, &theta);
+  ASSERT_EQ(model.critic_offset(), n);
+  EXPECT_TRUE(theta.head(model.log_std_offset()) == second.actor_average.head(model.log_std_offset()));
+
+  // The critic fit goes on from the average and drops it; the resumed run equals the uninterrupted one.
+  EXPECT_TRUE(Train(config, split, 1, true, 0).finished);
+  EXPECT_TRUE(Train(config, whole, 2, false, 0).finished);
+  ExpectSameState(whole, split);
+  const TrainingState last = ReadCheckpoint(split + "/checkpoint.lbtrain").state;
+  EXPECT_EQ(last.actor_average.size(), 0);
+  EXPECT_TRUE(last.theta.head(model.log_std_offset()) == second.actor_average.head(model.log_std_offset()));
+  const policies::neural::Ask1ActorWeights distilled = weights_of(split + "/policy-distilled");
+  for (size_t k = 0; k < exported.actor.size(); ++k) EXPECT_EQ(exported.actor[k].W, distilled.actor[k].W) << k;
+
+  doc["dagger"]["average_decay"] = 1.0;
+  try {
+    ParseTrainingConfig(doc, "average.json");
+    FAIL() << "a decay of 1 never moves the average";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dagger.average_decay"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TrainerTest, StartsFromAPackagesActorAndRefusesAnotherInterface) {
@@ -194,6 +247,17 @@ TEST(TrainerTest, CurriculumLevelsMoveAreCheckpointedAndResumeExactly) {
   doc["terrains"][1]["terrain"].erase("difficulty");
   doc["curriculum"]["initial_max_level"] = 4;
   EXPECT_THROW(ParseTrainingConfig(doc, "curriculum.json"), InputError);
+  // Rollouts shorter than an episode never end one by time (every iteration starts new episodes): refused.
+  doc["curriculum"]["initial_max_level"] = 2;
+  doc["steps_per_environment"] = 5;
+  try {
+    ParseTrainingConfig(doc, "curriculum.json");
+    FAIL() << "a rollout shorter than an episode must be refused with a curriculum";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("steps_per_environment: must be at least one episode (10 control steps)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TrainerTest, CommandCurriculumWidensVxIsCheckpointedAndCanBeTakenUpOnResume) {
