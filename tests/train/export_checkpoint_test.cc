@@ -2,6 +2,8 @@
 // and reject foreign, truncated and newer files; distillation's label clipping and losses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -25,6 +27,16 @@ fs::path TestDir() {
 }
 
 const auto Random = testing::RandomMatrix;
+
+// The Table II layout with one hidden layer of `width` per network: a checkpoint's sections without its size.
+ActorCriticConfig SmallNetworks(int width) {
+  ActorCriticConfig c;
+  c.actor.encoder_hidden = {width};
+  c.actor.estimator_hidden = {width};
+  c.actor.actor_hidden = {width};
+  c.critic_hidden = {width};
+  return c;
+}
 
 TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
   const ActorCritic model{ActorCriticConfig{}};  // Table II sizes
@@ -57,12 +69,7 @@ TEST(ExportTest, OnnxGraphOfTheTrainedActorEqualsTheInMemoryActor) {
 
 TEST(CheckpointTest, ReadsBackBitExactly) {
   const fs::path dir = TestDir();
-  ActorCriticConfig small;
-  small.actor.encoder_hidden = {16};
-  small.actor.estimator_hidden = {16};
-  small.actor.actor_hidden = {16};
-  small.critic_hidden = {16};
-  const ActorCritic model(small);
+  const ActorCritic model(SmallNetworks(16));
   Checkpoint c{MakeTrainingState(model, 5, 3e-4), {Rng(1), Rng(2)}, std::string("\0curr\xff", 6)};
   Rng noise(9);
   c.state.adam.m = Random(static_cast<int>(c.state.theta.size()), 1, &noise, 1e-3);
@@ -115,15 +122,7 @@ void ExpectReadError(const std::string& path, const std::string& contents, const
 
 TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   const fs::path dir = TestDir();
-  const ActorCriticConfig tiny = [] {
-    ActorCriticConfig c;
-    c.actor.encoder_hidden = {4};
-    c.actor.estimator_hidden = {4};
-    c.actor.actor_hidden = {4};
-    c.critic_hidden = {4};
-    return c;
-  }();
-  const ActorCritic model(tiny);
+  const ActorCritic model(SmallNetworks(4));
   const std::string good_path = (dir / "good.bin").string();
   WriteCheckpoint(good_path, Checkpoint{MakeTrainingState(model, 1, 1e-3), {}, ""});
   const std::string good = reports::ReadFileToString(good_path);
@@ -137,14 +136,63 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
 }
 
-TEST(CheckpointTest, ReadsVersionOneWithOneStepCountForAllParameters) {
-  // The shipped run's checkpoint was written by schema version 1 (one Adam t for every parameter).
-  const Checkpoint c = ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/train/runs/ask1-seed-distilled/checkpoint.lbtrain");
-  EXPECT_EQ(c.state.iteration, 160);
-  EXPECT_GT(c.state.adam.steps, 0);
-  EXPECT_EQ(c.state.adam.segment_begin, (std::vector<int>{0}));
-  EXPECT_EQ(c.state.adam.segment_steps, (std::vector<std::int64_t>{c.state.adam.steps}));
-  EXPECT_EQ(c.state.actor_average.size(), 0);
+// `file` as the given older schema version would have written it: the sections that version lacks removed.
+std::string AsOlderVersion(const std::string& file, std::uint32_t version, const std::vector<std::string>& lacks) {
+  std::string out = file.substr(0, 8);
+  out.append(reinterpret_cast<const char*>(&version), sizeof(version));
+  size_t at = 12;
+  while (at < file.size()) {
+    std::uint32_t name_size = 0;
+    std::memcpy(&name_size, file.data() + at, sizeof(name_size));
+    const std::string name = file.substr(at + 4, name_size);
+    const auto type = static_cast<std::uint8_t>(file[at + 4 + name_size]);
+    std::uint64_t count = 0;
+    std::memcpy(&count, file.data() + at + 5 + name_size, sizeof(count));
+    const size_t element = type == 1 ? 4 : type == 4 ? 1 : 8;
+    const size_t end = at + 13 + name_size + element * count;
+    if (std::find(lacks.begin(), lacks.end(), name) == lacks.end()) out += file.substr(at, end - at);
+    at = end;
+  }
+  return out;
+}
+
+TEST(CheckpointTest, ReadsVersionsOneAndTwo) {
+  const fs::path dir = TestDir();
+  const ActorCritic model(SmallNetworks(8));
+  Checkpoint c{MakeTrainingState(model, 2, 1e-3), {Rng(4)}, "levels"};
+  c.state.adam.steps = 50;
+  c.state.adam.segment_begin = {0, model.critic_offset()};
+  c.state.adam.segment_steps = {50, 20};
+  Rng noise(3);
+  c.state.actor_average = Random(model.critic_offset(), 1, &noise, 0.1);
+  const std::string current = (dir / "current.bin").string();
+  WriteCheckpoint(current, c);
+  const std::string file = reports::ReadFileToString(current);
+
+  // Version 2 had no actor average: it reads as none.
+  const std::string v2 = (dir / "v2.bin").string();
+  reports::WriteFileAtomically(v2, AsOlderVersion(file, 2, {"actor_average"}));
+  const Checkpoint two = ReadCheckpoint(v2);
+  EXPECT_EQ(two.state.theta, c.state.theta);
+  EXPECT_EQ(two.state.adam.segment_steps, (std::vector<std::int64_t>{50, 20}));
+  EXPECT_EQ(two.state.actor_average.size(), 0);
+  EXPECT_EQ(two.caller_state, "levels");
+
+  // Version 1 kept one Adam t for every parameter.
+  const std::string v1 = (dir / "v1.bin").string();
+  reports::WriteFileAtomically(v1,
+                               AsOlderVersion(file, 1, {"adam_segment_begin", "adam_segment_steps", "actor_average"}));
+  const Checkpoint one = ReadCheckpoint(v1);
+  EXPECT_EQ(one.state.theta, c.state.theta);
+  EXPECT_EQ(one.state.adam.m, c.state.adam.m);
+  EXPECT_EQ(one.state.adam.segment_begin, (std::vector<int>{0}));
+  EXPECT_EQ(one.state.adam.segment_steps, (std::vector<std::int64_t>{50}));
+  EXPECT_EQ(one.state.actor_average.size(), 0);
+  EXPECT_EQ(one.state.iteration, c.state.iteration);
+
+  // A version-3 reader refuses a file that claims version 2 but holds an average (its sections are out of order).
+  reports::WriteFileAtomically(v2, AsOlderVersion(file, 2, {}));
+  EXPECT_THROW(ReadCheckpoint(v2), InputError);
 }
 
 TEST(CheckpointTest, ReadsVersionTwoWithoutAnActorAverage) {
