@@ -90,7 +90,7 @@ void EnvironmentStep(benchmark::State& state) {
           output[static_cast<size_t>(k)] = std::clamp(label[static_cast<size_t>(k)], -1.0f, 1.0f);
       } else {
         actor_obs.col(0) = Eigen::Map<const Eigen::VectorXf>(actor.data(), actor_obs.rows());
-        const Eigen::MatrixXf action = ppo.MeanActions(shared->state, actor_obs);
+        const Eigen::MatrixXf action = ppo.MeanActions(shared->state.theta, actor_obs);
         for (int k = 0; k < n; ++k) output[static_cast<size_t>(k)] = action(k, 0);
       }
       ++steps;
