@@ -72,6 +72,16 @@ void ExpectSameState(const std::string& a_dir, const std::string& b_dir) {
   EXPECT_TRUE(a.state.actor_average == b.state.actor_average);
 }
 
+// The config is refused, naming what is wrong.
+void ExpectRefused(const nlohmann::json& doc, const std::string& message) {
+  try {
+    ParseTrainingConfig(doc, "refused.json");
+    ADD_FAILURE() << "accepted; expected: " << message;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
   const TrainingConfig config = ParseTrainingConfig(TinyConfigJson(), "tiny.json");
   const std::string whole = TestDir("whole"), split = TestDir("split"), threads = TestDir("threads");
@@ -156,13 +166,8 @@ TEST(TrainerTest, DaggerAverageIsWhatTheStudentExportsResumesExactlyAndStartsThe
   const policies::neural::Ask1ActorWeights distilled = weights_of(split + "/policy-distilled");
   for (size_t k = 0; k < exported.actor.size(); ++k) EXPECT_EQ(exported.actor[k].W, distilled.actor[k].W) << k;
 
-  doc["dagger"]["average_decay"] = 1.0;
-  try {
-    ParseTrainingConfig(doc, "average.json");
-    FAIL() << "a decay of 1 never moves the average";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("dagger.average_decay"), std::string::npos) << e.what();
-  }
+  doc["dagger"]["average_decay"] = 1.0;  // an average that never moves
+  ExpectRefused(doc, "dagger.average_decay");
 }
 
 TEST(TrainerTest, StartsFromAPackagesActorAndRefusesAnotherInterface) {
@@ -238,26 +243,14 @@ TEST(TrainerTest, CurriculumLevelsMoveAreCheckpointedAndResumeExactly) {
 
   // A difficulty under a curriculum is refused: the level sets it.
   doc["terrains"][1]["terrain"]["difficulty"] = 0.5;
-  try {
-    ParseTrainingConfig(doc, "curriculum.json");
-    FAIL() << "difficulty with a curriculum must be refused";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("terrains[1].terrain.difficulty"), std::string::npos) << e.what();
-  }
+  ExpectRefused(doc, "terrains[1].terrain.difficulty");
   doc["terrains"][1]["terrain"].erase("difficulty");
   doc["curriculum"]["initial_max_level"] = 4;
-  EXPECT_THROW(ParseTrainingConfig(doc, "curriculum.json"), InputError);
+  ExpectRefused(doc, "curriculum.initial_max_level: must be below levels (4)");
   // Rollouts shorter than an episode never end one by time (every iteration starts new episodes): refused.
   doc["curriculum"]["initial_max_level"] = 2;
   doc["steps_per_environment"] = 5;
-  try {
-    ParseTrainingConfig(doc, "curriculum.json");
-    FAIL() << "a rollout shorter than an episode must be refused with a curriculum";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("steps_per_environment: must be at least one episode (10 control steps)"),
-              std::string::npos)
-        << e.what();
-  }
+  ExpectRefused(doc, "steps_per_environment: must be at least one episode (10 control steps)");
 }
 
 TEST(TrainerTest, CommandCurriculumWidensVxIsCheckpointedAndCanBeTakenUpOnResume) {
@@ -290,14 +283,7 @@ TEST(TrainerTest, CommandCurriculumWidensVxIsCheckpointedAndCanBeTakenUpOnResume
   EXPECT_EQ(caller.at("command_vx_mps"), nlohmann::json::parse("[-1.0, 1.5]"));
 
   doc["command_curriculum"]["vx_limits_mps"] = {0.3, 1.5};  // does not contain commands.vx_mps [0.2, 0.5]
-  try {
-    ParseTrainingConfig(doc, "commands.json");
-    FAIL() << "limits that do not contain the start range must be refused";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("command_curriculum.vx_limits_mps: must contain commands.vx_mps"),
-              std::string::npos)
-        << e.what();
-  }
+  ExpectRefused(doc, "command_curriculum.vx_limits_mps: must contain commands.vx_mps");
 }
 
 TEST(TrainerTest, RefusesToOverwriteARunAndToResumeNothing) {
