@@ -335,8 +335,9 @@ Action TrotPolicy::Act(const Observation& obs) {
   if (params_.perceptive && perception.torque_limit_fraction > 0.0) {
     force.torque_limit_fraction = perception.torque_limit_fraction;
   }
+  const bool torque_bounded = force.torque_limit_fraction > 0.0;
   std::array<FootTorqueMap, kNumFeet> torque;
-  if (force.torque_limit_fraction > 0.0) {
+  if (torque_bounded) {
     for (size_t i = 0; i < kNumFeet; ++i) {
       torque[i].tau_per_force = -J[i].transpose() * att.R_HB.transpose();  // the feed-forward below
       for (size_t k = 0; k < 3; ++k) {
@@ -346,8 +347,7 @@ Action TrotPolicy::Act(const Observation& obs) {
       torque[i].lower_nm = -torque[i].upper_nm;
     }
   }
-  const auto f_H = DistributeStanceForces(wrench, p_CF_H, stance_weight, force,
-                                          force.torque_limit_fraction > 0.0 ? &torque : nullptr);
+  const auto f_H = DistributeStanceForces(wrench, p_CF_H, stance_weight, force, torque_bounded ? &torque : nullptr);
 
   // Joint targets, gains and feed-forward.
   Action a;
