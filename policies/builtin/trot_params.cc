@@ -77,6 +77,7 @@ void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("max_pitch_rad", &p->max_pitch_rad, Range{0.0, 1.5});
   a->Visit("slope_time_constant_s", &p->slope_time_constant_s, Range{1e-3, 100.0});
   a->Visit("descent_height_per_slope_m", &p->descent_height_per_slope_m, Range{0.0, 1.0});
+  a->Visit("climb_height_per_slope_m", &p->climb_height_per_slope_m, Range{-0.5, 1.0});
   a->Visit("steep_slope", &p->steep_slope, Range{0.0, 10.0});
   a->Visit("climb_speed_mps", &p->climb_speed_mps, Range{0.0, 10.0});
   a->Visit("descent_speed_mps", &p->descent_speed_mps, Range{0.0, 10.0});

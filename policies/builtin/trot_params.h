@@ -46,6 +46,9 @@ struct PerceptionParams {
   // Going down, the base rises by this times the plane's downward slope: a knee-backward leg's knee trails behind
   // and below its hip, over the step behind the foot, and only a longer leg keeps it above that step's nose.
   double descent_height_per_slope_m = 0.0;
+  // Going up, the base rises (negative: lowers) by this times the plane's upward slope. Lowered, Go1 climbs 30–40 mm
+  // higher risers (docs/trot.md): the stalls on a flight end by tilt, and a lower centre of mass tips later.
+  double climb_height_per_slope_m = 0.0;
   // Careful on flights: where the plane under the support polygon rises (falls) along the heading by more than
   // steep_slope, the planar command is capped at climb_speed_mps (descent_speed_mps) [m/s]; 0: no cap.
   double steep_slope = 0.25;

@@ -146,7 +146,8 @@ Action TrotPolicy::Act(const Observation& obs) {
     terrain_slope_ += (1.0 - std::exp(-dt / perception.slope_time_constant_s)) * (slope - terrain_slope_);
     pitch_des_rad = std::clamp(-perception.pitch_follow * std::atan(terrain_slope_.x()), -perception.max_pitch_rad,
                                perception.max_pitch_rad);
-    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x());
+    body_height_m += perception.descent_height_per_slope_m * std::max(0.0, -terrain_slope_.x()) +
+                     perception.climb_height_per_slope_m * std::max(0.0, terrain_slope_.x());
   }
   const double foot_z_H = -(body_height_m - robot_.foot_radius_m());
   if (first_step_) {

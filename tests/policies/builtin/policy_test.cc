@@ -227,6 +227,47 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotDeclaresTheTerrainMapAndLandsOnTheTerrai
   EXPECT_GT(pairs_across, 0) << "no diagonal pair landed with one foot on the step and one below";
 }
 
+// On a constant slope, standing: the stance targets of climb_height_per_slope_m k lie k·s higher (the base k·s lower
+// when k < 0) than those of k = 0 going up (s > 0), and exactly where they were going down, where only
+// descent_height_per_slope_m acts.
+TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  const double k = -0.2;
+  for (const double slope : {0.3, -0.3}) {
+    const int nx = 301, ny = 301;
+    std::vector<double> heights(static_cast<size_t>(nx * ny));
+    for (int iy = 0; iy < ny; ++iy) {
+      for (int ix = 0; ix < nx; ++ix) heights[static_cast<size_t>(iy * nx + ix)] = slope * (-1.5 + 0.01 * ix);
+    }
+    const terrains::Heightfield plane(nx, ny, 0.01, Eigen::Vector2d(-1.5, -1.5), heights);
+    std::array<std::array<Eigen::Vector3d, 4>, 2> targets;
+    for (int with_gain = 0; with_gain < 2; ++with_gain) {
+      nlohmann::json params = nlohmann::json::parse(
+          R"({"perceptive": true, "privileged": true, "stand_time_s": 100.0, "control_rate_hz": 200.0,
+              "perception": {"follow_footholds": true, "descent_height_per_slope_m": 0.1}})");
+      params["perception"]["climb_height_per_slope_m"] = with_gain ? k : 0.0;
+      auto policy = MakeBuiltinPolicy("trot", *model, params);
+      auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
+      ASSERT_NE(trot, nullptr);
+      policy->Reset(1);
+      Observation obs = StandingObservation(*model);
+      const Eigen::Vector3d p_WB(0.0, 0.0, model->config().nominal_base_height_m);
+      for (int step = 0; step < 200; ++step) {  // 1 s: the slope's low-pass (0.1 s) has settled
+        obs.terrain = TerrainQuery(&plane, p_WB, 0.0);
+        (void)policy->Act(obs);
+        obs.time_s += trot->control_dt_s();
+      }
+      targets[static_cast<size_t>(with_gain)] = trot->foot_targets_H();
+    }
+    const double expected_rise_m = slope > 0.0 ? -k * slope : 0.0;
+    for (size_t i = 0; i < 4; ++i) {
+      EXPECT_NEAR(targets[1][i].z() - targets[0][i].z(), expected_rise_m, 1e-4) << "slope " << slope << " foot " << i;
+      EXPECT_NEAR((targets[1][i] - targets[0][i]).head<2>().norm(), 0.0, 1e-9) << "slope " << slope << " foot " << i;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, BuiltinPolicyTest, ::testing::ValuesIn(testing::CandidateRobots()),
                          [](const ::testing::TestParamInfo<testing::TestRobot>& info) { return info.param.label; });
 
