@@ -20,6 +20,9 @@ struct PerceptionParams {
   // frequency_hz and body.kp_attitude): a robot may need a quicker step and a stiffer trunk on a flight.
   double frequency_hz = 0.0;
   double kp_attitude = 0.0;
+  // The mode's duty factor (0: the blind mode's): with longer stance phases the legs overlap, so the base is on more
+  // than two feet while a front foot steps down a riser.
+  double stance_ratio = 0.0;
   // The perceptive mode's force.torque_limit_fraction (0: the blind mode's): climbing high risers loads the rear
   // knees to their effort limit, where the torque-bounded force split hands load to the front feet.
   double torque_limit_fraction = 0.0;

@@ -103,6 +103,7 @@ Action TrotPolicy::Act(const Observation& obs) {
   double frequency_hz = params_.frequency_hz;
   if (params_.perceptive && params_.perception.frequency_hz > 0.0) frequency_hz = params_.perception.frequency_hz;
   double stance_ratio = params_.stance_ratio;
+  if (params_.perceptive && params_.perception.stance_ratio > 0.0) stance_ratio = params_.perception.stance_ratio;
   double swing_height_m = params_.swing_height_m;
   std::array<double, 3> offsets = GaitPhaseOffsets(ParseGait(params_.gait));
   double body_height_m = body_height_m_;

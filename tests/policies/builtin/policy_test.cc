@@ -268,6 +268,38 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) 
   }
 }
 
+// perception.stance_ratio is the perceptive mode's duty factor; the blind mode keeps its own.
+TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  const int nx = 201, ny = 201;
+  const terrains::Heightfield flat(nx, ny, 0.01, Eigen::Vector2d(-1.0, -1.0), std::vector<double>(nx * ny, 0.0));
+  for (const bool perceptive : {false, true}) {
+    nlohmann::json params = nlohmann::json::parse(
+        R"({"privileged": true, "stand_time_s": 0.0, "control_rate_hz": 200.0, "frequency_hz": 2.0,
+            "stance_ratio": 0.5, "perception": {"frequency_hz": 2.0, "stance_ratio": 0.6}})");
+    params["perceptive"] = perceptive;
+    auto policy = MakeBuiltinPolicy("trot", *model, params);
+    auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
+    ASSERT_NE(trot, nullptr);
+    policy->Reset(1);
+    Observation obs = StandingObservation(*model);
+    const Eigen::Vector3d p_WB(0.0, 0.0, model->config().nominal_base_height_m);
+    const int steps = 400;  // two whole cycles at 2 Hz and 200 Hz
+    std::array<int, 4> stance_steps{};
+    for (int k = 0; k < steps; ++k) {
+      if (perceptive) obs.terrain = TerrainQuery(&flat, p_WB, 0.0);
+      (void)policy->Act(obs);
+      for (size_t i = 0; i < 4; ++i) stance_steps[i] += trot->schedule()[i].stance ? 1 : 0;
+      obs.time_s += trot->control_dt_s();
+    }
+    for (size_t i = 0; i < 4; ++i) {
+      EXPECT_NEAR(static_cast<double>(stance_steps[i]) / steps, perceptive ? 0.6 : 0.5, 0.01)
+          << (perceptive ? "perceptive" : "blind") << " foot " << i;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, BuiltinPolicyTest, ::testing::ValuesIn(testing::CandidateRobots()),
                          [](const ::testing::TestParamInfo<testing::TestRobot>& info) { return info.param.label; });
 
