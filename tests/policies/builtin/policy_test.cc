@@ -53,6 +53,12 @@ TEST(TrotParams, ShippedTuningFilesParse) {
 class BuiltinPolicyTest : public ::testing::TestWithParam<testing::TestRobot> {};
 
 // An observation of the robot standing still at its default pose, level.
+TrotParams ParseTrotParams(const nlohmann::json& json) {
+  TrotParams params;
+  FromJson(json, &params);
+  return params;
+}
+
 Observation StandingObservation(const robots::RobotModel& model) {
   Observation obs;
   obs.q = model.config().default_q;
@@ -247,18 +253,16 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) 
           R"({"perceptive": true, "privileged": true, "stand_time_s": 100.0, "control_rate_hz": 200.0,
               "perception": {"follow_footholds": true, "descent_height_per_slope_m": 0.1}})");
       params["perception"]["climb_height_per_slope_m"] = with_gain ? k : 0.0;
-      auto policy = MakeBuiltinPolicy("trot", *model, params);
-      auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
-      ASSERT_NE(trot, nullptr);
-      policy->Reset(1);
+      TrotPolicy trot(*model, ParseTrotParams(params));
+      trot.Reset(1);
       Observation obs = StandingObservation(*model);
       const Eigen::Vector3d p_WB(0.0, 0.0, model->config().nominal_base_height_m);
       for (int step = 0; step < 200; ++step) {  // 1 s: the slope's low-pass (0.1 s) has settled
         obs.terrain = TerrainQuery(&plane, p_WB, 0.0);
-        (void)policy->Act(obs);
-        obs.time_s += trot->control_dt_s();
+        (void)trot.Act(obs);
+        obs.time_s += trot.control_dt_s();
       }
-      targets[static_cast<size_t>(with_gain)] = trot->foot_targets_H();
+      targets[static_cast<size_t>(with_gain)] = trot.foot_targets_H();
     }
     const double expected_rise_m = slope > 0.0 ? -k * slope : 0.0;
     for (size_t i = 0; i < 4; ++i) {
@@ -279,19 +283,17 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
         R"({"privileged": true, "stand_time_s": 0.0, "control_rate_hz": 200.0, "frequency_hz": 2.0,
             "stance_ratio": 0.5, "perception": {"frequency_hz": 2.0, "stance_ratio": 0.6}})");
     params["perceptive"] = perceptive;
-    auto policy = MakeBuiltinPolicy("trot", *model, params);
-    auto* trot = dynamic_cast<TrotPolicy*>(policy.get());
-    ASSERT_NE(trot, nullptr);
-    policy->Reset(1);
+    TrotPolicy trot(*model, ParseTrotParams(params));
+    trot.Reset(1);
     Observation obs = StandingObservation(*model);
     const Eigen::Vector3d p_WB(0.0, 0.0, model->config().nominal_base_height_m);
     const int steps = 400;  // two whole cycles at 2 Hz and 200 Hz
     std::array<int, 4> stance_steps{};
     for (int k = 0; k < steps; ++k) {
       if (perceptive) obs.terrain = TerrainQuery(&flat, p_WB, 0.0);
-      (void)policy->Act(obs);
-      for (size_t i = 0; i < 4; ++i) stance_steps[i] += trot->schedule()[i].stance ? 1 : 0;
-      obs.time_s += trot->control_dt_s();
+      (void)trot.Act(obs);
+      for (size_t i = 0; i < 4; ++i) stance_steps[i] += trot.schedule()[i].stance ? 1 : 0;
+      obs.time_s += trot.control_dt_s();
     }
     for (size_t i = 0; i < 4; ++i) {
       EXPECT_NEAR(static_cast<double>(stance_steps[i]) / steps, perceptive ? 0.6 : 0.5, 0.01)
