@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "test_robots.h"
 #include "common/error.h"
 #include "policies/builtin/builtin_policy.h"
 #include "policies/builtin/leg_ik.h"
@@ -11,6 +10,8 @@
 #include "policies/builtin/trot_policy.h"
 #include "robots/kinematics.h"
 #include "terrains/heightfield.h"
+#include "test_robots.h"
+#include "test_terrains.h"
 
 namespace locobench::policies::builtin {
 namespace {
@@ -183,12 +184,8 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotDeclaresTheTerrainMapAndLandsOnTheTerrai
   ASSERT_NE(trot, nullptr);
 
   // A single 0.10 m step up, its riser the cell from world x = 0.44 to 0.45, on 0.01 m cells.
-  const int nx = 301, ny = 101;
-  std::vector<double> heights(static_cast<size_t>(nx * ny));
-  for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) heights[static_cast<size_t>(iy * nx + ix)] = -1.0 + 0.01 * ix >= 0.45 - 1e-9 ? 0.1 : 0.0;
-  }
-  const terrains::Heightfield step(nx, ny, 0.01, Eigen::Vector2d(-1.0, -0.5), heights);
+  const terrains::Heightfield step = testing::MakeField(301, 101, 0.01, Eigen::Vector2d(-1.0, -0.5),
+                                                        [](double x, double) { return x >= 0.45 - 1e-9 ? 0.1 : 0.0; });
 
   // The base walks at the command (true velocity given) with the joints tracking perfectly; each foot's target at its last swing step is
   // its touchdown. Feet of a diagonal pair land together: their touchdown heights differ by the terrain's heights
@@ -241,12 +238,8 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) 
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
   const double k = -0.2;
   for (const double slope : {0.3, -0.3}) {
-    const int nx = 301, ny = 301;
-    std::vector<double> heights(static_cast<size_t>(nx * ny));
-    for (int iy = 0; iy < ny; ++iy) {
-      for (int ix = 0; ix < nx; ++ix) heights[static_cast<size_t>(iy * nx + ix)] = slope * (-1.5 + 0.01 * ix);
-    }
-    const terrains::Heightfield plane(nx, ny, 0.01, Eigen::Vector2d(-1.5, -1.5), heights);
+    const terrains::Heightfield plane =
+        testing::MakeField(301, 301, 0.01, Eigen::Vector2d(-1.5, -1.5), [&](double x, double) { return slope * x; });
     std::array<std::array<Eigen::Vector3d, 4>, 2> targets;
     for (int with_gain = 0; with_gain < 2; ++with_gain) {
       nlohmann::json params = nlohmann::json::parse(
@@ -276,8 +269,8 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) 
 TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
-  const int nx = 201, ny = 201;
-  const terrains::Heightfield flat(nx, ny, 0.01, Eigen::Vector2d(-1.0, -1.0), std::vector<double>(nx * ny, 0.0));
+  const terrains::Heightfield flat =
+      testing::MakeField(201, 201, 0.01, Eigen::Vector2d(-1.0, -1.0), [](double, double) { return 0.0; });
   for (const bool perceptive : {false, true}) {
     nlohmann::json params = nlohmann::json::parse(
         R"({"privileged": true, "stand_time_s": 0.0, "control_rate_hz": 200.0, "frequency_hz": 2.0,

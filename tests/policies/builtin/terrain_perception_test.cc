@@ -10,6 +10,7 @@
 #include "policies/builtin/swing_trajectory.h"
 #include "policies/builtin/terrain_perception.h"
 #include "terrains/heightfield.h"
+#include "test_terrains.h"
 
 namespace locobench::policies::builtin {
 namespace {
@@ -19,13 +20,7 @@ constexpr double kBaseZ = 0.30;  // the base origin above world z = 0
 
 // A 2 × 1 m field on 0.01 m cells about the origin with heights h(x, y).
 terrains::Heightfield MakeField(const std::function<double(double, double)>& h) {
-  const int nx = 201, ny = 101;
-  std::vector<double> heights(static_cast<size_t>(nx * ny));
-  const Eigen::Vector2d origin(-1.0, -0.5);
-  for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) heights[static_cast<size_t>(iy * nx + ix)] = h(origin.x() + ix * kCell, origin.y() + iy * kCell);
-  }
-  return terrains::Heightfield(nx, ny, kCell, origin, std::move(heights));
+  return testing::MakeField(201, 101, kCell, Eigen::Vector2d(-1.0, -0.5), h);
 }
 
 // A step up of 0.15 m whose riser is the cell from x = 0.19 to 0.20.
