@@ -37,6 +37,14 @@ VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const Percep
 
 TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2)
     : robot_(model), params_(params), gravity_mps2_(gravity_mps2) {
+  // The perceptive mode's own gait, trunk stiffness and force split (perception.*; 0 keeps the blind value).
+  if (params_.perceptive) {
+    const PerceptionParams& own = params_.perception;
+    if (own.frequency_hz > 0.0) params_.frequency_hz = own.frequency_hz;
+    if (own.stance_ratio > 0.0) params_.stance_ratio = own.stance_ratio;
+    if (own.kp_attitude > 0.0) params_.body.kp_attitude = own.kp_attitude;
+    if (own.torque_limit_fraction > 0.0) params_.force.torque_limit_fraction = own.torque_limit_fraction;
+  }
   // Stance shape from the default pose unless the tuning file sets it.
   const auto& p = robot_.default_p_BF_B();
   const double x_front = 0.5 * (p[0].x() + p[1].x()), x_rear = 0.5 * (p[2].x() + p[3].x());
@@ -101,9 +109,7 @@ Action TrotPolicy::Act(const Observation& obs) {
 
   // Gait parameters: the controller's own, or the commanded ones.
   double frequency_hz = params_.frequency_hz;
-  if (params_.perceptive && params_.perception.frequency_hz > 0.0) frequency_hz = params_.perception.frequency_hz;
   double stance_ratio = params_.stance_ratio;
-  if (params_.perceptive && params_.perception.stance_ratio > 0.0) stance_ratio = params_.perception.stance_ratio;
   double swing_height_m = params_.swing_height_m;
   std::array<double, 3> offsets = GaitPhaseOffsets(ParseGait(params_.gait));
   double body_height_m = body_height_m_;
@@ -324,19 +330,14 @@ Action TrotPolicy::Act(const Observation& obs) {
   pd.w_H = w_H;
   pd.v_xy_error_H = -v_err;
   pd.yaw_rate_error_radps = command_.yaw_rate_radps - w_H.z();
-  BodyPdGains body = params_.body;
-  if (params_.perceptive && params_.perception.kp_attitude > 0.0) body.kp_attitude = params_.perception.kp_attitude;
-  const BodyWrench wrench = BodyPdWrench(body, pd);
+  const BodyWrench wrench = BodyPdWrench(params_.body, pd);
   const Eigen::Vector3d p_BC_B = robot_.CenterOfMass_B(obs.q);
   std::array<Eigen::Vector3d, kNumFeet> p_CF_H;
   for (size_t i = 0; i < kNumFeet; ++i) p_CF_H[i] = att.R_HB * (p_BF_B[i] - p_BC_B);
   // The torque-bounded split keeps each stance joint's force feed-forward within ± torque_limit_fraction of its
   // effort limit. (Bounding the whole joint torque, the PD's predicted share included, left the forces too little:
   // 1 of 10 at 180 mm against 8, with fraction 0.9.)
-  StanceForceParams force = params_.force;
-  if (params_.perceptive && perception.torque_limit_fraction > 0.0) {
-    force.torque_limit_fraction = perception.torque_limit_fraction;
-  }
+  const StanceForceParams& force = params_.force;
   const bool torque_bounded = force.torque_limit_fraction > 0.0;
   std::array<FootTorqueMap, kNumFeet> torque;
   if (torque_bounded) {

@@ -33,7 +33,7 @@ class TrotPolicy final : public Policy {
   void Reset(std::uint64_t seed) override;
   Action Act(const Observation& observation) override;
 
-  // Introspection for tests and records.
+  // Introspection for tests and records. params(): as the policy runs them, the perceptive mode's own values applied.
   const TrotParams& params() const { return params_; }
   const std::array<FootSchedule, kNumFeet>& schedule() const { return clock_.schedule(); }
   const Eigen::Vector3d& estimated_v_H() const { return v_H_; }
