@@ -64,6 +64,7 @@ template <class Archive>
 void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("frequency_hz", &p->frequency_hz, Range{0.0, 10.0});
   a->Visit("kp_attitude", &p->kp_attitude, kGain);
+  a->Visit("kd_velocity", &p->kd_velocity, kGain);
   a->Visit("stance_ratio", &p->stance_ratio, Range{0.0, 0.95});
   a->Visit("torque_limit_fraction", &p->torque_limit_fraction, Range{0.0, 1.0});
   a->Nested("foothold", &p->foothold);

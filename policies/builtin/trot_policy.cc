@@ -37,12 +37,14 @@ VelocityCommand CarefulOnFlights(VelocityCommand c, double slope_x, const Percep
 
 TrotPolicy::TrotPolicy(const robots::RobotModel& model, const TrotParams& params, double gravity_mps2)
     : robot_(model), params_(params), gravity_mps2_(gravity_mps2) {
-  // The perceptive mode's own gait, trunk stiffness and force split (perception.*; 0 keeps the blind value).
+  // The perceptive mode's own gait, trunk stiffness and damping and force split (perception.*; 0 keeps the blind
+  // value).
   if (params_.perceptive) {
     const PerceptionParams& own = params_.perception;
     if (own.frequency_hz > 0.0) params_.frequency_hz = own.frequency_hz;
     if (own.stance_ratio > 0.0) params_.stance_ratio = own.stance_ratio;
     if (own.kp_attitude > 0.0) params_.body.kp_attitude = own.kp_attitude;
+    if (own.kd_velocity > 0.0) params_.body.kd_velocity = own.kd_velocity;
     if (own.torque_limit_fraction > 0.0) params_.force.torque_limit_fraction = own.torque_limit_fraction;
   }
   // Stance shape from the default pose unless the tuning file sets it.

@@ -295,6 +295,32 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
   }
 }
 
+// perception.kd_velocity is the perceptive mode's body.kd_velocity: the same torques as setting body.kd_velocity there,
+// other torques than without it when the base moves off its command, and no effect on the blind mode.
+TEST_P(BuiltinPolicyTest, PerceptiveTrotDampsVelocityWithItsOwnGain) {
+  const auto model = testing::LoadTestRobot(GetParam());
+  if (!model) GTEST_SKIP() << GetParam().path << " is not there";
+  const terrains::Heightfield flat =
+      testing::MakeField(201, 201, 0.01, Eigen::Vector2d(-1.0, -1.0), [](double, double) { return 0.0; });
+  auto first_torques = [&](bool perceptive, const std::string& gains) {
+    nlohmann::json params = nlohmann::json::parse(R"({"privileged": true, "stand_time_s": 0.0})");
+    params.merge_patch(nlohmann::json::parse(gains));
+    params["perceptive"] = perceptive;
+    TrotPolicy trot(*model, ParseTrotParams(params));
+    trot.Reset(1);
+    Observation obs = StandingObservation(*model);
+    obs.v_B = Eigen::Vector3d(0.3, 0.0, 0.0);  // moving forward against a zero command
+    if (perceptive)
+      obs.terrain = TerrainQuery(&flat, Eigen::Vector3d(0.0, 0.0, model->config().nominal_base_height_m), 0.0);
+    return Eigen::VectorXd(trot.Act(obs).tau_ff);
+  };
+  const Eigen::VectorXd own = first_torques(true, R"({"perception": {"kd_velocity": 90.0}})");
+  EXPECT_TRUE(own.isApprox(first_torques(true, R"({"body": {"kd_velocity": 90.0}})"), 1e-12));
+  EXPECT_GT((own - first_torques(true, "{}")).norm(), 0.1);
+  EXPECT_TRUE(
+      first_torques(false, R"({"perception": {"kd_velocity": 90.0}})").isApprox(first_torques(false, "{}"), 1e-12));
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, BuiltinPolicyTest, ::testing::ValuesIn(testing::CandidateRobots()),
                          [](const ::testing::TestParamInfo<testing::TestRobot>& info) { return info.param.label; });
 
