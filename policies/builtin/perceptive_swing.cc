@@ -1,5 +1,7 @@
 #include "policies/builtin/perceptive_swing.h"
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "policies/builtin/swing_trajectory.h"
 
@@ -17,7 +19,7 @@ void PerceptiveSwing::LiftOff(const Eigen::Vector2d& p_foot_H) {
 }
 
 SwingTarget PerceptiveSwing::Step(const SwingStep& step, const PerceptionParams& params, const Eigen::Vector2d& xy_td,
-                                  double progress, double tau) {
+                                  double progress, double tau, const Eigen::Vector2d& p_foot_H) {
   LOCO_DEMAND(step.terrain != nullptr && step.swing_duration_s > 0.0, "perceptive swing without terrain or duration");
   const TerrainQuery& terrain = *step.terrain;
   auto foot_z = [&](const Eigen::Vector2d& p) { return terrain.SurfaceZ_H(p) + step.foot_z_offset_m; };
@@ -49,8 +51,17 @@ SwingTarget PerceptiveSwing::Step(const SwingStep& step, const PerceptionParams&
 
   const Eigen::Vector3d start(liftoff_H_.x(), liftoff_H_.y(), lift_spot.z());
   const Eigen::Vector3d end(xy_td.x() + foothold_offset_H_.x(), xy_td.y() + foothold_offset_H_.y(), land_spot.z());
-  return {LiftFirstSwingPosition(start, end, apex_z, params.swing, tau),
-          LiftFirstSwingVelocity(start, end, apex_z, params.swing, tau) / step.swing_duration_s};
+  SwingTarget target{LiftFirstSwingPosition(start, end, apex_z, params.swing, tau),
+                     LiftFirstSwingVelocity(start, end, apex_z, params.swing, tau) / step.swing_duration_s};
+  if (params.swing_floor_m > 0.0) {
+    const double floor_z =
+        SupportZ_H(terrain, p_foot_H, step.foot_radius_m) + step.foot_z_offset_m + params.swing_floor_m;
+    if (target.p_H.z() < floor_z) {
+      target.p_H.z() = floor_z;
+      target.v_H.z() = std::max(0.0, target.v_H.z());
+    }
+  }
+  return target;
 }
 
 }  // namespace locobench::policies::builtin

@@ -46,9 +46,10 @@ class PerceptiveSwing {
   // when the legs push hard, and a swing from the target would first pull it back along the tread).
   void LiftOff(const Eigen::Vector2d& p_foot_H);
   // The target at swing progress tau ∈ [0, 1] for the Raibert touchdown xy_td (in H at touchdown); `progress` is the
-  // clock's progress of this swing, which decides whether the foothold may still change.
+  // clock's progress of this swing, which decides whether the foothold may still change. p_foot_H: where the foot is
+  // (measured, xy in H), for PerceptionParams::swing_floor_m.
   SwingTarget Step(const SwingStep& step, const PerceptionParams& params, const Eigen::Vector2d& xy_td, double progress,
-                   double tau);
+                   double tau, const Eigen::Vector2d& p_foot_H);
   // The foothold this swing aims at, in H as of its last Step; nullopt before its first Step.
   std::optional<Eigen::Vector2d> foothold_H() const {
     return searched_ ? std::optional<Eigen::Vector2d>(foothold_H_) : std::nullopt;

@@ -73,6 +73,7 @@ void Serialize(Archive* a, PerceptionParams* p) {
   a->Visit("clearance_m", &p->clearance_m, Range{0.0, 1.0});
   a->Visit("min_lift_m", &p->min_lift_m, Range{0.0, 1.0});
   a->Nested("swing", &p->swing);
+  a->Visit("swing_floor_m", &p->swing_floor_m, Range{0.0, 0.2});
   a->Visit("support_padding_m", &p->support_padding_m, Range{0.0, 1.0});
   a->Visit("follow_footholds", &p->follow_footholds);
   a->Visit("pitch_follow", &p->pitch_follow, Range{0.0, 2.0});

@@ -39,6 +39,11 @@ struct PerceptionParams {
   double clearance_m = 0.04;
   double min_lift_m = 0.06;
   LiftFirstTiming swing;
+  // The swing target stays at least this far above the terrain under where the foot is (measured; SupportZ_H of the
+  // foot sphere) [m]; 0: no floor. A foot that lags behind its trajectory on a step down is then not lowered onto the
+  // nose it has not yet passed (Go1 and Ask1 landed there, 1.7 cm short of the edge, and fell), and every swing ends
+  // this far above its foothold, the stance target then pressing the foot down.
+  double swing_floor_m = 0.0;
   // Reference ground: a plane through the terrain under the stance rectangle, lengthened by support_padding_m at
   // each end; the base keeps body_height_m above it and pitches by pitch_follow × its slope angle (bounded).
   double support_padding_m = 0.15;

@@ -300,7 +300,8 @@ Action TrotPolicy::Act(const Observation& obs) {
       const double tau = std::min(1.0, schedule[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
       if (params_.perceptive) {
         if (was_stance_[i]) swings_[i].LiftOff((att.R_HB * p_BF_B[i]).head<2>());
-        const SwingTarget target = swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau);
+        const SwingTarget target =
+            swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau, (att.R_HB * p_BF_B[i]).head<2>());
         p = target.p_H;
         v_target_H[i] = target.v_H;
       } else {

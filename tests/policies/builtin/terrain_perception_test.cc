@@ -1,12 +1,13 @@
 // The perceptive trot's terrain reading on constructed terrains (a single step, a gap, a slope, stairs), without a
-// simulator: foothold search, the highest terrain along a swing path, the ground plane, and the lift-first swing
-// that clears a step.
+// simulator: foothold search, the highest terrain along a swing path, the ground plane, the lift-first swing that
+// clears a step, and the swing floor under a foot that lags behind its trajectory.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <string>
 
+#include "policies/builtin/perceptive_swing.h"
 #include "policies/builtin/swing_trajectory.h"
 #include "policies/builtin/terrain_perception.h"
 #include "terrains/heightfield.h"
@@ -229,6 +230,54 @@ TEST(LiftFirstSwing, ClearsASingleStepUpAndDown) {
   EXPECT_GT(swings, 100);
   // The lift-first profile keeps most of the clearance even where the foot starts next to the riser.
   EXPECT_GT(least_gap, 0.5 * clearance) << "least clearance " << least_gap << ", swing " << worst;
+}
+
+// A swing down a 0.15 m step (edge at x = 0.2) from a foot that stays behind, on the upper level: with
+// swing_floor_m its target never goes below the terrain under the foot plus the floor, and without it the target goes
+// down to the lower level while the foot is still above the upper one. A foot that follows its target ends the
+// swing swing_floor_m above its foothold.
+TEST(PerceptiveSwing, KeepsALaggingFootAboveTheGroundItHasNotLeft) {
+  const terrains::Heightfield down = MakeField([](double x, double) { return x >= 0.2 - 1e-9 ? -0.15 : 0.0; });
+  const TerrainQuery terrain = Query(down);
+  constexpr double kRadius = 0.02, kFloor = 0.01;
+  SwingStep step;
+  step.terrain = &terrain;
+  step.ground = FitGroundPlane(terrain, Eigen::Vector2d::Zero(), 0.6, 0.3);
+  step.foot_z_offset_m = kRadius;  // the base at its desired height: a foot centre stands kRadius above the surface
+  step.foot_radius_m = kRadius;
+  step.dt_s = 0.005;
+  step.swing_duration_s = 0.2;
+  const Eigen::Vector2d liftoff(0.05, 0.0), raibert(0.35, 0.0);
+  const double upper_z = -kBaseZ + kRadius, lower_z = -kBaseZ - 0.15 + kRadius;  // foot centres standing there
+
+  auto swing = [&](double floor_m, bool foot_follows) {
+    PerceptionParams params;
+    params.swing_floor_m = floor_m;
+    PerceptiveSwing foot;
+    foot.LiftOff(liftoff);
+    Eigen::Vector2d p_foot = liftoff;
+    double lowest_behind = INFINITY;  // the lowest target while the foot is still over the upper level
+    SwingTarget target;
+    for (int k = 1; k <= 40; ++k) {
+      const double tau = k / 40.0;
+      target = foot.Step(step, params, raibert, tau, tau, p_foot);
+      if (foot_follows) p_foot = target.p_H.head<2>();
+      if (p_foot.x() < 0.2 - kRadius) lowest_behind = std::min(lowest_behind, target.p_H.z());
+    }
+    return std::make_pair(lowest_behind, target);
+  };
+
+  const auto [held, held_end] = swing(kFloor, false);
+  EXPECT_NEAR(held, upper_z + kFloor, 1e-9);
+  EXPECT_NEAR(held_end.p_H.z(), upper_z + kFloor, 1e-9);
+  EXPECT_GE(held_end.v_H.z(), 0.0);
+  const auto [free, free_end] = swing(0.0, false);
+  EXPECT_NEAR(free_end.p_H.z(), lower_z, 1e-9);  // lowered onto the upper level's edge it has not passed
+  EXPECT_LT(free, upper_z);
+  const auto [followed, followed_end] = swing(kFloor, true);
+  EXPECT_GT(followed, upper_z);  // the lift-first swing clears the edge on its own
+  EXPECT_NEAR(followed_end.p_H.z(), lower_z + kFloor, 1e-9);
+  EXPECT_NEAR(followed_end.p_H.x(), 0.35, 0.05);
 }
 
 }  // namespace
