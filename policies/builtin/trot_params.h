@@ -20,8 +20,8 @@ struct PerceptionParams {
   // frequency_hz and body.kp_attitude): a robot may need a quicker step and a stiffer trunk on a flight.
   double frequency_hz = 0.0;
   double kp_attitude = 0.0;
-  // The mode's horizontal velocity damping, body.kd_velocity [N·s/m] (0: the blind mode's): on a flight the base
-  // surges on each step down, and a foot that lands ahead of a surging body brings its knee back onto the nose behind.
+  // The mode's horizontal velocity damping, body.kd_velocity [N·s/m] (0: the blind mode's): going down a flight the
+  // base surges on each step down (Ask1: 0.5–0.65 m/s against 0.2), and its front thighs then touch the step noses.
   double kd_velocity = 0.0;
   // The mode's duty factor (0: the blind mode's): with longer stance phases the legs overlap, so the base is on more
   // than two feet while a front foot steps down a riser.
