@@ -299,9 +299,9 @@ Action TrotPolicy::Act(const Observation& obs) {
       // Progress at the end of this control step: the target leads, as the PD holds it for the whole step.
       const double tau = std::min(1.0, schedule[i].progress + dt * frequency_hz / (1.0 - stance_ratio));
       if (params_.perceptive) {
-        if (was_stance_[i]) swings_[i].LiftOff((att.R_HB * p_BF_B[i]).head<2>());
-        const SwingTarget target =
-            swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau, (att.R_HB * p_BF_B[i]).head<2>());
+        const Eigen::Vector2d p_foot_H = (att.R_HB * p_BF_B[i]).head<2>();
+        if (was_stance_[i]) swings_[i].LiftOff(p_foot_H);
+        const SwingTarget target = swings_[i].Step(swing_step, perception, xy_td, schedule[i].progress, tau, p_foot_H);
         p = target.p_H;
         v_target_H[i] = target.v_H;
       } else {
