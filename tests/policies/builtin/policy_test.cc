@@ -60,6 +60,11 @@ TrotParams ParseTrotParams(const nlohmann::json& json) {
   return params;
 }
 
+// Flat ground at z = 0, 2 × 2 m about the origin on 0.01 m cells.
+terrains::Heightfield FlatField() {
+  return testing::MakeField(201, 201, 0.01, Eigen::Vector2d(-1.0, -1.0), [](double, double) { return 0.0; });
+}
+
 Observation StandingObservation(const robots::RobotModel& model) {
   Observation obs;
   obs.q = model.config().default_q;
@@ -269,8 +274,7 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotChangesItsHeightOnClimbsByTheClimbGain) 
 TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
-  const terrains::Heightfield flat =
-      testing::MakeField(201, 201, 0.01, Eigen::Vector2d(-1.0, -1.0), [](double, double) { return 0.0; });
+  const terrains::Heightfield flat = FlatField();
   for (const bool perceptive : {false, true}) {
     nlohmann::json params = nlohmann::json::parse(
         R"({"privileged": true, "stand_time_s": 0.0, "control_rate_hz": 200.0, "frequency_hz": 2.0,
@@ -300,8 +304,7 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotRunsItsOwnDutyFactor) {
 TEST_P(BuiltinPolicyTest, PerceptiveTrotDampsVelocityWithItsOwnGain) {
   const auto model = testing::LoadTestRobot(GetParam());
   if (!model) GTEST_SKIP() << GetParam().path << " is not there";
-  const terrains::Heightfield flat =
-      testing::MakeField(201, 201, 0.01, Eigen::Vector2d(-1.0, -1.0), [](double, double) { return 0.0; });
+  const terrains::Heightfield flat = FlatField();
   auto first_torques = [&](bool perceptive, const std::string& gains) {
     nlohmann::json params = nlohmann::json::parse(R"({"privileged": true, "stand_time_s": 0.0})");
     params.merge_patch(nlohmann::json::parse(gains));
@@ -310,8 +313,8 @@ TEST_P(BuiltinPolicyTest, PerceptiveTrotDampsVelocityWithItsOwnGain) {
     trot.Reset(1);
     Observation obs = StandingObservation(*model);
     obs.v_B = Eigen::Vector3d(0.3, 0.0, 0.0);  // moving forward against a zero command
-    if (perceptive)
-      obs.terrain = TerrainQuery(&flat, Eigen::Vector3d(0.0, 0.0, model->config().nominal_base_height_m), 0.0);
+    const Eigen::Vector3d p_WB(0.0, 0.0, model->config().nominal_base_height_m);
+    if (perceptive) obs.terrain = TerrainQuery(&flat, p_WB, 0.0);
     return Eigen::VectorXd(trot.Act(obs).tau_ff);
   };
   const Eigen::VectorXd own = first_torques(true, R"({"perception": {"kd_velocity": 90.0}})");
