@@ -171,7 +171,7 @@ episodes::EpisodeSetup MakeEpisodeSetup(const Suite& suite, const EpisodeSpec& s
   setup.length_s = suite.episode_length_s;
   setup.settle_window_s = suite.settle_window_s;
   setup.commands = suite.commands[spec.command].segments;
-  setup.gait = suite.gait;
+  setup.gait = suite.policies[spec.policy].gait.value_or(suite.gait);
   setup.init = suite.init;
   setup.randomisation = suite.randomisation;
   ApplySweepPoint(spec.sweep, &setup);

@@ -37,7 +37,7 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   if (j.is_string()) {
     ref.name = j.get<std::string>();
   } else {
-    JsonFields f(j, file, path, {"label", "name", "path", "params", "robots"});
+    JsonFields f(j, file, path, {"label", "name", "path", "params", "robots", "gait"});
     if (auto robots = f.Optional("robots")) ref.robots = robots->Strings();
     ref.label = f.Get<std::string>("label", "");
     ref.name = f.Get<std::string>("name", "");
@@ -357,6 +357,12 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   if (f.Has("initial")) ReadJsonObject(f.At("initial"), file, "initial", &suite.init);
   if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
   if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &suite.gait);
+  for (size_t i = 0; i < suite.policies.size(); ++i) {
+    if (!policies[i].is_object() || !policies[i].contains("gait")) continue;
+    const std::string path = FieldPath(IndexedPath("policies", i), "gait");
+    suite.policies[i].gait = suite.gait;
+    ReadJsonObject(policies[i].at("gait"), file, path, &*suite.policies[i].gait);
+  }
   suite.world.dt_s = physics.dt_s;
   suite.decimation = physics.decimation;
   suite.world.solver_iterations = physics.solver_iterations;
@@ -413,6 +419,9 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["initial"] = WriteJsonObject(suite.init);
   r["randomisation"] = WriteJsonObject(randomisation);
   r["gait"] = WriteJsonObject(suite.gait);
+  for (size_t i = 0; i < suite.policies.size(); ++i) {
+    if (suite.policies[i].gait) r["policies"][i]["gait"] = WriteJsonObject(*suite.policies[i].gait);
+  }
   r["traces"] = traces;
   r["trace_rate_hz"] = suite.artifacts.trace_rate_hz;
   r["plots"] = plots;

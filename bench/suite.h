@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -25,6 +26,9 @@ struct PolicyRef {
   std::string package_path;  // for neural policies: folder holding policy.json (empty for builtin)
   nlohmann::json params = nlohmann::json::object();  // builtin parameters (override the robot's tuning file)
   std::vector<std::string> robots;  // the suite robots it runs on, as the suite names them; empty: all of them
+  // The gait command its episodes get instead of the suite's: the suite's with this entry's "gait" fields over it
+  // (a policy trained to follow, e.g., another swing height).
+  std::optional<policies::GaitCommand> gait;
   bool RunsOn(const std::string& robot) const {
     return robots.empty() || std::find(robots.begin(), robots.end(), robot) != robots.end();
   }

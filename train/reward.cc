@@ -19,8 +19,18 @@ const char* RewardTermName(RewardTerm term) {
     case RewardTerm::kRaibertFootPlacement: return "raibert_heuristic";
     case RewardTerm::kSwingFootForce: return "tracking_contacts_shaped_force";
     case RewardTerm::kStanceFootVelocity: return "tracking_contacts_shaped_vel";
+    case RewardTerm::kSwingFootClearance:
+      return "feet_clearance_cmd_linear";
   }
   LOCO_DEMAND(false, "unknown reward term");
+}
+
+std::optional<RewardTerm> RewardTermByName(const std::string& name) {
+  for (int k = 0; k < kNumRewardTerms; ++k) {
+    const auto term = static_cast<RewardTerm>(k);
+    if (name == RewardTermName(term)) return term;
+  }
+  return std::nullopt;
 }
 
 RewardBreakdown ComputeReward(const RewardInputs& in, const RewardWeights& weights) {
@@ -47,6 +57,8 @@ RewardBreakdown ComputeReward(const RewardInputs& in, const RewardWeights& weigh
       SwingFootForceReward(in.desired_contact, s.foot_normal_force_N, weights.contact_force_sigma));
   set(RewardTerm::kStanceFootVelocity,
       StanceFootVelocityReward(in.desired_contact, s.v_WF, weights.contact_velocity_sigma));
+  set(RewardTerm::kSwingFootClearance, SwingFootClearanceError(in.foot_phases, in.stance_ratio, in.desired_contact,
+                                                               in.foot_height_m, in.swing_height_m, in.foot_radius_m));
   for (size_t k = 0; k < out.raw.size(); ++k) {
     out.weighted[k] = weights.weight[k] * in.control_dt_s * out.raw[k];
     out.total += out.weighted[k];

@@ -1,5 +1,6 @@
 #include "train/reward_terms.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -93,6 +94,17 @@ double StanceFootVelocityReward(const FootArray& desired_contact, const std::arr
                                 double sigma_velocity) {
   double sum = 0.0;
   for (size_t i = 0; i < 4; ++i) sum += desired_contact[i] * std::exp(-v_WF[i].squaredNorm() / sigma_velocity);
+  return sum;
+}
+
+double SwingFootClearanceError(const FootArray& foot_phases, double stance_ratio, const FootArray& desired_contact,
+                               const FootArray& foot_height_m, double swing_height_m, double foot_radius_m) {
+  double sum = 0.0;
+  for (size_t i = 0; i < 4; ++i) {
+    const double progress = std::clamp((foot_phases[i] - stance_ratio) / (1.0 - stance_ratio), 0.0, 1.0);
+    const double target_m = swing_height_m * (1.0 - std::abs(1.0 - 2.0 * progress)) + foot_radius_m;
+    sum += (1.0 - desired_contact[i]) * (target_m - foot_height_m[i]) * (target_m - foot_height_m[i]);
+  }
   return sum;
 }
 

@@ -54,4 +54,13 @@ double SwingFootForceReward(const FootArray& desired_contact, const FootArray& f
 double StanceFootVelocityReward(const FootArray& desired_contact, const std::array<Eigen::Vector3d, 4>& v_WF,
                                 double sigma_velocity);
 
+// Not in Table III: walk-these-ways' `feet_clearance_cmd_linear` (go1_gym/envs/rewards/corl_rewards.py, where the
+// height is the foot's world z on flat ground; here it is taken above the terrain under the foot). A swing foot should
+// follow a tent in time, up to the commanded swing height h at mid-swing: foot i's swing progress s_i = clip((t_i −
+// d)/(1 − d), 0, 1) (d the stance ratio; 0 in stance) gives the target h·(1 − |1 − 2 s_i|) + r (r the foot sphere's
+// radius: the height is the sphere's centre), and the term is Σ (1 − C_i)·(target_i − z_i)² [m²], z_i the centre above
+// the terrain under it.
+double SwingFootClearanceError(const FootArray& foot_phases, double stance_ratio, const FootArray& desired_contact,
+                               const FootArray& foot_height_m, double swing_height_m, double foot_radius_m);
+
 }  // namespace locobench::train

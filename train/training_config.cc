@@ -100,6 +100,26 @@ int TrainingConfig::control_steps_per_episode() const {
   return std::max(1, static_cast<int>(std::lround(episode_length_s / (decimation() * physics_dt_s))));
 }
 
+namespace {
+
+// Overrides of the Table III weights (and of the terms the table lacks, weight 0 by default), by log name.
+void ReadRewardWeights(const JsonFields& f, RewardWeights* weights) {
+  for (const auto& [name, value] : f.object().items()) {
+    if (name == "comment") continue;
+    const std::optional<RewardTerm> term = RewardTermByName(name);
+    if (!term) {
+      std::string names;
+      for (int k = 0; k < kNumRewardTerms; ++k) {
+        names += (k ? ", " : "") + std::string(RewardTermName(static_cast<RewardTerm>(k)));
+      }
+      f.Fail(name, "is not a reward term (the terms: " + names + ")");
+    }
+    weights->weight[static_cast<size_t>(*term)] = f.Number(name, 0.0, -1e6, 1e6);
+  }
+}
+
+}  // namespace
+
 TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
                {"schema_version",
@@ -125,6 +145,7 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
                 "ppo",
                 "ppo_iterations",
                 "ppo_learning_rate",
+                "reward_weights",
                 "checkpoint_interval"});
   if (f.Has("schema_version") && f.Required("schema_version").Integer() != 1)
     f.Fail("schema_version", "must be 1 (this build reads version 1)");
@@ -196,6 +217,7 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   if (f.Has("dagger")) ReadJsonObject(f.At("dagger"), file, "dagger", &c.dagger);
   if (f.Has("critic_fit")) ReadJsonObject(f.At("critic_fit"), file, "critic_fit", &c.critic_fit);
   if (f.Has("ppo")) ReadJsonObject(f.At("ppo"), file, "ppo", &c.ppo);
+  if (f.Has("reward_weights")) ReadRewardWeights(JsonFields(f.At("reward_weights"), file, "reward_weights"), &c.reward);
   c.randomisation = episodes::FromSection(randomisation);
   if (f.Has("teacher")) {
     JsonFields t(f.At("teacher"), file, "teacher", {"policy", "params"});

@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/random.h"
 #include "policies/builtin/builtin_policy.h"
+#include "policies/builtin/quadruped.h"
 
 namespace locobench::train {
 namespace {
@@ -36,6 +37,7 @@ TrainingResources MakeTrainingResources(const TrainingConfig& config, const robo
   r.robot = &robot;
   r.student_spec = student_spec;
   r.student_binding = policies::neural::BindPolicy(student_spec, robot);
+  r.foot_radius_m = policies::builtin::Quadruped(robot).foot_radius_m();
   r.teacher_params = policies::builtin::MergeBuiltinParams(
       config.teacher.policy, policies::builtin::LoadBuiltinParams(data_root, robot.name()), config.teacher.params);
   double total = 0.0;
@@ -224,13 +226,21 @@ StepOutcome TrainingEnvironment::Step(const float* student_output, float* teache
   in.now = &now;
   in.before = &state_before_;
   in.command = command;
-  in.gait_frequency_hz = episode_->observation().gait.frequency_hz;
+  const policies::GaitCommand& gait = episode_->observation().gait;
+  in.gait_frequency_hz = gait.frequency_hz;
   in.commanded_body_height_m = commanded_body_height_m_;
-  in.base_height_m = now.p_WB.z() - (terrain_ ? terrain_->HeightAt(now.p_WB.x(), now.p_WB.y()) : 0.0);
+  auto height_above_terrain = [&](const Eigen::Vector3d& p_W) {
+    return p_W.z() - (terrain_ ? terrain_->HeightAt(p_W.x(), p_W.y()) : 0.0);
+  };
+  in.base_height_m = height_above_terrain(now.p_WB);
+  in.stance_ratio = gait.stance_ratio;
+  in.swing_height_m = gait.swing_height_m;
+  in.foot_radius_m = r_.foot_radius_m;
   const auto& schedule = builder_.gait_clock().schedule();
   for (int f = 0; f < 4; ++f) {
     in.foot_phases[f] = schedule[f].phase;
     in.desired_contact[f] = schedule[f].desired_contact;
+    in.foot_height_m[f] = height_above_terrain(now.p_WF[f]);
   }
   in.action = &action_;
   in.previous_action = &previous_action_;

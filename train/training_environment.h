@@ -39,6 +39,7 @@ struct TrainingResources {
   std::vector<std::shared_ptr<terrains::Heightfield>> terrains;
   std::vector<double> terrain_tile_m;             // each one's shorter side (the curriculum's half-tile rule)
   std::vector<double> terrain_cumulative_weight;  // without a curriculum: the draw's
+  double foot_radius_m = 0.0;                     // the robot's foot sphere (the swing clearance term's offset)
 };
 
 // Builds the shared resources: terrains generated from the config's seed, the teacher's tuning from data_root.

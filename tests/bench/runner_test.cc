@@ -197,6 +197,41 @@ TEST(RunnerTest, SweepPointsApplyTheirParameterAndGetTheirOwnCurves) {
 
 // A run that stopped after some episodes (its journal holds them, the last line torn) resumes to the same episodes
 // as an uninterrupted run.
+// A policy entry's "gait" is laid over the suite's gait for that policy's episodes only (a policy trained to follow
+// another swing height), and results.json's resolved suite records it whole.
+TEST(RunnerTest, APolicysOwnGaitReplacesTheSuitesForItsEpisodesOnly) {
+  json doc = SmallSuite();
+  doc["policies"] = {"builtin:stand", {{"name", "builtin:trot"}, {"gait", {{"swing_height_m", 0.2}}}}};
+  doc["terrains"] = {{{"type", "flat"}}};
+  doc["seeds"] = {3};
+  doc["gait"] = {{"frequency_hz", 2.5}, {"swing_height_m", 0.1}};
+  const Suite suite = ParseSuite(doc, "suite.json");
+  ASSERT_FALSE(suite.policies[0].gait.has_value());
+  ASSERT_TRUE(suite.policies[1].gait.has_value());
+  EXPECT_EQ(suite.resolved["policies"][1]["gait"]["swing_height_m"], 0.2);
+  EXPECT_EQ(suite.resolved["policies"][1]["gait"]["frequency_hz"], 2.5);  // the suite's, under the entry's
+
+  const std::vector<EpisodeSpec> episodes = ExpandSuite(suite);
+  const SuiteResources resources = LoadSuiteResources(suite);
+  int checked = 0;
+  for (const EpisodeSpec& e : episodes) {
+    const episodes::EpisodeSetup setup = MakeEpisodeSetup(suite, e, resources.robots[0], nullptr);
+    EXPECT_DOUBLE_EQ(setup.gait.frequency_hz, 2.5) << e.id;
+    EXPECT_DOUBLE_EQ(setup.gait.swing_height_m, e.policy == 1 ? 0.2 : 0.1) << e.id;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+
+  doc["policies"][1]["gait"] = {{"swing_height_m", 2.0}};
+  try {
+    ParseSuite(doc, "suite.json");
+    ADD_FAILURE() << "a swing height of 2 m was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("suite.json: policies[1].gait.swing_height_m:"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RunnerTest, ResumeFromAJournalGivesTheSameEpisodes) {
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
   const auto episodes = ExpandSuite(suite);

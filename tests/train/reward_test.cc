@@ -29,6 +29,31 @@ TEST(RewardTermsTest, PerfectTrackingGivesTheMaximumAndErrorsDecayWithSigma) {
   EXPECT_NEAR(YawRateTracking(c, {0, 0, 0.4}, 0.15), std::exp(-0.09 / 0.15), 1e-12);
 }
 
+// walk-these-ways' swing height term: a tent over the swing, 0 at lift-off and touchdown, the commanded height at
+// mid-swing, plus the foot radius (the height is the sphere's centre); stance feet (C = 1) do not count.
+TEST(RewardTermsTest, SwingClearanceFollowsTheCommandedTentOverTheSwing) {
+  const double h = 0.2, r = 0.02;
+  // Stance ratio 0.5: FL mid-swing (t 0.75), FR a quarter into swing (t 0.625), RL and RR in stance.
+  const FootArray phases{0.75, 0.625, 0.25, 0.1}, contact{0.0, 0.0, 1.0, 1.0};
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, contact, {h + r, h / 2 + r, 0.0, 0.5}, h, r), 0.0, 1e-15);
+  // Each swing foot on the ground: its target squared; a stance foot anywhere costs nothing.
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, contact, {r, r, 0.3, 0.3}, h, r), h * h + (h / 2) * (h / 2), 1e-15);
+  // Weighted by 1 − C: half a contact halves the cost.
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, {0.5, 1.0, 1.0, 1.0}, {r, r, 0, 0}, h, r), 0.5 * h * h, 1e-15);
+  // Another stance ratio moves the tent: d 0.6, t 0.8 is mid-swing.
+  EXPECT_NEAR(SwingFootClearanceError({0.8, 0.1, 0.1, 0.1}, 0.6, {0, 1, 1, 1}, {h + r, 0, 0, 0}, h, r), 0.0, 1e-15);
+  // At lift-off and touchdown the target is the radius.
+  EXPECT_NEAR(SwingFootClearanceError({0.5, 0.9999999, 0.1, 0.1}, 0.5, {0, 0, 1, 1}, {r, r, 0, 0}, h, r), 0.0, 1e-12);
+  // Not in Table III: weight 0 unless a config sets it; named as walk-these-ways names it.
+  EXPECT_EQ(RewardWeights{}.weight[static_cast<size_t>(RewardTerm::kSwingFootClearance)], 0.0);
+  EXPECT_STREQ(RewardTermName(RewardTerm::kSwingFootClearance), "feet_clearance_cmd_linear");
+  for (int k = 0; k < kNumRewardTerms; ++k) {
+    const auto term = static_cast<RewardTerm>(k);
+    EXPECT_EQ(RewardTermByName(RewardTermName(term)), term);
+  }
+  EXPECT_FALSE(RewardTermByName("feet_clearance"));
+}
+
 TEST(RewardTermsTest, PenaltiesAreSquaresOfWhatTheyPenalise) {
   Eigen::VectorXd tau(3), qd0(3), qd1(3), a0(3), a1(3);
   tau << 1, -2, 3;

@@ -314,6 +314,9 @@ TEST(TrainingConfigTest, BadFieldsNameTheField) {
       {R"({"terrains": [{"terrain": {"type": "lava"}}]})", "terrains[0].terrain.type:"},
       {R"({"control_dt_s": 0.013})", "control_dt_s: must be a whole number of physics_dt_s"},
       {R"({"dagger": {"regression": {"epochs": 0}}})", "dagger.regression.epochs:"},
+      {R"({"reward_weights": {"feet_clearance": -30}})",
+       "reward_weights.feet_clearance: is not a reward term (the terms: tracking_lin_vel, tracking_ang_vel"},
+      {R"({"reward_weights": {"torques": "a lot"}})", "reward_weights.torques: must be a number"},
   };
   for (const Case& c : cases) {
     nlohmann::json doc = TinyConfigJson();
@@ -325,6 +328,20 @@ TEST(TrainingConfigTest, BadFieldsNameTheField) {
       const std::string what = e.what();
       EXPECT_NE(what.find(std::string("tiny.json: ") + c.message), std::string::npos) << c.patch << " → " << what;
     }
+  }
+}
+
+TEST(TrainingConfigTest, RewardWeightsOverrideTheTableByName) {
+  nlohmann::json doc = TinyConfigJson();
+  doc["reward_weights"] = {{"feet_clearance_cmd_linear", -30.0}, {"torques", -2e-4}};
+  const TrainingConfig c = ParseTrainingConfig(doc, "weights.json");
+  const RewardWeights table;
+  for (int k = 0; k < kNumRewardTerms; ++k) {
+    const auto term = static_cast<RewardTerm>(k);
+    const double expected = term == RewardTerm::kSwingFootClearance ? -30.0
+                            : term == RewardTerm::kTorques          ? -2e-4
+                                                                    : table.weight[static_cast<size_t>(k)];
+    EXPECT_EQ(c.reward.weight[static_cast<size_t>(k)], expected) << RewardTermName(term);
   }
 }
 

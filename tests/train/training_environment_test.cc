@@ -9,6 +9,7 @@
 #include "common/random.h"
 #include "episodes/episode.h"
 #include "policies/builtin/builtin_policy.h"
+#include "policies/gait_clock.h"
 #include "policies/neural/neural_policy.h"
 #include "robots/robot_loader.h"
 #include "tests/temp_dir.h"
@@ -201,6 +202,60 @@ TEST(TrainingEnvironmentTest, TeacherLabelGivesTheTeachersTorqueUnderTheStudents
   }
   EXPECT_DOUBLE_EQ(student.kp[0], 20.0);
   EXPECT_DOUBLE_EQ(student.kd[0], 0.5);
+}
+
+// The swing clearance term reads each foot's height above the terrain under it and the episode's gait: recomputed
+// from the engine's state with a clock of its own (the one start rule) and the terrain's heights, step for step.
+TEST(TrainingEnvironmentTest, SwingClearanceTermMeasuresFeetAboveTheTerrainUnderThem) {
+  nlohmann::json doc = SmallConfig().source;
+  doc["reward_weights"] = {{"feet_clearance_cmd_linear", -30.0}};
+  doc["commands"]["swing_height_m"] = {0.12, 0.12};
+  const TrainingConfig config = ParseTrainingConfig(doc, "clearance.json");
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  const ActorCritic model{ActorCriticConfig{}};
+  Rng rng(5);
+  const policies::neural::PolicySpec spec =
+      WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  EXPECT_NEAR(resources.foot_radius_m, 0.02, 0.01);
+  TrainingEnvironment env(resources);
+  env.BeginEpisode(3, /*student_drives=*/false, /*teacher_labels=*/true);
+  const episodes::EpisodeSetup& setup = env.episode().setup();
+  ASSERT_NE(setup.terrain, nullptr);
+  const policies::GaitCommand& gait = setup.gait;
+  EXPECT_DOUBLE_EQ(gait.swing_height_m, 0.12);
+  policies::GaitClock clock;
+  clock.Reset(gait.start_s, config.control_dt_s);
+  const policies::GaitTiming timing{gait.frequency_hz, gait.phase_offsets, gait.stance_ratio, 0.07};
+
+  std::vector<float> actor(static_cast<size_t>(model.actor_input_size())),
+      critic(static_cast<size_t>(model.critic_input_size())), velocity(3), label(12), network(12, 0.0f);
+  const size_t k = static_cast<size_t>(RewardTerm::kSwingFootClearance);
+  int swinging_steps = 0, steps_where_world_z_differs = 0;
+  for (int step = 0; step < 100; ++step) {
+    env.Observe(actor.data(), critic.data(), velocity.data(), label.data());
+    const StepOutcome outcome = env.Step(network.data());
+    const auto& schedule = clock.Step(timing);
+    FootArray phases{}, contact{}, above_terrain{}, world_z{};
+    for (size_t f = 0; f < 4; ++f) {
+      const Eigen::Vector3d& p_WF = env.episode().state().p_WF[f];
+      phases[f] = schedule[f].phase;
+      contact[f] = schedule[f].desired_contact;
+      above_terrain[f] = p_WF.z() - setup.terrain->HeightAt(p_WF.x(), p_WF.y());
+      world_z[f] = p_WF.z();
+    }
+    const double expected = SwingFootClearanceError(phases, gait.stance_ratio, contact, above_terrain,
+                                                    gait.swing_height_m, resources.foot_radius_m);
+    ASSERT_NEAR(outcome.reward.raw[k], expected, 1e-12) << "step " << step;
+    EXPECT_NEAR(outcome.reward.weighted[k], -30.0 * config.control_dt_s * expected, 1e-12);
+    if (expected > 1e-6) ++swinging_steps;
+    const double with_world_z = SwingFootClearanceError(phases, gait.stance_ratio, contact, world_z,
+                                                        gait.swing_height_m, resources.foot_radius_m);
+    if (std::abs(with_world_z - expected) > 1e-6) ++steps_where_world_z_differs;
+    if (outcome.done) break;
+  }
+  EXPECT_GT(swinging_steps, 30);
+  EXPECT_GT(steps_where_world_z_differs, 30);  // the terrain is not at z 0: the heights are relative to it
 }
 
 TEST(TrainingEnvironmentTest, CriticInputIsThePapersLayout) {
