@@ -1,5 +1,7 @@
 #include "train/reward.h"
 
+#include <utility>
+
 #include "common/error.h"
 
 namespace locobench::train {
@@ -21,6 +23,8 @@ const char* RewardTermName(RewardTerm term) {
     case RewardTerm::kStanceFootVelocity: return "tracking_contacts_shaped_vel";
     case RewardTerm::kSwingFootClearance:
       return "feet_clearance_cmd_linear";
+    case RewardTerm::kSwingFootClearanceShortfall:
+      return "feet_clearance_shortfall";
   }
   LOCO_DEMAND(false, "unknown reward term");
 }
@@ -57,8 +61,11 @@ RewardBreakdown ComputeReward(const RewardInputs& in, const RewardWeights& weigh
       SwingFootForceReward(in.desired_contact, s.foot_normal_force_N, weights.contact_force_sigma));
   set(RewardTerm::kStanceFootVelocity,
       StanceFootVelocityReward(in.desired_contact, s.v_WF, weights.contact_velocity_sigma));
-  set(RewardTerm::kSwingFootClearance, SwingFootClearanceError(in.foot_phases, in.stance_ratio, in.desired_contact,
-                                                               in.foot_height_m, in.swing_height_m, in.foot_radius_m));
+  for (const auto& [term, sides] : {std::pair{RewardTerm::kSwingFootClearance, ClearanceSides::kBoth},
+                                    std::pair{RewardTerm::kSwingFootClearanceShortfall, ClearanceSides::kBelowOnly}}) {
+    set(term, SwingFootClearanceError(in.foot_phases, in.stance_ratio, in.desired_contact, in.foot_height_m,
+                                      in.swing_height_m, in.foot_radius_m, sides));
+  }
   for (size_t k = 0; k < out.raw.size(); ++k) {
     out.weighted[k] = weights.weight[k] * in.control_dt_s * out.raw[k];
     out.total += out.weighted[k];

@@ -20,10 +20,11 @@ enum class RewardTerm {
   kLinearVelocityZ, kAngularVelocityXY, kOrientation,              // r^l
   kRaibertFootPlacement,                                           // r^s
   kSwingFootForce, kStanceFootVelocity,                            // r^c
-  kSwingFootClearance,  // not in Table III (weight 0 unless a config sets it): walk-these-ways' swing height term
+  // Not in Table III (weight 0 unless a config sets it): walk-these-ways' swing height term, and its one-sided form.
+  kSwingFootClearance, kSwingFootClearanceShortfall,
 };
 // clang-format on
-inline constexpr int kNumRewardTerms = 14;
+inline constexpr int kNumRewardTerms = 15;
 
 // The log name of a term ("tracking_lin_vel", ... as in docs/training.md).
 const char* RewardTermName(RewardTerm term);
@@ -32,8 +33,8 @@ std::optional<RewardTerm> RewardTermByName(const std::string& name);
 
 struct RewardWeights {
   // Table III, with the sign that makes each penalty a penalty (docs/training.md: the table writes signs twice).
-  std::array<double, kNumRewardTerms> weight{1.0,  0.5,   -1e-4, -2.5e-7, -0.1, -1.0, -0.1,
-                                             -0.5, -0.05, -0.5,  -1.0,    1.0,  1.0,  0.0};
+  std::array<double, kNumRewardTerms> weight{1.0,   0.5,  -1e-4, -2.5e-7, -0.1, -1.0, -0.1, -0.5,
+                                             -0.05, -0.5, -1.0,  1.0,     1.0,  0.0,  0.0};
   double tracking_sigma = 0.15;        // Table III
   double contact_force_sigma = 100.0;  // σ_cf [N²] (walk-these-ways gait_force_sigma)
   double contact_velocity_sigma = 10.0;  // [m²/s²] (walk-these-ways gait_vel_sigma)

@@ -98,12 +98,15 @@ double StanceFootVelocityReward(const FootArray& desired_contact, const std::arr
 }
 
 double SwingFootClearanceError(const FootArray& foot_phases, double stance_ratio, const FootArray& desired_contact,
-                               const FootArray& foot_height_m, double swing_height_m, double foot_radius_m) {
+                               const FootArray& foot_height_m, double swing_height_m, double foot_radius_m,
+                               ClearanceSides sides) {
   double sum = 0.0;
   for (size_t i = 0; i < 4; ++i) {
     const double progress = std::clamp((foot_phases[i] - stance_ratio) / (1.0 - stance_ratio), 0.0, 1.0);
     const double target_m = swing_height_m * (1.0 - std::abs(1.0 - 2.0 * progress)) + foot_radius_m;
-    sum += (1.0 - desired_contact[i]) * (target_m - foot_height_m[i]) * (target_m - foot_height_m[i]);
+    double error_m = target_m - foot_height_m[i];
+    if (sides == ClearanceSides::kBelowOnly) error_m = std::max(error_m, 0.0);
+    sum += (1.0 - desired_contact[i]) * error_m * error_m;
   }
   return sum;
 }

@@ -44,8 +44,18 @@ TEST(RewardTermsTest, SwingClearanceFollowsTheCommandedTentOverTheSwing) {
   EXPECT_NEAR(SwingFootClearanceError({0.8, 0.1, 0.1, 0.1}, 0.6, {0, 1, 1, 1}, {h + r, 0, 0, 0}, h, r), 0.0, 1e-15);
   // At lift-off and touchdown the target is the radius.
   EXPECT_NEAR(SwingFootClearanceError({0.5, 0.9999999, 0.1, 0.1}, 0.5, {0, 0, 1, 1}, {r, r, 0, 0}, h, r), 0.0, 1e-12);
-  // Not in Table III: weight 0 unless a config sets it; named as walk-these-ways names it.
+  // The one-sided form counts a foot below its target as the two-sided one does, and one above it not at all (over a
+  // step down, the terrain under the foot drops away).
+  const auto below = ClearanceSides::kBelowOnly;
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, contact, {r, r, 0.3, 0.3}, h, r, below), h * h + (h / 2) * (h / 2),
+              1e-15);
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, contact, {h + r + 0.15, r, 0, 0}, h, r, below), (h / 2) * (h / 2),
+              1e-15);
+  EXPECT_NEAR(SwingFootClearanceError(phases, 0.5, contact, {h + r + 0.15, r, 0, 0}, h, r),
+              0.15 * 0.15 + (h / 2) * (h / 2), 1e-15);
+  // Not in Table III: weight 0 unless a config sets it; the two-sided one named as walk-these-ways names it.
   EXPECT_EQ(RewardWeights{}.weight[static_cast<size_t>(RewardTerm::kSwingFootClearance)], 0.0);
+  EXPECT_EQ(RewardWeights{}.weight[static_cast<size_t>(RewardTerm::kSwingFootClearanceShortfall)], 0.0);
   EXPECT_STREQ(RewardTermName(RewardTerm::kSwingFootClearance), "feet_clearance_cmd_linear");
   for (int k = 0; k < kNumRewardTerms; ++k) {
     const auto term = static_cast<RewardTerm>(k);

@@ -247,6 +247,11 @@ TEST(TrainingEnvironmentTest, SwingClearanceTermMeasuresFeetAboveTheTerrainUnder
     const double expected = SwingFootClearanceError(phases, gait.stance_ratio, contact, above_terrain,
                                                     gait.swing_height_m, resources.foot_radius_m);
     ASSERT_NEAR(outcome.reward.raw[k], expected, 1e-12) << "step " << step;
+    ASSERT_NEAR(outcome.reward.raw[static_cast<size_t>(RewardTerm::kSwingFootClearanceShortfall)],
+                SwingFootClearanceError(phases, gait.stance_ratio, contact, above_terrain, gait.swing_height_m,
+                                        resources.foot_radius_m, ClearanceSides::kBelowOnly),
+                1e-12)
+        << "step " << step;
     EXPECT_NEAR(outcome.reward.weighted[k], -30.0 * config.control_dt_s * expected, 1e-12);
     if (expected > 1e-6) ++swinging_steps;
     const double with_world_z = SwingFootClearanceError(phases, gait.stance_ratio, contact, world_z,
