@@ -345,14 +345,23 @@ TEST(TrainingConfigTest, RewardWeightsOverrideTheTableByName) {
   }
 }
 
+// Every config in train/configs parses with this build (a shipped run's config must stay runnable), and the
+// swing-height runs' configs set the weights their runs used.
 TEST(TrainingConfigTest, ShippedConfigsParse) {
-  for (const char* name : {"ask1_seed", "go1_seed"}) {
-    const TrainingConfig c =
-        LoadTrainingConfig(std::string(LOCOBENCH_SOURCE_DIR) + "/train/configs/" + name + ".json");
-    EXPECT_EQ(c.decimation(), 4);
-    EXPECT_EQ(c.control_steps_per_episode(), 1000);  // 20 s at 50 Hz
-    EXPECT_FALSE(c.terrains.empty());
+  int parsed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(LOCOBENCH_SOURCE_DIR) + "/train/configs")) {
+    if (entry.path().extension() != ".json") continue;
+    const TrainingConfig c = LoadTrainingConfig(entry.path().string());
+    EXPECT_EQ(c.decimation(), 4) << entry.path();
+    EXPECT_EQ(c.control_steps_per_episode(), 1000) << entry.path();  // 20 s at 50 Hz
+    EXPECT_FALSE(c.terrains.empty()) << entry.path();
+    ++parsed;
   }
+  EXPECT_GE(parsed, 9);
+  const TrainingConfig shortfall =
+      LoadTrainingConfig(std::string(LOCOBENCH_SOURCE_DIR) + "/train/configs/ask1_seed_clearance_shortfall.json");
+  EXPECT_EQ(shortfall.reward.weight[static_cast<size_t>(RewardTerm::kSwingFootClearanceShortfall)], -30.0);
+  EXPECT_EQ(shortfall.reward.weight[static_cast<size_t>(RewardTerm::kSwingFootClearance)], 0.0);
 }
 
 }  // namespace
