@@ -60,8 +60,8 @@ double StanceFootVelocityReward(const FootArray& desired_contact, const std::arr
 // s_i = clip((t_i − d)/(1 − d), 0, 1) (d the stance ratio; 0 in stance) gives the target h·(1 − |1 − 2 s_i|) + r
 // (r the foot sphere's radius: the height is the sphere's centre), and the term is Σ (1 − C_i)·e_i² [m²] with
 // e_i = target_i − z_i, z_i the centre above the terrain under it. kBelowOnly counts only feet below their target
-// (e_i > 0): over a step down the terrain under a foot drops by the riser, and the two-sided term then pulls the
-// foot down onto the edge it has just passed.
+// (e_i > 0): over a step down the terrain under a foot drops by the riser, and the two-sided term then asks the foot
+// to come down early (what each form did on stairs: docs/training.md, "A swing height term").
 enum class ClearanceSides { kBoth, kBelowOnly };
 double SwingFootClearanceError(const FootArray& foot_phases, double stance_ratio, const FootArray& desired_contact,
                                const FootArray& foot_height_m, double swing_height_m, double foot_radius_m,
