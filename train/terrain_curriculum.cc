@@ -34,7 +34,7 @@ std::vector<int> InitialLevels(int environments, const CurriculumConfig& config,
 }
 
 int NextLevel(int level, const EpisodeDistance& episode, const CurriculumConfig& config, Rng* rng) {
-  const bool up = episode.walked_m > 0.5 * episode.tile_m;
+  const bool up = episode.left_tile || episode.walked_m > 0.5 * episode.tile_m;
   const bool down = !up && episode.walked_m < 0.5 * episode.commanded_m;
   const int next = level + (up ? 1 : 0) - (down ? 1 : 0);
   if (next >= config.levels) return static_cast<int>(rng->UniformInt(0, config.levels - 1));

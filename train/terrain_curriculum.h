@@ -6,7 +6,8 @@
 // its commands asked for over a whole episode; one that walks off the last level goes to a random level.
 //
 // Unlike legged_gym's one big grid, every episode here has its own tile, and walking off it ends the episode as a
-// time-out (episodes::Termination::kLeftTerrain): the robot has then walked at least half a tile, a promotion.
+// time-out (episodes::Termination::kLeftTerrain). That is a promotion: on legged_gym's grid the robot would have walked
+// on past half a tile. (Its base is then short of half a tile from a central spawn: a front foot leaves first.)
 #pragma once
 
 #include <cstdint>
@@ -37,6 +38,7 @@ struct EpisodeDistance {
   double walked_m = 0.0;     // horizontal distance of the base from its spawn point when the episode ended
   double commanded_m = 0.0;  // the commands' horizontal speed integrated over a whole episode length
   double tile_m = 0.0;       // the tile's shorter side
+  bool left_tile = false;    // the episode ended because a foot or the base left the tile
 };
 
 // The level after an episode at `level` (legged_gym's rule); rng draws the random level after the last one.

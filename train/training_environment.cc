@@ -260,7 +260,8 @@ StepOutcome TrainingEnvironment::Step(const float* student_output, float* teache
     outcome.episode_return = episode_return_;
     outcome.episode_steps = episode_steps_;
     outcome.student_drove = student_drives_;
-    outcome.distance = {(now.p_WB.head<2>() - p_spawn_W_).norm(), commanded_distance_m_, terrain_tile_m_};
+    outcome.distance = {(now.p_WB.head<2>() - p_spawn_W_).norm(), commanded_distance_m_, terrain_tile_m_,
+                        termination == metrics::Termination::kLeftTerrain};
   }
   return outcome;
 }

@@ -34,6 +34,9 @@ TEST(TerrainCurriculumTest, UpPastHalfATileDownBelowHalfTheCommandedDistance) {
   EXPECT_EQ(NextLevel(3, {5.0, 20.0, 8.0}, c, &rng), 4);  // past half a tile wins over the commanded distance
   EXPECT_EQ(NextLevel(0, {0.0, 4.0, 8.0}, c, &rng), 0);   // no level below 0
   EXPECT_EQ(NextLevel(3, {0.0, 0.0, 8.0}, c, &rng), 3);   // asked to stand and stood: stays
+  // Off the tile with the base 3.8 m out (a front foot crossed the edge first), asked for 12 m: up, not down.
+  EXPECT_EQ(NextLevel(3, {3.8, 12.0, 8.0, /*left_tile=*/true}, c, &rng), 4);
+  EXPECT_EQ(NextLevel(3, {3.8, 12.0, 8.0, /*left_tile=*/false}, c, &rng), 2);
 }
 
 TEST(TerrainCurriculumTest, WalkingOffTheLastLevelGoesToARandomLevel) {

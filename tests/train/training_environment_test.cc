@@ -15,6 +15,7 @@
 #include "tests/temp_dir.h"
 #include "train/actor_critic.h"
 #include "train/student_policy.h"
+#include "train/terrain_curriculum.h"
 #include "train/training_config.h"
 #include "train/training_environment.h"
 
@@ -113,6 +114,46 @@ TEST(TrainingEnvironmentTest, EpisodeCommandsComeFromTheGivenVxRange) {
       EXPECT_LE(segment.command.vx_mps, 1.4);
     }
   }
+}
+
+// Walking off a tile ends the episode with the base short of half a tile from the spawn, because a front foot crosses
+// the edge first. The outcome says it left the tile, and the curriculum promotes it: before, such a robot was held or
+// demoted on every 8 x 8 m column.
+TEST(TrainingEnvironmentTest, WalkingOffTheTileIsAPromotionThoughTheBaseIsShortOfHalfATile) {
+  nlohmann::json doc = SmallConfig().source;
+  doc["episode_length_s"] = 12;
+  doc["terrains"] = {{{"terrain", {{"type", "random_uniform"}, {"difficulty", 0.0}, {"length_m", 4}, {"width_m", 4}}}}};
+  doc["commands"]["vx_mps"] = {0.5, 0.5};
+  doc["commands"]["resample_interval_s"] = 12.0;
+  doc["randomisation"] = nlohmann::json::object();
+  const TrainingConfig config = ParseTrainingConfig(doc, "off_the_tile.json");
+  const robots::RobotModel robot = robots::LoadRobot("ask1");
+  const ActorCritic model{ActorCriticConfig{}};
+  Rng rng(5);
+  const policies::neural::PolicySpec spec =
+      WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  TrainingEnvironment env(resources);
+  env.BeginEpisode(2, /*student_drives=*/false, /*teacher_labels=*/true);  // builtin:trot walks it off
+  std::vector<float> actor(static_cast<size_t>(model.actor_input_size())),
+      critic(static_cast<size_t>(model.critic_input_size())), velocity(3), label(12), network(12, 0.0f);
+  StepOutcome outcome;
+  int steps = 0;
+  for (; !outcome.done; ++steps) {
+    env.Observe(actor.data(), critic.data(), velocity.data(), label.data());
+    outcome = env.Step(network.data());
+  }
+  EXPECT_LT(steps, config.control_steps_per_episode());
+  EXPECT_EQ(env.episode().record().termination, metrics::Termination::kLeftTerrain);
+  EXPECT_TRUE(outcome.time_out);
+  EXPECT_TRUE(outcome.distance.left_tile);
+  EXPECT_DOUBLE_EQ(outcome.distance.tile_m, 4.0);
+  EXPECT_LT(outcome.distance.walked_m, 2.0);  // the bug's condition: not past half a tile
+  EXPECT_GT(outcome.distance.walked_m, 1.5);
+  EXPECT_GT(0.5 * outcome.distance.commanded_m, outcome.distance.walked_m);
+  CurriculumConfig curriculum;
+  Rng level_rng(1);
+  EXPECT_EQ(NextLevel(3, outcome.distance, curriculum, &level_rng), 4);
 }
 
 // The label of a control step is the mean of the teacher's labels at its four physics steps (DaggerConfig::
