@@ -42,6 +42,13 @@ TrainingConfig SmallConfig() {
   return c;
 }
 
+// An untrained student's package for `config`, written into this test's directory.
+policies::neural::PolicySpec UntrainedStudent(const TrainingConfig& config, const robots::RobotModel& robot,
+                                              const ActorCritic& model) {
+  Rng rng(5);
+  return WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
+}
+
 TEST(TrainingEnvironmentTest, NetworkInputEqualsTheExportedPackagesOnTheSameStates) {
   const TrainingConfig config = SmallConfig();
   const robots::RobotModel robot = robots::LoadRobot("ask1");
@@ -129,10 +136,8 @@ TEST(TrainingEnvironmentTest, WalkingOffTheTileIsAPromotionThoughTheBaseIsShortO
   const TrainingConfig config = ParseTrainingConfig(doc, "off_the_tile.json");
   const robots::RobotModel robot = robots::LoadRobot("ask1");
   const ActorCritic model{ActorCriticConfig{}};
-  Rng rng(5);
-  const policies::neural::PolicySpec spec =
-      WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
-  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  const TrainingResources resources =
+      MakeTrainingResources(config, robot, UntrainedStudent(config, robot, model), LOCOBENCH_SOURCE_DIR);
   TrainingEnvironment env(resources);
   env.BeginEpisode(2, /*student_drives=*/false, /*teacher_labels=*/true);  // builtin:trot walks it off
   std::vector<float> actor(static_cast<size_t>(model.actor_input_size())),
@@ -254,10 +259,8 @@ TEST(TrainingEnvironmentTest, SwingClearanceTermMeasuresFeetAboveTheTerrainUnder
   const TrainingConfig config = ParseTrainingConfig(doc, "clearance.json");
   const robots::RobotModel robot = robots::LoadRobot("ask1");
   const ActorCritic model{ActorCriticConfig{}};
-  Rng rng(5);
-  const policies::neural::PolicySpec spec =
-      WriteStudentPolicy(TestDir(), config, robot, model, model.Initialize(&rng), nlohmann::json::object());
-  const TrainingResources resources = MakeTrainingResources(config, robot, spec, LOCOBENCH_SOURCE_DIR);
+  const TrainingResources resources =
+      MakeTrainingResources(config, robot, UntrainedStudent(config, robot, model), LOCOBENCH_SOURCE_DIR);
   EXPECT_NEAR(resources.foot_radius_m, 0.02, 0.01);
   TrainingEnvironment env(resources);
   env.BeginEpisode(3, /*student_drives=*/false, /*teacher_labels=*/true);
