@@ -256,12 +256,12 @@ StepOutcome TrainingEnvironment::Step(const float* student_output, float* teache
     outcome.done = true;
     // Running out of tile is a time-out for the value target, not a failure of the policy.
     const metrics::Termination termination = episode_->record().termination;
-    outcome.time_out = termination == metrics::Termination::kNone || termination == metrics::Termination::kLeftTerrain;
+    const bool left_tile = termination == metrics::Termination::kLeftTerrain;
+    outcome.time_out = termination == metrics::Termination::kNone || left_tile;
     outcome.episode_return = episode_return_;
     outcome.episode_steps = episode_steps_;
     outcome.student_drove = student_drives_;
-    outcome.distance = {(now.p_WB.head<2>() - p_spawn_W_).norm(), commanded_distance_m_, terrain_tile_m_,
-                        termination == metrics::Termination::kLeftTerrain};
+    outcome.distance = {(now.p_WB.head<2>() - p_spawn_W_).norm(), commanded_distance_m_, terrain_tile_m_, left_tile};
   }
   return outcome;
 }
