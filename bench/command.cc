@@ -87,4 +87,16 @@ CLI::Validator WorkerCount() {
       "0..1024");
 }
 
+CLI::Validator SeedValue() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value.empty() || value.size() > 20 || value.find_first_not_of("0123456789") != std::string::npos ||
+            (value.size() == 20 && value > "18446744073709551615")) {
+          return "must be a non-negative integer (0 to 18446744073709551615), got '" + value + "'";
+        }
+        return {};
+      },
+      "SEED");
+}
+
 }  // namespace locobench::bench

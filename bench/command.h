@@ -21,6 +21,8 @@ std::string ResolveSuiteArgument(const std::string& argument);
 
 // --jobs: 0 (all cores) … 1024, with a message that says so.
 CLI::Validator WorkerCount();
+// A seed: a whole number from 0 to 2^64 − 1, written in decimal digits (no sign: "-1" would wrap to 2^64 − 1).
+CLI::Validator SeedValue();
 
 // A finite number in [lo, hi] (CLI11's Range lets NaN through: every comparison with it is false).
 CLI::Validator FiniteRange(double lo, double hi);

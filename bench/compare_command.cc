@@ -7,7 +7,7 @@
 #include "bench/command.h"
 #include "bench/report_command.h"
 #include "common/error.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 #include "reports/compare.h"
 #include "reports/compare_json.h"
 #include "reports/compare_markdown.h"
@@ -100,6 +100,9 @@ void RunCompare(const CompareArgs& args) {
   if (args.b.empty() && !across_policies) {
     throw InputError("", "B", "a candidate to compare with: a second results directory, or --policy P --policy Q");
   }
+  // Before anything is read or printed: a target that cannot be written stops the command with nothing written.
+  if (!args.json.empty() && args.json != "-") RefuseNonRegularTarget(args.json);
+  if (!args.junit.empty()) RefuseNonRegularTarget(args.junit);
   const std::string path_a = ResultsJsonPath(args.a);
   const std::string path_b = args.b.empty() ? path_a : ResultsJsonPath(args.b);
   const reports::Results a = reports::ReadResultsJson(path_a);
@@ -130,10 +133,10 @@ void RunCompare(const CompareArgs& args) {
   } else {
     std::cout << reports::ComparisonMarkdown(comparison, checks);
     if (!args.json.empty()) {
-      reports::WriteFileAtomically(args.json, reports::ComparisonToJsonString(comparison, rules, checks));
+      WriteFileAtomically(args.json, reports::ComparisonToJsonString(comparison, rules, checks));
     }
   }
-  if (!args.junit.empty()) reports::WriteFileAtomically(args.junit, reports::JunitXml(checks));
+  if (!args.junit.empty()) WriteFileAtomically(args.junit, reports::JunitXml(checks));
   if (!reports::GatePassed(checks)) throw CLI::RuntimeError(1);
 }
 

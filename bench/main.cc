@@ -14,6 +14,7 @@
 #include "bench/terrain_command.h"
 #include "bench/train_command.h"
 #include "common/error.h"
+#include "common/utf8.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"locobench: a benchmark for legged-robot locomotion policies in Bullet"};
@@ -28,6 +29,15 @@ int main(int argc, char** argv) {
   locobench::bench::AddTrainCommand(app);
   locobench::bench::AddMergeCommand(app);
   locobench::bench::AddSlurmCommand(app);
+  // Paths and names from the command line reach results.json and --json output, which hold only UTF-8: refused here,
+  // before anything is read or written.
+  for (int i = 1; i < argc; ++i) {
+    if (!locobench::IsUtf8(argv[i])) {
+      std::cerr << "error: command line: argument " << i << " (" << argv[i]
+                << ") is not valid UTF-8 (results and --json output are JSON, which holds only UTF-8)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& error) {

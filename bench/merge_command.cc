@@ -8,6 +8,7 @@
 #include "bench/command.h"
 #include "bench/directory_lock.h"
 #include "bench/merge.h"
+#include "bench/results_directory.h"
 
 namespace locobench::bench {
 
@@ -27,7 +28,8 @@ void AddMergeCommand(CLI::App& root) {
   merge->add_option("--out", args->out, "merged results directory")->required()->check(NonEmptyPath());
   merge->add_flag("--json", args->json_output, "print the summary as JSON");
   merge->callback([args] {
-    const DirectoryLock lock(args->out);  // one writer: not beside a run or another merge into it
+    const DirectoryLock lock(CheckResultsDirectory(args->out));  // one writer: not beside a run or another merge
+    MarkResultsDirectory(args->out);
     const reports::Results merged = MergeShards(args->shards, args->out);
     std::map<std::string, int> statuses;
     for (const auto& row : merged.episodes) ++statuses[std::string(reports::ToString(row.status))];

@@ -7,11 +7,13 @@
 #include <utility>
 
 #include "bench/build_info.h"
+#include "bench/command.h"
 #include "bench/replay_sources.h"
 #include "bench/runner.h"
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/json_fields.h"
+#include "common/output_file.h"
 #include "reports/results_dir.h"
 #include "reports/results_json.h"
 #include "terrains/heightfield.h"
@@ -22,6 +24,35 @@ namespace {
 namespace fs = std::filesystem;
 
 }  // namespace
+
+const std::string& CheckResultsDirectory(const std::string& dir) {
+  const fs::path resolved = ResolvedPath(dir), root = ResolvedPath(DataRoot());
+  if (!resolved.empty() && IsInsideDirectory(resolved.string(), root.string())) {
+    const fs::path relative = resolved.lexically_relative(root);
+    const std::string top = relative.empty() || relative == "." ? "" : relative.begin()->string();
+    if (!(top.rfind("results", 0) == 0 || top.rfind("build", 0) == 0 || top == "out")) {
+      throw InputError(dir, "", "is inside the project's tree " + root.string() +
+                                    ": results go outside it, or under its results/ (give another --out)");
+    }
+  }
+  std::error_code ec;
+  const bool ours = fs::exists(fs::path(dir) / kResultsMarker, ec) || fs::exists(fs::path(dir) / "journal.jsonl", ec);
+  if (!ours) {
+    for (const char* name : {"results.json", "summary.md", "report.html", "plots", "traces"}) {
+      if (fs::exists(fs::path(dir) / name, ec)) {
+        throw InputError(dir, "", std::string("holds ") + name +
+                                      " but is not a locobench results directory (no " + kResultsMarker +
+                                      " or journal.jsonl): a run would replace what is there; give another --out");
+      }
+    }
+  }
+  return dir;
+}
+
+void MarkResultsDirectory(const std::string& dir) {
+  WriteFileAtomically((fs::path(dir) / kResultsMarker).string(),
+                      "a locobench results directory: `run` and `merge` replace the files of earlier runs here\n");
+}
 
 reports::Context MakeContext(const Suite& suite, int jobs) {
   reports::Context context;
@@ -79,7 +110,8 @@ void RemoveEarlierRunFiles(const fs::path& dir) {
 
 ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const std::string& shard, bool resume,
                                    const nlohmann::json& inputs)
-    : lock_(dir), dir_(std::move(dir)), suite_(suite) {
+    : lock_(CheckResultsDirectory(dir)), dir_(std::move(dir)), suite_(suite) {
+  MarkResultsDirectory(dir_);
   const fs::path journal_path = fs::path(dir_) / "journal.jsonl";
   // The first line names the suite (as resolved) the episodes belong to, the shard, and every input file with its
   // digest: a journal of another suite, shard or inputs, or of this suite edited since, is not resumed.
@@ -87,6 +119,7 @@ ResultsDirectory::ResultsDirectory(std::string dir, const Suite& suite, const st
   if (!shard.empty()) header_json["shard"] = shard;
   const std::string header = header_json.dump();
   bool ends_with_newline = true;
+  RefuseNonRegularTarget(journal_path.string());
   if (resume && fs::exists(journal_path) && fs::file_size(journal_path) > 0) {
     std::set<std::string> ids;
     for (const EpisodeSpec& spec : ExpandSuite(suite)) ids.insert(spec.id);

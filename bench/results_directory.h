@@ -18,6 +18,20 @@
 
 namespace locobench::bench {
 
+// The marker a results directory carries from its first run on (docs/results.md): `run` and `merge` replace the
+// files of an earlier run only where it, or a run journal, is.
+inline constexpr const char* kResultsMarker = ".locobench-results";
+
+// Returns `dir` if a run may write its results there; else InputError naming it (the command exits 2), with nothing
+// created or written:
+//  - inside the project's tree (DataRoot()) but under results*/, build*/ or out/ (what .gitignore leaves out): a run
+//    never writes among the sources;
+//  - a directory that holds results.json, summary.md, report.html, plots/ or traces/ but neither the marker nor a
+//    journal.jsonl: those files are someone else's, and a run would replace or delete them.
+const std::string& CheckResultsDirectory(const std::string& dir);
+// Writes the marker into `dir` (after CheckResultsDirectory, under the directory's lock).
+void MarkResultsDirectory(const std::string& dir);
+
 // results.json's context for a run of `suite` on this build and machine.
 reports::Context MakeContext(const Suite& suite, int jobs);
 

@@ -119,9 +119,11 @@ void PrintStand(const robots::RobotModel& model, const StandReport& r) {
   std::printf("\n  other links on the ground: %s\n", others.empty() ? "none" : others.c_str());
   if (!r.ended_early.empty()) std::printf("  ended at %.2f s: %s\n", r.simulated_s, r.ended_early.c_str());
   std::printf("  verdict: %s\n",
-              r.stood()    ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
-              : r.diverged ? "DIVERGED (the simulation blew up, see above; robot inspect shows the gain margins)"
-                           : "did NOT stand");
+              r.stood()      ? "stood (tilt < 5 deg, height within 15 % of nominal, 4 feet, nothing else down)"
+              : r.diverged   ? "DIVERGED (the simulation blew up, see above; robot inspect shows the gain margins)"
+              : r.unstable() ? "UNSTABLE (the PD gains are past the stability limit at this physics step, see the "
+                               "warning above; robot inspect shows the gain margins)"
+                             : "did NOT stand");
 }
 
 }  // namespace
@@ -194,7 +196,9 @@ json StandReportJson(const robots::RobotModel& model, const StandReport& r) {
   out["diverged"] = r.diverged;
   out["simulated_s"] = r.simulated_s;
   out["ended_early"] = r.ended_early.empty() ? json(nullptr) : json(r.ended_early);
+  out["pd_stability_ratio"] = Finite(r.pd_stability_ratio);
   out["stood"] = r.stood();
+  out["verdict"] = r.stood() ? "stood" : r.diverged ? "diverged" : r.unstable() ? "unstable" : "did_not_stand";
   return out;
 }
 

@@ -211,10 +211,17 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
       if (!policy_error.empty()) throw std::runtime_error("the policy cannot drive this robot: " + policy_error);
       const std::unique_ptr<policies::Policy> policy = MakePolicy(suite, resources, spec.policy, spec.robot);
       terrain = terrains.Acquire(spec);
-      record = std::make_unique<metrics::EpisodeRecord>(
-          episodes::RunEpisode(MakeEpisodeSetup(suite, spec, robot, terrain.get()), *policy));
+      episodes::EpisodeSetup setup = MakeEpisodeSetup(suite, spec, robot, terrain.get());
+      setup.check_pd_stability = true;
+      record = std::make_unique<metrics::EpisodeRecord>(episodes::RunEpisode(setup, *policy));
       row.status = reports::StatusFromTermination(record->termination);
       row.message = record->termination_detail;
+      if (record->pd_stability_ratio >= 1.0) {
+        row.unstable_pd_gains_ratio = record->pd_stability_ratio;
+        row.message = "unstable PD gains (" + FormatNumber(record->pd_stability_ratio) +
+                      " × the explicit PD's stability limit at the physics step; robot inspect shows the margins)" +
+                      (row.message.empty() ? "" : "; " + row.message);
+      }
       row.metrics = metrics::ComputeEpisodeMetrics(*record);
     } catch (const std::exception& error) {
       row.status = reports::EpisodeStatus::kError;

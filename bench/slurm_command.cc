@@ -3,7 +3,6 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +10,7 @@
 #include "bench/slurm_job.h"
 #include "bench/suite.h"
 #include "common/error.h"
+#include "common/output_file.h"
 
 namespace locobench::bench {
 namespace {
@@ -29,10 +29,7 @@ struct SlurmArgs {
 };
 
 void WriteScript(const fs::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::trunc);
-  file << text;
-  file.close();
-  if (!file) throw InputError(path.string(), "", "cannot write the sbatch script");
+  WriteFileAtomically(path.string(), text);
   fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
 }
 
@@ -70,6 +67,7 @@ void SlurmCommand(const SlurmArgs& args) {
   job.cpus_per_shard = args.cpus_per_shard;
   job.partition = args.partition;
   job.time_limit = args.time_limit;
+  CheckSlurmJob(job);
   if (static_cast<size_t>(job.shards) > episodes) {
     throw InputError(
         "--shards", "",
@@ -120,13 +118,13 @@ void AddSlurmCommand(CLI::App& root) {
       "that joins them once all have succeeded (docs/scale-out.md)");
   slurm->add_option("SUITE", args->suite, "suite file, or the name of a shipped suite (smoke → suites/smoke.json)")
       ->required();
-  slurm->add_option("--shards", args->shards, "number of shards: one array task each")
+  slurm->add_option("--shards", args->shards, "number of shards: one array task each (1 to 100000)")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   slurm
       ->add_option("--cpus-per-shard", args->cpus_per_shard,
                    "CPUs of each task (--cpus-per-task), one worker thread each (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   slurm->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)");
   slurm->add_option("--time", args->time_limit, "time limit per task, in Slurm's format (30, 1:00:00, 1-0)");
   slurm

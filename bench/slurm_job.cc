@@ -1,9 +1,22 @@
 #include "bench/slurm_job.h"
 
+#include <regex>
 #include <sstream>
+
+#include "common/error.h"
 
 namespace locobench::bench {
 namespace {
+
+void CheckNoControlCharacters(const std::string& value, const std::string& option) {
+  for (const char c : value) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      throw InputError(option, "", "holds a control character (byte " + std::to_string(byte) +
+                                       "), which would break the sbatch script it is written into");
+    }
+  }
+}
 
 // The #SBATCH lines both scripts share.
 void CommonDirectives(const SlurmJob& job, std::ostringstream& s) {
@@ -14,6 +27,27 @@ void CommonDirectives(const SlurmJob& job, std::ostringstream& s) {
 }
 
 }  // namespace
+
+void CheckSlurmJob(const SlurmJob& job) {
+  CheckNoControlCharacters(job.locobench, "the locobench binary's path");
+  CheckNoControlCharacters(job.suite, "SUITE");
+  CheckNoControlCharacters(job.suite_name, "the suite's name");
+  CheckNoControlCharacters(job.out, "--out");
+  CheckNoControlCharacters(job.partition, "--partition");
+  CheckNoControlCharacters(job.time_limit, "--time");
+  static const std::regex kPartition(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
+  if (!job.partition.empty() && !std::regex_match(job.partition, kPartition)) {
+    throw InputError("--partition", "", "'" + job.partition +
+                                            "' is not a Slurm partition name (letters, digits, '_', '-', '.'; "
+                                            "several separated by commas)");
+  }
+  static const std::regex kTime(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2}|UNLIMITED|INFINITE)");
+  if (!job.time_limit.empty() && !std::regex_match(job.time_limit, kTime)) {
+    throw InputError("--time", "", "'" + job.time_limit +
+                                       "' is not in Slurm's time format: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S, "
+                                       "UNLIMITED or INFINITE");
+  }
+}
 
 std::string ShellQuote(const std::string& text) {
   std::string quoted = "'";

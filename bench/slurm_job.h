@@ -24,6 +24,12 @@ struct SlurmJob {
   std::string time_limit;  // per task, in Slurm's format ("30", "1:00:00"); empty: the partition's default
 };
 
+// InputError naming the option unless every value can be written into a script as it is: no control character in any
+// of them (a newline would start a shell line and end the #SBATCH block), --partition a comma-separated list of
+// Slurm names (letters, digits, '_', '-', '.'), --time in one of Slurm's formats (M, M:S, H:M:S, D-H, D-H:M,
+// D-H:M:S, UNLIMITED, INFINITE).
+void CheckSlurmJob(const SlurmJob& job);
+
 // OUT/shards/<index>-of-<count>: where shard `index` writes.
 std::string ShardDirectory(const SlurmJob& job, int index);
 

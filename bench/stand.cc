@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "episodes/episode.h"
+#include "sim/pd_stability.h"
 #include "policies/builtin/stand_policy.h"
 #include "terrains/heightfield.h"
 
@@ -15,7 +16,7 @@ bool StandReport::stood() const {
                          std::abs(base_height_min_m - nominal_base_height_m) <= 0.15 * nominal_base_height_m;
   const bool feet_ok =
       std::all_of(final_foot_force_N.begin(), final_foot_force_N.end(), [](double f) { return f > 0.0; });
-  return !diverged && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
+  return !diverged && !unstable() && ended_early.empty() && max_tilt_rad < kMaxTiltRad && height_ok && feet_ok &&
          other_links_in_contact.empty();
 }
 
@@ -27,6 +28,7 @@ StandReport RunStand(const robots::RobotModel& model, const StandOptions& option
   report.settle_s = options.settle_s;
   report.nominal_base_height_m = config.nominal_base_height_m;
   report.gravity_compensation = config.gravity_compensation;
+  report.pd_stability_ratio = sim::PdStabilityMargins(model, config.kp, config.kd, options.world.dt_s).ratio;
   report.ground_height_m =
       options.terrain ? options.terrain->HeightAt(options.spawn_xy_m.x(), options.spawn_xy_m.y()) : 0.0;
 

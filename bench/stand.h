@@ -38,9 +38,13 @@ struct StandReport {
   std::string ended_early;   // why the run ended before `seconds` (a termination or a divergence), or empty
   double simulated_s = 0.0;  // how long it ran
   bool gravity_compensation = false;
+  // The robot's PD gains against the explicit PD's stability limit at the physics step (sim/pd_stability.h): a stand
+  // past it (≥ 1) may hold for a while, but the gains cannot be trusted.
+  double pd_stability_ratio = 0.0;
+  bool unstable() const { return pd_stability_ratio >= 1.0; }
 
   // The standing criteria: the whole time without a termination, tilt < 5°, base height within 15 % of nominal, all
-  // four feet in contact at the end, no other link on the ground, no divergence.
+  // four feet in contact at the end, no other link on the ground, no divergence, gains within the stability limit.
   bool stood() const;
 };
 

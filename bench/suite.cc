@@ -166,8 +166,8 @@ std::vector<std::uint64_t> ParseSeeds(const JsonFields& f) {
     for (std::uint64_t i = 0; i < count; ++i) out.push_back(i);
   } else if (seeds.is_object()) {
     JsonFields s(seeds, f.file(), f.Path("seeds"), {"first", "count"});
-    const auto first = static_cast<std::uint64_t>(s.Number("first", 0, 0, 1e15));
-    const auto count = static_cast<std::uint64_t>(s.Number("count", 1, 1, 1e6));
+    const auto first = static_cast<std::uint64_t>(s.Integer("first", 0, 0, 1e15));
+    const auto count = static_cast<std::uint64_t>(s.Integer("count", 1, 1, 1e6));
     for (std::uint64_t i = 0; i < count; ++i) out.push_back(first + i);
   } else if (seeds.is_array() && !seeds.empty()) {
     std::set<std::uint64_t> seen;  // (a pairwise check took minutes for a long list)

@@ -2,14 +2,15 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bench/command.h"
 #include "common/error.h"
+#include "common/output_file.h"
 #include "terrains/png_export.h"
 #include "terrains/terrain_registry.h"
 #include "terrains/terrain_stats.h"
@@ -117,17 +118,14 @@ void Run(const TerrainArgs& args) {
     char title[128];
     std::snprintf(title, sizeof(title), "%s  d=%g  seed=%llu", resolved.type.c_str(), resolved.difficulty,
                   static_cast<unsigned long long>(args.seed));
-    terrains::WriteHeightfieldPng(*hf, args.png_path, {title});
+    WriteFileAtomically(args.png_path, terrains::EncodeHeightfieldPng(*hf, {title}));
   }
   if (args.json_path == "-") {
     std::cout << record.dump(2) << "\n";
     return;
   }
   if (!args.json_path.empty()) {
-    std::ofstream out(args.json_path);
-    if (!out) throw InputError(args.json_path, "", "cannot write");
-    out << record.dump(2) << "\n";
-    if (!out) throw InputError(args.json_path, "", "write failed");
+    WriteFileAtomically(args.json_path, record.dump(2) + "\n");
   }
 
   const auto& g = resolved.geometry;
@@ -163,7 +161,8 @@ void AddTerrainCommand(CLI::App& root) {
       "--param sets any of them directly. Robots spawn at the tile centre (the world origin).");
   command->add_option("--type", args->type, "terrain type (see --list)");
   command->add_option("--difficulty", args->difficulty, "difficulty in [0, 1] (default 0)");
-  command->add_option("--seed", args->seed, "random seed (default 0); same seed, same terrain, byte for byte");
+  command->add_option("--seed", args->seed, "random seed (default 0); same seed, same terrain, byte for byte")
+      ->check(SeedValue());
   command->add_option("--length", args->length_m, "tile length along x [m] (default: the type's, 8; stairs_straight 24)");
   command->add_option("--width", args->width_m, "tile width along y [m] (default 8)");
   command->add_option("--cell", args->cell_size_m, "cell size [m] (default 0.1; stairs 0.02)");

@@ -10,6 +10,7 @@
 
 #include "bench/build_info.h"
 #include "bench/command.h"
+#include "bench/directory_lock.h"
 #include "robots/robot_loader.h"
 #include "train/trainer.h"
 #include "train/training_config.h"
@@ -44,6 +45,7 @@ void TrainCommand(const TrainArgs& args) {
   options.build = VersionLine();
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
+  const DirectoryLock lock(options.out_dir);  // one writer: not beside another train or a run into it
   const train::TrainerResult result = train::RunTraining(config, robot, options);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -62,7 +64,7 @@ void AddTrainCommand(CLI::App& root) {
       ->required();
   train->add_option("--out", args->out, "output directory (default: results/train/NAME)")->check(NonEmptyPath());
   train->add_option("--jobs,-j", args->jobs, "environment threads (default: all cores); results do not depend on it")
-      ->check(CLI::Range(1, 1024));
+      ->check(WorkerCount());
   train->add_flag("--quiet,-q", args->quiet, "no progress line (one is printed only on a terminal anyway)");
   train->add_flag("--resume", args->resume, "continue the run in --out from its checkpoint");
   train->add_option("--iterations", args->iterations, "stop after this many iterations of this call (0: to the end)")

@@ -1,5 +1,7 @@
 #include "common/input_file.h"
 
+#include <filesystem>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -66,6 +68,23 @@ void CheckInputFile(const std::string& path, const std::string& what) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) ThrowOpenError(errno, path, what);
   CheckStat(st, path, what);
+}
+
+std::string ResolvedPath(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);
+  return error ? std::string() : resolved.string();
+}
+
+bool IsInsideDirectory(const std::string& path, const std::string& root) {
+  const std::filesystem::path p = ResolvedPath(path), r = ResolvedPath(root);
+  if (p.empty() || r.empty()) return false;
+  auto at = p.begin();
+  for (auto part = r.begin(); part != r.end(); ++part, ++at) {
+    if (part->empty()) continue;  // the empty last element of a root that ends in '/'
+    if (at == p.end() || *at != *part) return false;
+  }
+  return true;
 }
 
 }  // namespace locobench

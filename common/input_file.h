@@ -20,4 +20,11 @@ std::string ReadInputFile(const std::string& path, const std::string& what);
 // The same checks without reading, for files another library opens by name (assimp's meshes).
 void CheckInputFile(const std::string& path, const std::string& what);
 
+// `path` with every symbolic link and `..` resolved (as far as it exists), absolute; empty when it cannot be.
+std::string ResolvedPath(const std::string& path);
+
+// Whether `path` lies inside the directory `root` once both are resolved: a package's files (a robot's meshes, a
+// policy's ONNX) are read only from inside it, never through `../..`, an absolute path or a link out of it.
+bool IsInsideDirectory(const std::string& path, const std::string& root);
+
 }  // namespace locobench

@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <set>
 
 namespace locobench {
 
@@ -16,7 +18,8 @@ std::string FormatNumber(double value) {
 namespace {
 
 // Follows the field path while nlohmann's parser reads, so that a parse error (1e400, which no double holds, or a
-// syntax error) names the field it is in, as every other error does.
+// syntax error) names the field it is in, as every other error does. It also stops at a key that an object repeats:
+// nlohmann keeps the last one, so a repeated key would silently replace what a reader of the file sees first.
 class FieldPathTracker : public nlohmann::json::json_sax_t {
  public:
   bool null() override { return Value(); }
@@ -29,6 +32,10 @@ class FieldPathTracker : public nlohmann::json::json_sax_t {
   bool start_object(std::size_t) override { return Push(false); }
   bool key(std::string& key) override {
     levels_.back().key = key;
+    if (!levels_.back().keys.insert(key).second) {
+      repeated_key_ = key;
+      return false;
+    }
     return true;
   }
   bool end_object() override { return Pop(); }
@@ -42,12 +49,15 @@ class FieldPathTracker : public nlohmann::json::json_sax_t {
     for (const Level& level : levels_) path = level.array ? IndexedPath(path, level.index) : FieldPath(path, level.key);
     return path;
   }
+  // The key an object repeats ("" when none does, or parsing stopped before it).
+  const std::optional<std::string>& repeated_key() const { return repeated_key_; }
 
  private:
   struct Level {
     bool array;
     std::size_t index = 0;
     std::string key;
+    std::set<std::string> keys;  // of an object, so far
   };
   bool Value() {
     if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
@@ -62,18 +72,28 @@ class FieldPathTracker : public nlohmann::json::json_sax_t {
     return Value();
   }
   std::vector<Level> levels_;
+  std::optional<std::string> repeated_key_;
 };
 
 }  // namespace
 
 nlohmann::json ParseJson(const std::string& text, const std::string& source) {
+  nlohmann::json parsed;
   try {
-    return nlohmann::json::parse(text);
+    parsed = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     FieldPathTracker tracker;
     nlohmann::json::sax_parse(text, &tracker);  // stops at the same error
     throw InputError(source, tracker.Path(), std::string("not valid JSON: ") + error.what());
   }
+  FieldPathTracker tracker;
+  nlohmann::json::sax_parse(text, &tracker);
+  if (tracker.repeated_key()) {
+    throw InputError(source, tracker.Path(),
+                     "repeats the key \"" + *tracker.repeated_key() +
+                         "\" in one object (JSON readers disagree on which one counts: give each key once)");
+  }
+  return parsed;
 }
 
 nlohmann::json ReadJsonFile(const std::string& path, const std::string& what) {
@@ -205,6 +225,11 @@ std::optional<JsonValue> JsonFields::Optional(const std::string& key) const {
 double JsonFields::Number(const std::string& key, double fallback, double lo, double hi) const {
   if (!Has(key)) return fallback;
   return Required(key).Number(Range{lo, hi});
+}
+
+std::int64_t JsonFields::Integer(const std::string& key, std::int64_t fallback, double lo, double hi) const {
+  if (!Has(key)) return fallback;
+  return Required(key).Integer(Range{lo, hi});
 }
 
 void JsonFields::Fail(const std::string& key, const std::string& message) const {

@@ -121,6 +121,8 @@ class JsonFields {
   }
   // A number in range (NaN never is), `fallback` when absent.
   double Number(const std::string& key, double fallback, double lo, double hi) const;
+  // An integer in range (4 and 4.0, not 2.7), `fallback` when absent.
+  std::int64_t Integer(const std::string& key, std::int64_t fallback, double lo, double hi) const;
 
   // InputError at this object's `key` (at the object itself when key is empty).
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;

@@ -7,6 +7,8 @@
 
 namespace locobench {
 
+bool IsUtf8(const std::string& text);
+
 // InputError(file, field, "is not valid UTF-8 ...") unless `text` is valid UTF-8.
 void CheckUtf8(const std::string& text, const std::string& file, const std::string& field);
 

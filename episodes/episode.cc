@@ -8,6 +8,7 @@
 #include "episodes/observe.h"
 #include "episodes/randomisation.h"
 #include "episodes/spawn.h"
+#include "sim/pd_stability.h"
 
 namespace locobench::episodes {
 namespace {
@@ -141,6 +142,9 @@ void Episode::Step(const policies::Action& action) {
   // Scaled once per control step, not per physics step.
   const double strength = perturbations_.motor_strength;
   const Eigen::VectorXd kp = strength * action.kp, kd = strength * action.kd, tau_ff = strength * action.tau_ff;
+  if (step_ == 0 && setup_.check_pd_stability) {
+    record_.pd_stability_ratio = sim::PdStabilityMargins(model, kp, kd, world_->config().dt_s).ratio;
+  }
   for (int substep = 0; substep < decimation_; ++substep) world_->StepPd(action.q_target, kp, kd, tau_ff);
   ++step_;
   obs_.last_action = action.raw;

@@ -63,6 +63,10 @@ struct EpisodeSetup {
   double goal_distance_m = 0.0;
   std::uint64_t seed = 0;      // seeds the episode's generators and the policy
   bool record_samples = true;  // false: keep no per-step samples (training reads the state as it goes)
+  // Check the gains of the first control step (times the episode's motor strength) against the explicit PD's
+  // stability limit (sim/pd_stability.h) and record the ratio: an episode past it diverges for the robot's sake, not
+  // the policy's. One extra World is built for it, so training leaves it off.
+  bool check_pd_stability = false;
 };
 
 }  // namespace locobench::episodes

@@ -55,6 +55,9 @@ struct EpisodeRecord {
   Termination termination = Termination::kNone;
   double termination_time_s = std::numeric_limits<double>::quiet_NaN();
   std::string termination_detail;         // e.g. "FL_thigh touched the ground", the error message
+  // (kp h² + 2 kd h) / (4 I) of the first control step's gains at the physics step h (sim/pd_stability.h): stable
+  // below 1; NaN when not checked (EpisodeSetup::check_pd_stability).
+  double pd_stability_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace locobench::metrics

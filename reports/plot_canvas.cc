@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 
 namespace locobench::reports::plot {
 namespace {

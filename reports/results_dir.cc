@@ -9,7 +9,7 @@
 #include "common/error.h"
 #include "common/random.h"
 #include "reports/aggregation.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 #include "reports/plots.h"
 #include "reports/results_json.h"
 #include "reports/summary_md.h"

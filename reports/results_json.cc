@@ -1,10 +1,12 @@
 #include "reports/results_json.h"
 
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "common/json_fields.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 
 namespace locobench::reports {
 namespace {
@@ -91,6 +93,7 @@ ojson EpisodeToJson(const EpisodeRow& e) {
   j["metrics"] = std::move(m);
   j["metric_status"] = std::move(why);
   if (!e.trace.empty()) j["trace"] = e.trace;
+  if (e.unstable_pd_gains_ratio) j["unstable_pd_gains_ratio"] = Num(e.unstable_pd_gains_ratio);
   return j;
 }
 
@@ -248,6 +251,10 @@ EpisodeRow ReadEpisode(const JsonValue& value) {
   e.status = *parsed;
   e.message = OptString(f, "message");
   e.trace = OptString(f, "trace");
+  if (const auto v = f.Optional("unstable_pd_gains_ratio")) {
+    e.unstable_pd_gains_ratio = v->NumberOrNull();
+    if (!e.unstable_pd_gains_ratio) e.unstable_pd_gains_ratio = std::numeric_limits<double>::infinity();
+  }
   const JsonFields m = Object(f.Required("metrics"));
   const auto why = f.Optional("metric_status");
   const std::optional<JsonFields> reasons = why ? std::optional<JsonFields>(Object(*why)) : std::nullopt;
@@ -391,6 +398,6 @@ Results ResultsFromJsonString(const std::string& text, const std::string& source
   return out;
 }
 
-Results ReadResultsJson(const std::string& path) { return ResultsFromJsonString(ReadFileToString(path), path); }
+Results ReadResultsJson(const std::string& path) { return ResultsFromJsonString(ReadInputFile(path, "the file"), path); }
 
 }  // namespace locobench::reports

@@ -104,6 +104,9 @@ struct EpisodeRow {
   std::string message;               // termination detail or error message; may be empty
   metrics::MetricMap metrics;        // name → value or (null + status)
   std::string trace;                 // trace CSV path relative to the results directory; "" if none kept
+  // Set when the episode's PD gains were past the explicit PD's stability limit at the physics step (ratio ≥ 1,
+  // sim/pd_stability.h): its fall or divergence is the robot's gains, not the policy.
+  std::optional<double> unstable_pd_gains_ratio;
 };
 
 // Cell of the aggregate table: one robot × policy × terrain type × difficulty × sweep point × command name.

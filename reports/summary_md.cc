@@ -6,7 +6,7 @@
 #include <map>
 
 #include "reports/aggregation.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 
 namespace locobench::reports {
 namespace {

@@ -9,7 +9,8 @@
 #include "common/error.h"
 #include "metrics/base_frames.h"
 #include "metrics/foot_contact.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "reports/gzip.h"
 
 namespace locobench::reports {
@@ -176,7 +177,7 @@ Trace TraceFromCsv(const std::string& text, const std::string& source) {
 }
 
 Trace ReadTraceCsv(const std::string& path) {
-  const std::string bytes = ReadFileToString(path);
+  const std::string bytes = ReadInputFile(path, "the file");
   return TraceFromCsv(IsGzip(bytes) ? GzipDecompress(bytes, path) : bytes, path);
 }
 

@@ -7,30 +7,12 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/input_file.h"
+
 namespace locobench::robots {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// `path` with every symbolic link and `..` resolved (as far as it exists), absolute.
-fs::path Resolved(const fs::path& path) {
-  std::error_code error;
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(path), error);
-  return error ? fs::path() : resolved;
-}
-
-bool IsInside(const fs::path& path, const fs::path& root) {
-  if (root.empty()) return false;
-  auto p = path.begin();
-  for (auto r = root.begin(); r != root.end(); ++r, ++p) {
-    if (r->empty()) continue;  // the empty last element of a root that ends in '/'
-    if (p == path.end() || *p != *r) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
                            const std::map<std::string, std::string>& package_dirs) {
@@ -51,9 +33,9 @@ std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
   } else {
     candidate = fs::path(uri).is_absolute() ? fs::path(uri) : fs::path(urdf_dir) / uri;
   }
-  const fs::path resolved = Resolved(candidate);
-  bool inside = IsInside(resolved, Resolved(urdf_dir));
-  for (const auto& [name, dir] : package_dirs) inside = inside || IsInside(resolved, Resolved(dir));
+  const fs::path resolved = ResolvedPath(candidate.string());
+  bool inside = IsInsideDirectory(resolved, urdf_dir);
+  for (const auto& [name, dir] : package_dirs) inside = inside || IsInsideDirectory(resolved, dir);
   std::error_code error;
   if (!inside || !fs::is_regular_file(resolved, error)) throw std::runtime_error(kMeshNotFound);
   return resolved.string();

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
@@ -52,6 +53,9 @@ RobotJson ReadRobotJson(const std::string& path) {
   const std::string urdf = f.Get<std::string>("urdf", "");
   if (urdf.empty()) throw InputError(path, "urdf", "is required");
   out.config.urdf_path = fs::absolute(dir / urdf).lexically_normal().string();
+  // Absolute paths take in the working directory, whose name no argument checked.
+  CheckUtf8(out.config.robot_json_path, path, "(the file's absolute path)");
+  CheckUtf8(out.config.urdf_path, path, "urdf (its absolute path)");
   for (const auto& [name, package_dir] : f.Get<std::map<std::string, std::string>>("package_dirs", {})) {
     out.config.package_dirs[name] = fs::absolute(dir / package_dir).lexically_normal().string();
   }
@@ -128,6 +132,10 @@ RobotModel WithStandingHeights(RobotModel model, bool set_nominal, bool set_spaw
   return RobotModel(model.links(), model.joints(), model.frames(), std::move(config));
 }
 
+// Movable joints of a robot at most: a quadruped has 12, a humanoid with hands about 60. The model's dense matrices
+// (the gain check's mass matrix and its eigenvalues) grow with the cube of the count; 3000 took 54 s and 358 MB.
+constexpr size_t kMaxMovableJoints = 256;
+
 RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
   RobotConfig& config = robot_json.config;
   const std::string& file = config.robot_json_path.empty() ? config.urdf_path : config.robot_json_path;
@@ -136,17 +144,42 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
                      "is " + robot_json.base_link + " but the URDF's root link is " + tree.links[0].name);
   }
   if (config.robot_json_path.empty()) GuessFeet(tree, &config);
+  // Each foot of a robot.json ends its own leg: a distinct link, not on the trunk's body, with no movable joint below
+  // its body (a configuration made in code, as tests of single chains do, may put several on one frame).
+  std::map<int, size_t> foot_of_body;
   for (size_t i = 0; i < 4; ++i) {
     const std::string& foot = config.foot_frames[i];
     if (foot.empty()) continue;
-    bool found = false;
-    for (const Frame& frame : tree.frames) found = found || frame.name == foot;
-    if (!found) throw InputError(file, "foot_links[" + std::to_string(i) + "]", "no URDF link named " + foot);
+    const std::string field = "foot_links[" + std::to_string(i) + "]";
+    const Frame* frame = nullptr;
+    for (const Frame& f : tree.frames) frame = f.name == foot ? &f : frame;
+    if (frame == nullptr) throw InputError(file, field, "no URDF link named " + foot);
+    if (config.robot_json_path.empty()) continue;
+    for (size_t j = 0; j < i; ++j) {
+      if (config.foot_frames[j] == foot) throw InputError(file, field, "repeats foot_links[" + std::to_string(j) + "] (" + foot + ")");
+    }
+    if (frame->link == 0) {
+      throw InputError(file, field, foot + " is on the trunk's body (" + tree.links[0].name + "): a foot ends a leg");
+    }
+    if (const auto [it, inserted] = foot_of_body.emplace(frame->link, i); !inserted) {
+      throw InputError(file, field, foot + " is on the same body as foot_links[" + std::to_string(it->second) +
+                                        "] (" + config.foot_frames[it->second] + "): each foot ends its own leg");
+    }
+    for (const Joint& joint : tree.joints) {
+      if (joint.parent_link == frame->link) {
+        throw InputError(file, field, foot + " is not at the end of a leg: joint " + joint.name + " moves a link below it");
+      }
+    }
   }
   if (config.gravity_compensation) {
     for (const std::string& foot : config.foot_frames) {
       if (foot.empty()) throw InputError(file, "gravity_compensation", "needs the four foot_links");
     }
+  }
+  if (tree.joints.size() > kMaxMovableJoints) {
+    throw InputError(config.urdf_path, "", std::to_string(tree.joints.size()) + " movable joints; the limit is " +
+                                               std::to_string(kMaxMovableJoints) +
+                                               " (docs/robots.md \"Physical bounds\")");
   }
   const int nq = static_cast<int>(tree.joints.size());
   auto joint_index = [&](const std::string& name, const std::string& field) {
@@ -211,6 +244,7 @@ RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const Load
   robot_json.config.urdf_path = fs::absolute(urdf_path).lexically_normal().string();
   if (robot_json.config.name.empty()) robot_json.config.name = fs::path(urdf_path).stem().string();
   CheckUtf8(robot_json.config.name, urdf_path, "name (the file's name)");
+  CheckUtf8(robot_json.config.urdf_path, urdf_path, "(the file's absolute path)");
   return Build(std::move(robot_json), options);
 }
 

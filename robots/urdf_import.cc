@@ -33,6 +33,13 @@ class CapturingHandler : public console_bridge::OutputHandler {
   bool errors = false;
 };
 
+// Physical bounds of a robot model (docs/robots.md "Physical bounds"): far beyond any legged robot (Spot 32 kg and
+// about 1 m long, ANYmal 50 kg), far below where Bullet's float64 solver loses its digits. A value past them is a typo
+// or a unit error, and a model built from it diverges with the policy blamed.
+constexpr double kMaxLinkMassKg = 1e4;
+constexpr double kMaxInertiaKgM2 = 1e4;
+constexpr double kMaxOffsetM = 100.0;
+
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path) {
   const std::string xml = ReadInputFile(path, "the URDF file");
   // TinyXML (under urdfdom) steps over a UTF-8 sequence by its lead byte and reads past the end of a file cut inside
@@ -246,6 +253,12 @@ class TreeBuilder {
                            pose.rotation.z, pose.rotation.w}) {
       if (!std::isfinite(v)) throw InputError(path_, field, "must be finite");
     }
+    for (const double v : {pose.position.x, pose.position.y, pose.position.z}) {
+      if (std::abs(v) > kMaxOffsetM) {
+        throw InputError(path_, field, "is " + FormatNumber(v) + " m from its parent; the bound is " +
+                                           FormatNumber(kMaxOffsetM) + " m (docs/robots.md \"Physical bounds\")");
+      }
+    }
   }
 
   // A shape's size: finite and positive (urdfdom reads "nan" and "-1" without complaint; Bullet then drops the shape
@@ -253,6 +266,10 @@ class TreeBuilder {
   void CheckSize(double value, const std::string& field) const {
     if (!(std::isfinite(value) && value > 0.0)) {
       throw InputError(path_, field, "must be a finite positive size [m], got " + FormatNumber(value));
+    }
+    if (value > kMaxOffsetM) {
+      throw InputError(path_, field, "must be at most " + FormatNumber(kMaxOffsetM) +
+                                         " m (docs/robots.md \"Physical bounds\"), got " + FormatNumber(value));
     }
   }
 
@@ -272,12 +289,19 @@ class TreeBuilder {
       throw InputError(path_, field + ".mass",
                        "must be finite and not negative [kg], got " + FormatNumber(inertial.mass));
     }
+    if (inertial.mass > kMaxLinkMassKg) {
+      throw InputError(path_, field + ".mass", "must be at most " + FormatNumber(kMaxLinkMassKg) +
+                                                   " kg (docs/robots.md \"Physical bounds\"), got " +
+                                                   FormatNumber(inertial.mass));
+    }
     CheckPose(inertial.origin, field + ".origin");
     for (const auto& [name, value] :
          {std::pair{"ixx", inertial.ixx}, std::pair{"ixy", inertial.ixy}, std::pair{"ixz", inertial.ixz},
           std::pair{"iyy", inertial.iyy}, std::pair{"iyz", inertial.iyz}, std::pair{"izz", inertial.izz}}) {
-      if (!std::isfinite(value)) {
-        throw InputError(path_, field + ".inertia." + name, "must be finite [kg m²], got " + FormatNumber(value));
+      if (!(std::isfinite(value) && std::abs(value) <= kMaxInertiaKgM2)) {
+        throw InputError(path_, field + ".inertia." + name,
+                         "must be finite and at most " + FormatNumber(kMaxInertiaKgM2) + " kg m² in size, got " +
+                             FormatNumber(value));
       }
     }
     Eigen::Matrix3d I_U;

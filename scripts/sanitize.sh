@@ -37,9 +37,11 @@ seeds() {
     policy_json) echo "$root/policies/go1-seed $root/policies/playground-go1 $root/fuzz/corpus/policy_json" ;;
     onnx) echo "$root/policies/go1-seed $root/policies/playground-go1 $root/fuzz/corpus/onnx" ;;
     journal) echo "$root/tests/reports/data $root/fuzz/corpus/journal" ;;
+    checkpoint) echo "$root/fuzz/corpus/checkpoint" ;;
+    compare) echo "$root/tests/reports/data $root/fuzz/corpus/compare" ;;
   esac | tr ' ' '\n' | while read -r dir; do [[ -d "$dir" ]] && echo "$dir"; done
 }
-targets=(urdf robot_json suite policy_json onnx journal)
+targets=(urdf robot_json suite policy_json onnx journal checkpoint compare)
 
 fuzz() {  # target seconds
   local target="$1" seconds="$2" corpus="$build/fuzz-corpus/$1" max_len=65536

@@ -12,9 +12,9 @@ namespace locobench::terrains {
 std::vector<ParamField> DiscreteObstaclesParams::Fields() {
   return {
       {"obstacle_height_m", &obstacle_height_m, 0.0, 10.0, false, "H, heights from {-H, -H/2, H/2, H} [m]; 0.05 + 0.2·d"},
-      {"min_size_m", &min_size_m, 0.0, 1000.0, true, "smallest rectangle side [m]"},
-      {"max_size_m", &max_size_m, 0.0, 1000.0, true, "rectangle sides stay below this [m]"},
-      {"size_step_m", &size_step_m, 0.0, 1000.0, true, "grid of sizes and positions [m]"},
+      {"min_size_m", &min_size_m, 0.0, 1000.0, true, "smallest rectangle side [m]", true},
+      {"max_size_m", &max_size_m, 0.0, 1000.0, true, "rectangle sides stay below this [m]", true},
+      {"size_step_m", &size_step_m, 0.0, 1000.0, true, "grid of sizes and positions [m]", true},
       {"num_obstacles", &num_obstacles, 0.0, 10000.0, false, "number of rectangles (an integer)"},
       {"platform_m", &platform_m, 0.0, 1000.0, false, "side of the central platform [m]"},
   };

@@ -28,7 +28,7 @@ double ScaleBarLength(double map_width_m) {
 
 }  // namespace
 
-void WriteHeightfieldPng(const Heightfield& hf, const std::string& path, const PngOptions& options) {
+std::string EncodeHeightfieldPng(const Heightfield& hf, const PngOptions& options) {
   const double lo = hf.min_height_m();
   const double hi = hf.max_height_m();
   const double range = hi - lo > 1e-12 ? hi - lo : 1.0;
@@ -85,13 +85,9 @@ void WriteHeightfieldPng(const Heightfield& hf, const std::string& path, const P
                 hf.cell_size_m());
   cv::putText(canvas, text, {map_x + bar_px + 8, sy + 5}, font, 0.45, black, 1, cv::LINE_AA);
 
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, canvas);
-  } catch (const cv::Exception& e) {
-    throw InputError(path, "", std::string("cannot write PNG: ") + e.what());
-  }
-  if (!ok) throw InputError(path, "", "cannot write PNG");
+  std::vector<unsigned char> png;
+  LOCO_DEMAND(cv::imencode(".png", canvas, png), "OpenCV could not encode a PNG");
+  return std::string(png.begin(), png.end());
 }
 
 }  // namespace locobench::terrains

@@ -14,7 +14,7 @@ struct PngOptions {
   int max_map_pixels = 2400;   // large fields are scaled down (area average) to at most this many
 };
 
-// Throws InputError(path, "", ...) when the file cannot be written.
-void WriteHeightfieldPng(const Heightfield& heightfield, const std::string& path, const PngOptions& options = {});
+// The PNG file's bytes (the caller writes them: outputs are written atomically above this room).
+std::string EncodeHeightfieldPng(const Heightfield& heightfield, const PngOptions& options = {});
 
 }  // namespace locobench::terrains

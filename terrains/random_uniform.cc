@@ -7,8 +7,8 @@ namespace locobench::terrains {
 std::vector<ParamField> RandomUniformParams::Fields() {
   return {
       {"noise_amplitude_m", &noise_amplitude_m, 0.0, 10.0, false, "heights in [-a, a] [m]; 0.02 + 0.08·d"},
-      {"noise_step_m", &noise_step_m, 0.0, 1.0, true, "spacing of drawn height values [m]"},
-      {"downsample_m", &downsample_m, 0.0, 100.0, true, "spacing of the random grid [m]"},
+      {"noise_step_m", &noise_step_m, 1e-4, 1.0, false, "spacing of drawn height values [m]"},
+      {"downsample_m", &downsample_m, 0.0, 100.0, true, "spacing of the random grid [m]", true},
   };
 }
 

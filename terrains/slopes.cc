@@ -19,8 +19,8 @@ std::vector<ParamField> RoughSlopeParams::Fields() {
       {"slope", &slope, -10.0, 10.0, false, "rise over run; 0.4·d; positive: centre on top"},
       {"platform_m", &platform_m, 0.0, 1000.0, false, "side of the central platform [m]"},
       {"noise_amplitude_m", &noise_amplitude_m, 0.0, 10.0, false, "noise in [-a, a] [m]"},
-      {"noise_step_m", &noise_step_m, 0.0, 1.0, true, "spacing of drawn noise values [m]"},
-      {"downsample_m", &downsample_m, 0.0, 100.0, true, "spacing of the noise grid [m]"},
+      {"noise_step_m", &noise_step_m, 1e-4, 1.0, false, "spacing of drawn noise values [m]"},
+      {"downsample_m", &downsample_m, 0.0, 100.0, true, "spacing of the noise grid [m]", true},
   };
 }
 

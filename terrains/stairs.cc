@@ -11,7 +11,7 @@ namespace locobench::terrains {
 std::vector<ParamField> StairsParams::Fields() {
   return {
       {"step_height_m", &step_height_m, 0.0, 10.0, false, "riser height [m]; 0.05 + 0.18·d"},
-      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]"},
+      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]", true},
       {"platform_m", &platform_m, 0.0, 1000.0, false, "minimum side of the central platform [m]"},
   };
 }
@@ -19,7 +19,7 @@ std::vector<ParamField> StairsParams::Fields() {
 std::vector<ParamField> StraightStairsParams::Fields() {
   return {
       {"step_height_m", &step_height_m, 0.0, 10.0, false, "riser height [m]; 0.05 + 0.18·d"},
-      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]"},
+      {"tread_m", &tread_m, 0.0, 100.0, true, "tread depth [m]", true},
       {"num_steps", &num_steps, 1.0, 1000.0, false, "risers per flight (an integer)"},
       {"landing_m", &landing_m, 0.0, 1000.0, false, "landing between the flights [m]"},
       {"start_m", &start_m, 0.0, 1000.0, false, "tile centre to first riser, along +x [m]"},

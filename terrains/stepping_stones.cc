@@ -9,7 +9,7 @@ namespace locobench::terrains {
 
 std::vector<ParamField> SteppingStonesParams::Fields() {
   return {
-      {"stone_size_m", &stone_size_m, 0.0, 1000.0, true, "side of a stone [m]; 1.5·(1.05 − d)"},
+      {"stone_size_m", &stone_size_m, 0.0, 1000.0, true, "side of a stone [m]; 1.5·(1.05 − d)", true},
       {"stone_gap_m", &stone_gap_m, 0.0, 1000.0, false, "gap between stones [m]; 0.05 at d = 0, else 0.1"},
       {"hole_depth_m", &hole_depth_m, 0.0, 1000.0, false, "depth of the holes [m]"},
       {"stone_height_m", &stone_height_m, 0.0, 10.0, false, "stone tops in [-h, h] [m]"},

@@ -47,6 +47,8 @@ void CheckRange(const ParamField& field, double value, const std::string& field_
 // tile of 16.7·10⁶ took 255 MB more in `locobench terrain`, docs/terrains.md; one of 1.6·10⁹ took 23 GB and was
 // killed), so this caps a tile near 250 MB; the runner keeps a few alive at once.
 constexpr double kMaxTileSamples = 16777216.0;
+// Heights rounded to less than 0.1 mm are not rounded at all in float64 at tile scale (1e-300 gave flat ground).
+constexpr double kMinVerticalQuantumM = 1e-4;
 
 // round(L/cell) + 1 by round(W/cell) + 1 (TileGridBuilder), in double so that nothing overflows before the check.
 double TileSamples(const TileGeometry& g) {
@@ -122,6 +124,28 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       }
       CheckRange(*target, value, "params." + key);
       *target->value = value;
+    }
+    // What depends on another parameter, checked once all are set (a parameter from the difficulty is left alone:
+    // the shipped maps stay valid at every difficulty on their default geometry).
+    for (const auto& [key, value] : spec.params) {
+      const std::string& param = key;
+      const auto target = std::find_if(settable.begin(), settable.end(),
+                                       [&param](const ParamField& field) { return field.name == param; });
+      if (target->at_least_one_cell && value < geometry.cell_size_m) {
+        throw InputError("", "params." + key, "must be at least one cell (cell_size_m " +
+                                                  FormatNumber(geometry.cell_size_m) + " m), got " + FormatNumber(value));
+      }
+    }
+    for (const auto& [name, value] : {std::pair{"length_m", geometry.length_m}, std::pair{"width_m", geometry.width_m}}) {
+      if (value < geometry.cell_size_m) {
+        throw InputError("", name, "must be at least one cell (cell_size_m " + FormatNumber(geometry.cell_size_m) +
+                                       " m), got " + FormatNumber(value));
+      }
+    }
+    if (geometry.vertical_quantum_m > 0.0 && geometry.vertical_quantum_m < kMinVerticalQuantumM) {
+      throw InputError("", spec.params.count("vertical_quantum_m") ? "params.vertical_quantum_m" : "vertical_quantum_m",
+                       "must be 0 (no rounding) or at least " + FormatNumber(kMinVerticalQuantumM) + " m, got " +
+                           FormatNumber(geometry.vertical_quantum_m));
     }
     if (const double samples = TileSamples(geometry); samples > kMaxTileSamples) {
       const bool cell_set = spec.cell_size_m > 0.0 || spec.params.count("cell_size_m");

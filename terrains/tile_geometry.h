@@ -28,6 +28,9 @@ struct ParamField {
   double max;
   bool min_exclusive;
   std::string doc;
+  // A horizontal length on the sample grid: a value set by hand must be at least one cell (cell_size_m), as anything
+  // shorter cannot be drawn on it (and 1e-300 would ask for 10^300 grid points).
+  bool at_least_one_cell = false;
 };
 
 // Fields of the geometry itself, settable like any other parameter.

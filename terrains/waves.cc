@@ -8,7 +8,7 @@ namespace locobench::terrains {
 std::vector<ParamField> WavesParams::Fields() {
   return {
       {"amplitude_m", &amplitude_m, 0.0, 10.0, false, "half the crest-to-trough height [m]; 0.2·d"},
-      {"wavelength_m", &wavelength_m, 0.0, 1000.0, true, "wavelength [m]"},
+      {"wavelength_m", &wavelength_m, 0.0, 1000.0, true, "wavelength [m]", true},
   };
 }
 

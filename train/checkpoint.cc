@@ -1,11 +1,15 @@
 #include "train/checkpoint.h"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
 #include "common/error.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 
 namespace locobench::train {
 namespace {
@@ -13,48 +17,78 @@ namespace {
 constexpr char kMagic[8] = {'L', 'B', 'T', 'R', 'A', 'I', 'N', '\n'};
 enum Type : std::uint8_t { kFloat32 = 1, kFloat64 = 2, kInt64 = 3, kBytes = 4 };
 
+// Longest section name the format has ("adam_segment_steps" is 18): a longer length field is corruption.
+constexpr std::uint32_t kMaxSectionName = 64;
+
+std::uint64_t ElementSize(Type type) { return type == kFloat32 ? 4 : type == kBytes ? 1 : 8; }
+
+// CRC-32 (zlib's) of one section: its header and its data.
+std::uint32_t Crc32(const std::string& data, size_t begin, size_t end) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes a uInt length: large sections go in pieces.
+  for (size_t at = begin; at < end;) {
+    const size_t n = std::min<size_t>(end - at, size_t{1} << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data.data() + at), static_cast<uInt>(n));
+    at += n;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+// Each section: name length (uint32), name, element type (uint8), element count (uint64), the elements, and (from
+// version 4) the CRC-32 of all of that.
 class Writer {
  public:
   template <typename T>
   void Raw(const T& value) {
     out_.append(reinterpret_cast<const char*>(&value), sizeof(T));
   }
+  void Floats(const std::string& name, const Eigen::VectorXf& v) {
+    Header(name, kFloat32, static_cast<std::uint64_t>(v.size()));
+    if (v.size() > 0)
+      out_.append(reinterpret_cast<const char*>(v.data()), sizeof(float) * static_cast<size_t>(v.size()));
+    End();
+  }
+  void Double(const std::string& name, double value) {
+    Header(name, kFloat64, 1);
+    Raw(value);
+    End();
+  }
+  void Int(const std::string& name, std::int64_t value) {
+    Header(name, kInt64, 1);
+    Raw(value);
+    End();
+  }
+  void Ints(const std::string& name, const std::vector<std::int64_t>& values) {
+    Header(name, kInt64, values.size());
+    for (std::int64_t v : values) Raw(v);
+    End();
+  }
+  void Bytes(const std::string& name, const std::string& bytes) {
+    Header(name, kBytes, bytes.size());
+    out_ += bytes;
+    End();
+  }
+  std::string& str() { return out_; }
+
+ private:
   void Header(const std::string& name, Type type, std::uint64_t count) {
+    section_begin_ = out_.size();
     Raw(static_cast<std::uint32_t>(name.size()));
     out_ += name;
     Raw(static_cast<std::uint8_t>(type));
     Raw(count);
   }
-  void Floats(const std::string& name, const Eigen::VectorXf& v) {
-    Header(name, kFloat32, static_cast<std::uint64_t>(v.size()));
-    if (v.size() > 0)
-      out_.append(reinterpret_cast<const char*>(v.data()), sizeof(float) * static_cast<size_t>(v.size()));
-  }
-  void Double(const std::string& name, double value) {
-    Header(name, kFloat64, 1);
-    Raw(value);
-  }
-  void Int(const std::string& name, std::int64_t value) {
-    Header(name, kInt64, 1);
-    Raw(value);
-  }
-  void Ints(const std::string& name, const std::vector<std::int64_t>& values) {
-    Header(name, kInt64, values.size());
-    for (std::int64_t v : values) Raw(v);
-  }
-  void Bytes(const std::string& name, const std::string& bytes) {
-    Header(name, kBytes, bytes.size());
-    out_ += bytes;
-  }
-  std::string& str() { return out_; }
+  void End() { Raw(Crc32(out_, section_begin_, out_.size())); }
 
- private:
   std::string out_;
+  size_t section_begin_ = 0;
 };
 
 class Reader {
  public:
   Reader(std::string data, std::string path) : data_(std::move(data)), path_(std::move(path)) {}
+  // Files of version 4 on carry a checksum after each section.
+  void SetVersion(std::uint32_t version) { checksums_ = version >= 4; }
 
   template <typename T>
   T Raw(const std::string& section) {
@@ -62,14 +96,32 @@ class Reader {
     Take(&value, sizeof(T), section);
     return value;
   }
-  // The next section, which must be `name` of `type`; returns its element count.
+  // The next section, which must be `name` of `type`; returns its element count, which the file's remaining bytes
+  // are checked to hold before anything is allocated for it.
   std::uint64_t Header(const std::string& name, Type type) {
+    section_begin_ = at_;
     const auto length = Raw<std::uint32_t>(name);
+    if (length > kMaxSectionName || length > data_.size() - at_) {
+      Fail(name, "a section name of " + std::to_string(length) + " bytes (the file is corrupt or truncated)");
+    }
     std::string found(length, '\0');
     Take(found.data(), length, name);
     if (found != name) Fail(name, "expected section '" + name + "', found '" + found + "'");
     if (Raw<std::uint8_t>(name) != type) Fail(name, "wrong element type");
-    return Raw<std::uint64_t>(name);
+    const auto count = Raw<std::uint64_t>(name);
+    if (count > (data_.size() - at_) / ElementSize(type)) {
+      Fail(name, std::to_string(count) + " elements, more than the " + std::to_string(data_.size() - at_) +
+                     " bytes left in the file hold (the file is corrupt or truncated)");
+    }
+    return count;
+  }
+  // After a section's data: its checksum (version 4 on).
+  void End(const std::string& name) {
+    if (!checksums_) return;
+    const size_t end = at_;
+    if (Raw<std::uint32_t>(name) != Crc32(data_, section_begin_, end)) {
+      Fail(name, "checksum mismatch: the section is corrupt (the file was changed after it was written)");
+    }
   }
   Eigen::VectorXf Floats(const std::string& name, Eigen::Index expected) {
     const std::uint64_t n = Header(name, kFloat32);
@@ -78,30 +130,37 @@ class Reader {
     }
     Eigen::VectorXf v(static_cast<Eigen::Index>(n));
     Take(v.data(), sizeof(float) * n, name);
+    End(name);
     return v;
   }
   double Double(const std::string& name) {
     if (Header(name, kFloat64) != 1) Fail(name, "expected one value");
-    return Raw<double>(name);
+    const auto value = Raw<double>(name);
+    End(name);
+    return value;
   }
   std::int64_t Int(const std::string& name) {
     if (Header(name, kInt64) != 1) Fail(name, "expected one value");
-    return Raw<std::int64_t>(name);
+    const auto value = Raw<std::int64_t>(name);
+    End(name);
+    return value;
   }
   std::vector<std::int64_t> Ints(const std::string& name) {
     const std::uint64_t n = Header(name, kInt64);
-    if (n > (data_.size() - at_) / sizeof(std::int64_t)) Fail(name, "file is truncated");
     std::vector<std::int64_t> values(n);
     for (std::int64_t& v : values) v = Raw<std::int64_t>(name);
+    End(name);
     return values;
   }
   std::string Bytes(const std::string& name) {
     const std::uint64_t n = Header(name, kBytes);
     std::string out(n, '\0');
     Take(out.data(), n, name);
+    End(name);
     return out;
   }
   bool AtEnd() const { return at_ == data_.size(); }
+  size_t BytesLeft() const { return data_.size() - at_; }
   [[noreturn]] void Fail(const std::string& section, const std::string& what) const {
     throw InputError(path_, section, what);
   }
@@ -116,6 +175,8 @@ class Reader {
   std::string data_;
   std::string path_;
   size_t at_ = 0;
+  size_t section_begin_ = 0;
+  bool checksums_ = false;
 };
 
 Rng GeneratorFrom(const std::string& state, Reader* reader, const std::string& section) {
@@ -150,11 +211,11 @@ void WriteCheckpoint(const std::string& path, const Checkpoint& c) {
   w.Int("generators", static_cast<std::int64_t>(c.generators.size()));
   for (const Rng& g : c.generators) w.Bytes("generator", g.State());
   w.Bytes("caller_state", c.caller_state);
-  reports::WriteFileAtomically(path, w.str());
+  WriteFileAtomically(path, w.str());
 }
 
 Checkpoint ReadCheckpoint(const std::string& path) {
-  Reader r(reports::ReadFileToString(path), path);
+  Reader r(ReadInputFile(path, "the file"), path);
   char magic[sizeof(kMagic)];
   for (char& ch : magic) ch = r.Raw<char>("");
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0) r.Fail("", "not a locobench training checkpoint");
@@ -163,6 +224,7 @@ Checkpoint ReadCheckpoint(const std::string& path) {
     r.Fail("schema_version", "version " + std::to_string(version) + ", this build reads " +
                                  std::to_string(kCheckpointSchemaVersion));
   }
+  r.SetVersion(version);
   Checkpoint c;
   TrainingState& s = c.state;
   s.theta = r.Floats("parameters", -1);
@@ -189,7 +251,10 @@ Checkpoint ReadCheckpoint(const std::string& path) {
   }
   s.rng = GeneratorFrom(r.Bytes("rng"), &r, "rng");
   const std::int64_t generators = r.Int("generators");
-  if (generators < 0) r.Fail("generators", "negative count");
+  // Each generator's section is at least its header: a count the file cannot hold is corruption, found before a loop.
+  if (generators < 0 || static_cast<std::uint64_t>(generators) > r.BytesLeft() / 13) {
+    r.Fail("generators", "a count of " + std::to_string(generators) + " the file cannot hold");
+  }
   for (std::int64_t i = 0; i < generators; ++i) c.generators.push_back(GeneratorFrom(r.Bytes("generator"), &r, "generator"));
   c.caller_state = r.Bytes("caller_state");
   if (!r.AtEnd()) r.Fail("", "data after the last section");

@@ -19,8 +19,9 @@
 
 namespace locobench::train {
 
-// 2: Adam's step counts per parameter range; 3: the actor average. Versions 1 and 2 are read too.
-inline constexpr int kCheckpointSchemaVersion = 3;
+// 2: Adam's step counts per parameter range; 3: the actor average; 4: a CRC-32 after each section. Versions 1 to 3
+// are read too (without checksums).
+inline constexpr int kCheckpointSchemaVersion = 4;
 
 struct Checkpoint {
   TrainingState state;

@@ -4,7 +4,7 @@
 
 #include "common/error.h"
 #include "policies/neural/ask1_actor.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 
 namespace locobench::train {
 
@@ -47,10 +47,10 @@ policies::neural::PolicySpec WriteStudentPolicy(const std::string& dir, const Tr
   std::filesystem::create_directories(dir);
   std::vector<std::pair<std::string, std::string>> metadata{{"locobench.policy", config.name},
                                                             {"locobench.provenance", provenance.dump()}};
-  reports::WriteFileAtomically(
+  WriteFileAtomically(
       dir + "/" + kStudentOnnxFile,
       policies::neural::WriteAsk1ActorOnnx(model.config().actor, model.ToAsk1ActorWeights(theta), metadata));
-  reports::WriteFileAtomically(dir + "/policy.json", StudentPolicyJson(config, robot, provenance).dump(2) + "\n");
+  WriteFileAtomically(dir + "/policy.json", StudentPolicyJson(config, robot, provenance).dump(2) + "\n");
   return policies::neural::LoadPolicySpec(dir + "/policy.json");
 }
 

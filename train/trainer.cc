@@ -17,7 +17,7 @@
 #include "common/random.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/onnx_model.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 #include "reports/plots.h"
 #include "train/checkpoint.h"
 #include "train/command_curriculum.h"
@@ -465,11 +465,11 @@ TrainerResult TrainingRun::Run() {
     for (const WeightedTerrain& t : c_.terrains) weights.push_back(t.weight);
     column_ = AssignColumns(weights, c_.environments);
   }
-  reports::WriteFileAtomically(o_.out_dir + "/config.json", c_.source.dump(2) + "\n");
+  WriteFileAtomically(o_.out_dir + "/config.json", c_.source.dump(2) + "\n");
   {
     std::string text;
     for (const json& l : log_) text += l.dump() + "\n";
-    reports::WriteFileAtomically(log_path, text);
+    WriteFileAtomically(log_path, text);
   }
 
   // The package the environments read their input layout from is the one the run exports.
@@ -486,6 +486,7 @@ TrainerResult TrainingRun::Run() {
                                             model_.critic_input_size(), model_.action_size(), model_.velocity_size());
   labels_.resize(model_.action_size(), buffer_->size());
 
+  RefuseNonRegularTarget(log_path);
   std::ofstream log_file(log_path, std::ios::app);
   const std::int64_t total = TotalIterations(c_);
   int done_here = 0;

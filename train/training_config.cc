@@ -155,16 +155,16 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   c.robot = f.Required("robot").String();
   c.description = f.Get<std::string>("description", "");
   if (auto seed = f.Optional("seed")) c.seed = seed->Unsigned();
-  c.environments = static_cast<int>(f.Number("environments", 16, 1, 4096));
-  c.steps_per_environment = static_cast<int>(f.Number("steps_per_environment", 0, 0, 1e6));
+  c.environments = static_cast<int>(f.Integer("environments", 16, 1, 4096));
+  c.steps_per_environment = static_cast<int>(f.Integer("steps_per_environment", 0, 0, 1e6));
   c.episode_length_s = f.Number("episode_length_s", 20.0, 0.02, 3600.0);
   c.physics_dt_s = f.Number("physics_dt_s", 0.005, 1e-4, 0.05);
   c.control_dt_s = f.Number("control_dt_s", 0.02, 1e-4, 1.0);
   const double ratio = c.control_dt_s / c.physics_dt_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-9) f.Fail("control_dt_s", "must be a whole number of physics_dt_s");
-  c.ppo_iterations = static_cast<int>(f.Number("ppo_iterations", 0, 0, 1e7));
+  c.ppo_iterations = static_cast<int>(f.Integer("ppo_iterations", 0, 0, 1e7));
   c.ppo_learning_rate = f.Number("ppo_learning_rate", 1e-3, 1e-7, 1.0);
-  c.checkpoint_interval = static_cast<int>(f.Number("checkpoint_interval", 10, 1, 1e7));
+  c.checkpoint_interval = static_cast<int>(f.Integer("checkpoint_interval", 10, 1, 1e7));
 
   if (!f.Has("terrains") || !f.At("terrains").is_array() || f.At("terrains").empty()) {
     f.Fail("terrains", "must be a non-empty array of {\"terrain\": {...}, \"weight\": w}");

@@ -15,6 +15,7 @@
 #include "common/checked_size.h"
 #include "common/error.h"
 #include "common/input_file.h"
+#include "common/utf8.h"
 #include "policies/neural/vector_math.h"
 
 namespace locobench::policies::neural {
@@ -711,6 +712,8 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
   model->source_ = source;
   model->ir_version_ = proto.ir_version();
   model->producer_ = proto.producer_name() + (proto.producer_version().empty() ? "" : " " + proto.producer_version());
+  // ONNX's strings are UTF-8 (protobuf `string`); names reach `policy inspect --json` and results.json.
+  CheckUtf8(model->producer_, source, "producer_name");
   for (const auto& opset : proto.opset_import()) {
     if (opset.domain().empty() || opset.domain() == "ai.onnx") model->opset_ = static_cast<int>(opset.version());
   }
@@ -723,6 +726,7 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
 
   std::unordered_map<std::string, int> value_index;
   auto new_value = [&](const std::string& name) {
+    CheckUtf8(name, source, "graph (a value name)");
     const int index = static_cast<int>(model->value_names_.size());
     value_index[name] = index;
     model->value_names_.push_back(name);
@@ -758,6 +762,8 @@ std::shared_ptr<const OnnxModel> OnnxModel::FromBytes(const std::string& bytes, 
       node.name = proto_node.name();
     }
     node.op_type = proto_node.op_type();
+    CheckUtf8(node.name, source, "graph.node[" + std::to_string(k) + "].name");
+    CheckUtf8(node.op_type, source, "graph.node[" + std::to_string(k) + "].op_type");
     model->operator_counts_[node.op_type] += 1;
     const std::string field = "node '" + node.name + "' (" + node.op_type + ")";
     const bool default_domain = proto_node.domain().empty() || proto_node.domain() == "ai.onnx";

@@ -5,9 +5,9 @@
 
 #include <bit>
 #include <cstring>
-#include <fstream>
 
 #include "common/error.h"
+#include "common/output_file.h"
 
 namespace locobench::policies::neural {
 namespace {
@@ -134,11 +134,7 @@ std::string OnnxGraphBuilder::Serialize() const {
 }
 
 void OnnxGraphBuilder::Save(const std::string& path) const {
-  const std::string bytes = Serialize();
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) throw InputError(path, "", "cannot write the ONNX file");
-  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!file) throw InputError(path, "", "writing the ONNX file failed");
+  WriteFileAtomically(path, Serialize());
 }
 
 }  // namespace locobench::policies::neural

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/utf8.h"
 
@@ -191,7 +192,11 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
   fs::path onnx_path = onnx;
   if (onnx_path.is_relative()) onnx_path = fs::path(dir) / onnx_path;
   if (!fs::exists(onnx_path)) model.Fail("onnx", "'" + onnx_path.string() + "' does not exist");
-  spec.model.onnx_path = fs::weakly_canonical(onnx_path).string();
+  if (!IsInsideDirectory(onnx_path.string(), dir)) {
+    model.Fail("onnx", "'" + onnx + "' is outside the package folder " + dir + " (a package's files stay inside it)");
+  }
+  spec.model.onnx_path = ResolvedPath(onnx_path.string());
+  CheckUtf8(spec.model.onnx_path, file, "model.onnx (the file's resolved path)");
   if (const auto v = model.Optional("input")) spec.model.input = v->String();
   if (const auto v = model.Optional("output")) spec.model.output = v->String();
 

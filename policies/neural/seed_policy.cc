@@ -1,8 +1,8 @@
 #include "policies/neural/seed_policy.h"
 
-#include <fstream>
 
 #include "common/error.h"
+#include "common/output_file.h"
 
 namespace locobench::policies::neural {
 
@@ -21,11 +21,7 @@ std::string SeedInitOnnxBytes() {
 }
 
 void WriteSeedInitPolicy(const std::string& path) {
-  const std::string bytes = SeedInitOnnxBytes();
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) throw InputError(path, "", "cannot write the ONNX file");
-  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!file) throw InputError(path, "", "writing the ONNX file failed");
+  WriteFileAtomically(path, SeedInitOnnxBytes());
 }
 
 }  // namespace locobench::policies::neural

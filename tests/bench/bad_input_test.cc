@@ -120,6 +120,12 @@ void LinkBeside(const fs::path& dir, const fs::path& target) {
   if (!fs::exists(link)) fs::create_symlink(target, link);
 }
 
+// A package's files are read only from inside it (a link out of it is refused), so its ONNX is copied.
+void CopyBeside(const fs::path& dir, const fs::path& target) {
+  const fs::path copy = dir / target.filename();
+  if (!fs::exists(copy)) fs::copy_file(target, copy);
+}
+
 std::vector<fs::path> Glob(const fs::path& dir, const std::string& name = "") {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
@@ -160,7 +166,7 @@ std::vector<Format> Formats() {
                        const fs::path own = dir / original.parent_path().filename();
                        fs::create_directories(own);
                        const json shipped = ReadJsonFile(original.string());
-                       LinkBeside(own, original.parent_path() / shipped.at("model").at("onnx").get<std::string>());
+                       CopyBeside(own, original.parent_path() / shipped.at("model").at("onnx").get<std::string>());
                        *path = (own / "policy.json").string();
                        WriteText(*path, text);
                        policies::neural::LoadPolicySpec(*path);

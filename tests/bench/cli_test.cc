@@ -120,7 +120,9 @@ TEST(CliTest, OutUnderARegularFileAndNonUtf8NamesExitTwo) {
   std::ofstream(dir / "robot\xff.urdf") << source.rdbuf();
   r = Locobench("robot inspect " + (dir / "robot\xff.urdf").string() + " --json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(": name (the file's name): is not valid UTF-8"), std::string::npos) << r.output;
+  // Refused with the command line, before anything is read (a path in an argument reaches --json output as it is).
+  EXPECT_NE(r.output.find("error: command line: argument 3 ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is not valid UTF-8"), std::string::npos) << r.output;
   // A suite named after its file likewise.
   std::ifstream suite(smoke);
   std::string text((std::istreambuf_iterator<char>(suite)), std::istreambuf_iterator<char>());
@@ -129,7 +131,7 @@ TEST(CliTest, OutUnderARegularFileAndNonUtf8NamesExitTwo) {
   std::ofstream(dir / "s\xfe.json") << text;
   r = Locobench("run " + (dir / "s\xfe.json").string() + " --json --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(": name: is not valid UTF-8"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error: command line: argument 2 ("), std::string::npos) << r.output;
 }
 
 TEST(CliTest, BadShardsExitTwoNamingTheFlag) {

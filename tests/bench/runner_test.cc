@@ -312,11 +312,13 @@ TEST(RunnerTest, AFreshRunRemovesAnEarlierRunsFiles) {
   fs::create_directories(dir / "plots");
   for (const fs::path& file :
        {dir / "results.json", dir / "summary.md", dir / "report.html", dir / "traces" / "old-1234abcd.csv.gz",
-        dir / "plots" / "old-1234abcd_velocity.png", dir / "notes.txt", dir / "plots" / "README"}) {
+        dir / "plots" / "old-1234abcd_velocity.png", dir / "notes.txt", dir / "plots" / "README",
+        dir / "journal.jsonl"}) {
     std::ofstream(file) << "earlier run";
   }
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");
   { ResultsDirectory fresh(dir.string(), suite, "", false); }
+  EXPECT_TRUE(fs::exists(dir / kResultsMarker));
   for (const char* gone :
        {"results.json", "summary.md", "report.html", "traces/old-1234abcd.csv.gz", "plots/old-1234abcd_velocity.png"}) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
@@ -324,6 +326,25 @@ TEST(RunnerTest, AFreshRunRemovesAnEarlierRunsFiles) {
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "README"));
   EXPECT_TRUE(fs::exists(dir / "journal.jsonl"));
+}
+
+// Without the marker or a journal the files are someone else's: nothing is removed or replaced.
+TEST(RunnerTest, ADirectoryThatIsNotAResultsDirectoryIsRefusedAndKeptWhole) {
+  const fs::path dir = TempDir("foreign");
+  fs::create_directories(dir / "plots");
+  std::ofstream(dir / "results.json") << "mine";
+  std::ofstream(dir / "plots" / "figure.png") << "mine";
+  const Suite suite = ParseSuite(SmallSuite(), "suite.json");
+  try {
+    ResultsDirectory refused(dir.string(), suite, "", false);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a locobench results directory"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(dir / "results.json"));
+  EXPECT_TRUE(fs::exists(dir / "plots" / "figure.png"));
+  EXPECT_FALSE(fs::exists(dir / "journal.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / kResultsMarker));
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "paired_episodes.h"
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 #include "reports/compare.h"
 #include "reports/compare_markdown.h"
 #include "reports/markdown_html.h"

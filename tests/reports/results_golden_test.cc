@@ -8,7 +8,8 @@
 #include <cstdlib>
 
 #include "reports/aggregation.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "reports/results_json.h"
 
 namespace locobench::reports {
@@ -50,7 +51,7 @@ TEST(ResultsGolden, ExactBytes) {
   const std::string golden_path = std::string(LOCOBENCH_TEST_DATA_DIR) + "/results_golden.json";
   const std::string text = ResultsToJsonString(MakeTinyResults());
   if (std::getenv("LOCOBENCH_UPDATE_GOLDEN") != nullptr) WriteFileAtomically(golden_path, text);
-  EXPECT_EQ(text, ReadFileToString(golden_path));
+  EXPECT_EQ(text, ReadInputFile(golden_path, "the file"));
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 
 #include "common/error.h"
 #include "json_schema_subset.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "sample_results.h"
 
 namespace locobench::reports {
@@ -17,14 +18,14 @@ namespace {
 using nlohmann::json;
 
 json LoadSchema() {
-  return json::parse(ReadFileToString(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json"));
+  return json::parse(ReadInputFile(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/results-schema.json", "the file"));
 }
 
 TEST(ResultsJson, WrittenFileValidatesAgainstTheShippedSchema) {
   const Results results = testing::MakeSweepResults();
   const std::string path = testing::TestOutputDir("schema") + "/results.json";
   WriteResultsJson(results, path);
-  const json instance = json::parse(ReadFileToString(path));
+  const json instance = json::parse(ReadInputFile(path, "the file"));
 
   testing::SchemaSubsetValidator validator(LoadSchema());
   const std::vector<std::string> errors = validator.Validate(instance);
@@ -109,7 +110,7 @@ TEST(ResultsJson, RoundTripKeepsEveryFieldAndTheBytes) {
   EXPECT_EQ(*b.thresholds[0].threshold.difficulty, *a.thresholds[0].threshold.difficulty);
 
   // Written again from what was read: the same bytes.
-  EXPECT_EQ(ResultsToJsonString(b), ReadFileToString(path));
+  EXPECT_EQ(ResultsToJsonString(b), ReadInputFile(path, "the file"));
 }
 
 // Sweep points on episodes and aggregates, and a sweep curve's threshold (axis, at_difficulty, value), read back as
@@ -125,7 +126,7 @@ TEST(ResultsJson, SweepPointsAndSweepThresholdsRoundTrip) {
   ASSERT_EQ(a.thresholds[0].axis, "friction");
   const std::string path = testing::TestOutputDir("sweep-roundtrip") + "/results.json";
   WriteResultsJson(a, path);
-  const json written = json::parse(ReadFileToString(path));
+  const json written = json::parse(ReadInputFile(path, "the file"));
   EXPECT_EQ(written["episodes"][0]["sweep"], json({{"parameter", "friction"}, {"value", 1.0}}));
   EXPECT_EQ(written["thresholds"][0]["axis"], "friction");
   EXPECT_EQ(written["thresholds"][0]["at_difficulty"], 0.5);
@@ -137,7 +138,7 @@ TEST(ResultsJson, SweepPointsAndSweepThresholdsRoundTrip) {
   EXPECT_EQ(b.thresholds[0].axis, "friction");
   EXPECT_EQ(b.thresholds[0].at_difficulty, 0.5);
   EXPECT_EQ(b.thresholds[0].threshold.difficulty, a.thresholds[0].threshold.difficulty);
-  EXPECT_EQ(ResultsToJsonString(b), ReadFileToString(path));
+  EXPECT_EQ(ResultsToJsonString(b), ReadInputFile(path, "the file"));
 
   testing::SchemaSubsetValidator validator(LoadSchema());
   const auto errors = validator.Validate(written);
@@ -251,7 +252,7 @@ TEST(AtomicFile, ReplacesTheFileAndLeavesNoTemporary) {
   const std::string path = dir + "/sub/results.json";
   WriteFileAtomically(path, "first");
   WriteFileAtomically(path, "second");
-  EXPECT_EQ(ReadFileToString(path), "second");
+  EXPECT_EQ(ReadInputFile(path, "the file"), "second");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir + "/sub")) {
     ++files;

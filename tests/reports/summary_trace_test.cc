@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "reports/gzip.h"
 #include "reports/summary_md.h"
 #include "reports/trace.h"
@@ -32,7 +33,7 @@ TEST(SummaryMarkdown, AggregateTableAndThresholds) {
   EXPECT_EQ(md.find("nan"), std::string::npos);
   const std::string path = testing::TestOutputDir("summary") + "/summary.md";
   WriteSummaryMarkdown(r, path);
-  EXPECT_EQ(ReadFileToString(path), md);
+  EXPECT_EQ(ReadInputFile(path, "the file"), md);
 }
 
 TEST(SummaryMarkdown, SignificantDigits) {
@@ -63,7 +64,7 @@ TEST(Trace, CsvRoundTripWithBlankNonFinite) {
   const Trace a = MakeTrace(rec);
   const std::string path = testing::TestOutputDir("trace") + "/trace.csv";
   WriteTraceCsv(a, path);
-  const std::string csv = ReadFileToString(path);
+  const std::string csv = ReadInputFile(path, "the file");
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_NE(csv.find(",,"), std::string::npos);  // the blank FR_desired_contact
   const Trace b = ReadTraceCsv(path);
@@ -88,7 +89,7 @@ TEST(Trace, GzipRoundTripAndTruncatedStream) {
   const Trace a = MakeTrace(testing::MakeWalkingRecord(0.05, 2.0));
   const std::string dir = testing::TestOutputDir("trace_gz");
   WriteTraceCsv(a, dir + "/trace.csv.gz");
-  const std::string bytes = ReadFileToString(dir + "/trace.csv.gz");
+  const std::string bytes = ReadInputFile(dir + "/trace.csv.gz", "the file");
   ASSERT_TRUE(IsGzip(bytes));
   EXPECT_EQ(GzipDecompress(bytes, "t"), TraceToCsv(a));
   EXPECT_LT(bytes.size(), TraceToCsv(a).size() / 2);

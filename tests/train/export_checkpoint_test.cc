@@ -12,7 +12,8 @@
 #include "gradient_check.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/onnx_model.h"
-#include "reports/atomic_file.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "tests/temp_dir.h"
 #include "train/checkpoint.h"
 #include "train/distillation.h"
@@ -110,7 +111,7 @@ TEST(CheckpointTest, ReadsBackBitExactly) {
 }
 
 void ExpectReadError(const std::string& path, const std::string& contents, const std::string& message) {
-  reports::WriteFileAtomically(path, contents);
+  WriteFileAtomically(path, contents);
   try {
     ReadCheckpoint(path);
     ADD_FAILURE() << "no error for " << message;
@@ -125,33 +126,99 @@ TEST(CheckpointTest, RejectsForeignTruncatedAndNewerFiles) {
   const ActorCritic model(SmallNetworks(4));
   const std::string good_path = (dir / "good.bin").string();
   WriteCheckpoint(good_path, Checkpoint{MakeTrainingState(model, 1, 1e-3), {}, ""});
-  const std::string good = reports::ReadFileToString(good_path);
+  const std::string good = ReadInputFile(good_path, "the file");
   const std::string path = (dir / "bad.bin").string();
   ExpectReadError(path, "{\"json\": true}", "not a locobench training checkpoint");
   ExpectReadError(path, good.substr(0, good.size() / 2), "truncated");
   std::string newer = good;
-  newer[8] = 4;  // schema version 4
-  ExpectReadError(path, newer, "version 4, this build reads 3");
+  newer[8] = 5;  // schema version 5
+  ExpectReadError(path, newer, "version 5, this build reads 4");
   ExpectReadError(path, good + "x", "data after the last section");
   EXPECT_THROW(ReadCheckpoint((dir / "missing.bin").string()), InputError);
 }
 
-// `file` as the given older schema version would have written it: the sections that version lacks removed.
-std::string AsOlderVersion(const std::string& file, std::uint32_t version, const std::vector<std::string>& lacks) {
-  std::string out = file.substr(0, 8);
-  out.append(reinterpret_cast<const char*>(&version), sizeof(version));
-  size_t at = 12;
-  while (at < file.size()) {
+// The sections of a current (version 4) file, in order: where each begins, where its data begins and ends (its
+// CRC-32 follows).
+struct SectionAt {
+  std::string name;
+  size_t begin = 0, data = 0, end = 0;
+};
+std::vector<SectionAt> Sections(const std::string& file) {
+  std::vector<SectionAt> sections;
+  for (size_t at = 12; at < file.size(); at = sections.back().end + 4) {
     std::uint32_t name_size = 0;
     std::memcpy(&name_size, file.data() + at, sizeof(name_size));
-    const std::string name = file.substr(at + 4, name_size);
     const auto type = static_cast<std::uint8_t>(file[at + 4 + name_size]);
     std::uint64_t count = 0;
     std::memcpy(&count, file.data() + at + 5 + name_size, sizeof(count));
-    const size_t element = type == 1 ? 4 : type == 4 ? 1 : 8;
-    const size_t end = at + 13 + name_size + element * count;
-    if (std::find(lacks.begin(), lacks.end(), name) == lacks.end()) out += file.substr(at, end - at);
-    at = end;
+    const size_t data = at + 13 + name_size;
+    sections.push_back({file.substr(at + 4, name_size), at, data, data + (type == 1 ? 4 : type == 4 ? 1 : 8) * count});
+  }
+  return sections;
+}
+SectionAt FindSection(const std::string& file, const std::string& wanted) {
+  for (const SectionAt& section : Sections(file)) {
+    if (section.name == wanted) return section;
+  }
+  ADD_FAILURE() << "no section " << wanted;
+  return {};
+}
+
+TEST(CheckpointTest, CorruptLengthsAndBitsNameTheSectionBeforeAnyAllocation) {
+  const fs::path dir = TestDir();
+  const ActorCritic model(SmallNetworks(4));
+  const std::string good_path = (dir / "good.bin").string();
+  WriteCheckpoint(good_path, Checkpoint{MakeTrainingState(model, 1, 1e-3), {Rng(2)}, "levels"});
+  const std::string good = ReadInputFile(good_path, "the file");
+  const std::string path = (dir / "bad.bin").string();
+  const SectionAt parameters = FindSection(good, "parameters");
+
+  // One flipped bit in the weights: the section's CRC-32 no longer matches.
+  std::string flipped = good;
+  flipped[parameters.data + 17] ^= 0x04;
+  ExpectReadError(path, flipped, "checksum mismatch");
+  try {
+    ReadCheckpoint(path);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "parameters");
+  }
+  // A name length of 0xFFFFFFF0 (4.26 GB allocated before, then exit 2).
+  std::string long_name = good;
+  const std::uint32_t huge_name = 0xFFFFFFF0u;
+  std::memcpy(&long_name[parameters.begin], &huge_name, sizeof(huge_name));
+  ExpectReadError(path, long_name, "a section name of 4294967280 bytes");
+  // An element count of 2^63 (std::bad_alloc, exit 3, before).
+  std::string huge_count = good;
+  const std::uint64_t count = std::uint64_t{1} << 63;
+  std::memcpy(&huge_count[parameters.data - 8], &count, sizeof(count));
+  ExpectReadError(path, huge_count, "9223372036854775808 elements, more than the");
+  // A generator count the file cannot hold.
+  std::string generators = good;
+  const std::int64_t many = std::int64_t{1} << 40;
+  std::memcpy(&generators[FindSection(good, "generators").data], &many, sizeof(many));
+  ExpectReadError(path, generators, "generators");
+}
+
+TEST(CheckpointTest, ReadsTheFuzzSeedsOfEachVersion) {
+  // scripts/make_checkpoint_seeds.py writes them from the format's description: the writer and this reader agree.
+  for (const char* name : {"small-v3.lbtrain", "small-v4.lbtrain"}) {
+    const Checkpoint c = ReadCheckpoint(std::string(LOCOBENCH_SOURCE_DIR) + "/fuzz/corpus/checkpoint/" + name);
+    EXPECT_EQ(c.state.theta.size(), 8) << name;
+    EXPECT_EQ(c.state.iteration, 3) << name;
+    EXPECT_EQ(c.generators.size(), 2u) << name;
+    EXPECT_EQ(c.caller_state, "{\"wall_time_s\": 1.5}") << name;
+  }
+}
+
+// `file` as the given older schema version would have written it: the sections that version lacks removed, and no
+// checksums (version 4 added them).
+std::string AsOlderVersion(const std::string& file, std::uint32_t version, const std::vector<std::string>& lacks) {
+  std::string out = file.substr(0, 8);
+  out.append(reinterpret_cast<const char*>(&version), sizeof(version));
+  for (const SectionAt& section : Sections(file)) {
+    if (std::find(lacks.begin(), lacks.end(), section.name) == lacks.end()) {
+      out += file.substr(section.begin, section.end - section.begin);
+    }
   }
   return out;
 }
@@ -167,11 +234,11 @@ TEST(CheckpointTest, ReadsVersionsOneAndTwo) {
   c.state.actor_average = Random(model.critic_offset(), 1, &noise, 0.1);
   const std::string current = (dir / "current.bin").string();
   WriteCheckpoint(current, c);
-  const std::string file = reports::ReadFileToString(current);
+  const std::string file = ReadInputFile(current, "the file");
 
   // Version 2 had no actor average: it reads as none.
   const std::string v2 = (dir / "v2.bin").string();
-  reports::WriteFileAtomically(v2, AsOlderVersion(file, 2, {"actor_average"}));
+  WriteFileAtomically(v2, AsOlderVersion(file, 2, {"actor_average"}));
   const Checkpoint two = ReadCheckpoint(v2);
   EXPECT_EQ(two.state.theta, c.state.theta);
   EXPECT_EQ(two.state.adam.segment_steps, (std::vector<std::int64_t>{50, 20}));
@@ -180,8 +247,7 @@ TEST(CheckpointTest, ReadsVersionsOneAndTwo) {
 
   // Version 1 kept one Adam t for every parameter.
   const std::string v1 = (dir / "v1.bin").string();
-  reports::WriteFileAtomically(v1,
-                               AsOlderVersion(file, 1, {"adam_segment_begin", "adam_segment_steps", "actor_average"}));
+  WriteFileAtomically(v1, AsOlderVersion(file, 1, {"adam_segment_begin", "adam_segment_steps", "actor_average"}));
   const Checkpoint one = ReadCheckpoint(v1);
   EXPECT_EQ(one.state.theta, c.state.theta);
   EXPECT_EQ(one.state.adam.m, c.state.adam.m);
@@ -191,7 +257,7 @@ TEST(CheckpointTest, ReadsVersionsOneAndTwo) {
   EXPECT_EQ(one.state.iteration, c.state.iteration);
 
   // A version-3 reader refuses a file that claims version 2 but holds an average (its sections are out of order).
-  reports::WriteFileAtomically(v2, AsOlderVersion(file, 2, {}));
+  WriteFileAtomically(v2, AsOlderVersion(file, 2, {}));
   EXPECT_THROW(ReadCheckpoint(v2), InputError);
 }
 

@@ -21,13 +21,17 @@ inline nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(file);
 }
 
-// A fresh folder of this test's own holding `policy` as policy.json; relative model paths are made absolute against
-// `model_dir` so the package can point at a shipped ONNX file.
+// A fresh folder of this test's own holding `policy` as policy.json and, for a relative model path, a copy of that
+// file from `model_dir` (a shipped ONNX file): a package reads its files only from inside its folder.
 inline std::string WritePackage(const std::string& name, nlohmann::json policy, const std::string& model_dir) {
   const std::filesystem::path dir = locobench::testing::UniqueTempDir("policy-" + name);
   if (policy.contains("model") && policy["model"].contains("onnx")) {
     const std::filesystem::path onnx = policy["model"]["onnx"].get<std::string>();
-    if (onnx.is_relative()) policy["model"]["onnx"] = (std::filesystem::path(model_dir) / onnx).string();
+    const std::filesystem::path source = std::filesystem::path(model_dir) / onnx;
+    if (onnx.is_relative() && std::filesystem::exists(source)) {
+      std::filesystem::copy_file(source, dir / onnx.filename());
+      policy["model"]["onnx"] = onnx.filename().string();
+    }
   }
   std::ofstream(dir / "policy.json") << policy.dump(2);
   return dir.string();

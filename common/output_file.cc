@@ -1,4 +1,4 @@
-#include "reports/atomic_file.h"
+#include "common/output_file.h"
 
 #include <unistd.h>
 
@@ -13,12 +13,29 @@
 #include "common/error.h"
 #include "common/input_file.h"
 
-namespace locobench::reports {
+namespace locobench {
+
+void RefuseNonRegularTarget(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(path, ec);  // the link itself, not what it points to
+  if (ec || status.type() == fs::file_type::not_found || status.type() == fs::file_type::regular) return;
+  const char* kind = status.type() == fs::file_type::symlink     ? "a symbolic link"
+                     : status.type() == fs::file_type::directory ? "a directory"
+                     : status.type() == fs::file_type::fifo      ? "a FIFO"
+                     : status.type() == fs::file_type::character || status.type() == fs::file_type::block
+                         ? "a device"
+                         : "not a regular file";
+  throw InputError(path, "", std::string("exists and is ") + kind +
+                                 ": an output is written only as a new or a regular file, never through or over "
+                                 "anything else (give a path to a regular file)");
+}
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
+  RefuseNonRegularTarget(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   if (ec) throw InputError(path, "", "cannot create directory: " + ec.message());
   // Unique per process and per call: two threads writing one path must not share a temporary file.
@@ -42,6 +59,5 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
-std::string ReadFileToString(const std::string& path) { return ReadInputFile(path, "the file"); }
 
-}  // namespace locobench::reports
+}  // namespace locobench
