@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include "bench/build_info.h"
 #include "bench/compare_command.h"
@@ -30,8 +31,15 @@ int main(int argc, char** argv) {
   locobench::bench::AddMergeCommand(app);
   locobench::bench::AddSlurmCommand(app);
   // Paths and names from the command line reach results.json and --json output, which hold only UTF-8: refused here,
-  // before anything is read or written.
+  // before anything is read or written. So is an empty argument: CLI11 reads `--difficulty ''` as the default, and
+  // no option or positional has a meaning for "".
   for (int i = 1; i < argc; ++i) {
+    const std::string_view argument(argv[i]);
+    if (argument.empty() || (argument.rfind("--", 0) == 0 && argument.find('=') == argument.size() - 1)) {
+      std::cerr << "error: command line: argument " << i << " (" << argv[i]
+                << ") gives an empty value; leave the option out for its default\n";
+      return 2;
+    }
     if (!locobench::IsUtf8(argv[i])) {
       std::cerr << "error: command line: argument " << i << " (" << argv[i]
                 << ") is not valid UTF-8 (results and --json output are JSON, which holds only UTF-8)\n";

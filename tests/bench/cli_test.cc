@@ -236,7 +236,7 @@ TEST(CliTest, EmptyOutNonFiniteTimesAndEscapingSuiteNamesAreErrors) {
   const auto dir = locobench::testing::UniqueTempDir("cli-bad-input");
   Result r = Locobench("run " + TinySuite(dir, "go1").string() + " --out ''");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--out: must not be empty"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("error: command line: argument 4 () gives an empty value"), std::string::npos) << r.output;
   for (const std::string flag : {"--dt nan", "--dt 1e-9", "--seconds nan", "--seconds inf"}) {
     r = Locobench("robot stand go1 " + flag);
     EXPECT_EQ(r.exit_code, 2) << flag;

@@ -174,6 +174,9 @@ const std::vector<Case>& Cases() {
        "p[\"model\"][\"onnx\"] = \"../../../../../../../../etc/passwd\"; json.dump(p, open(\"pkg/policy.json\", \"w\"))'",
        "policy inspect pkg", 2, "is outside the package folder"},
       {"train --jobs 0", "", "train no-such-config.json --jobs 0", 2, "no-such-config.json"},
+      // The sweep (scripts/bad_input_sweep.py) found CLI11 reading an empty value as the option's default.
+      {"an empty --difficulty", "", "terrain --type flat --difficulty ''", 2, "gives an empty value"},
+      {"an empty --length=", "", "terrain --type flat --length=", 2, "gives an empty value"},
   };
   return cases;
 }
