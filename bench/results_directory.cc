@@ -31,8 +31,9 @@ const std::string& CheckResultsDirectory(const std::string& dir) {
     const fs::path relative = resolved.lexically_relative(root);
     const std::string top = relative.empty() || relative == "." ? "" : relative.begin()->string();
     if (!(top.rfind("results", 0) == 0 || top.rfind("build", 0) == 0 || top == "out")) {
-      throw InputError(dir, "", "is inside the project's tree " + root.string() +
-                                    ": results go outside it, or under its results/ (give another --out)");
+      throw InputError(dir, "",
+                       "is inside the project's tree " + root.string() +
+                           ": results go outside it, or under its results/ (give another --out)");
     }
   }
   std::error_code ec;
@@ -40,9 +41,10 @@ const std::string& CheckResultsDirectory(const std::string& dir) {
   if (!ours) {
     for (const char* name : {"results.json", "summary.md", "report.html", "plots", "traces"}) {
       if (fs::exists(fs::path(dir) / name, ec)) {
-        throw InputError(dir, "", std::string("holds ") + name +
-                                      " but is not a locobench results directory (no " + kResultsMarker +
-                                      " or journal.jsonl): a run would replace what is there; give another --out");
+        throw InputError(dir, "",
+                         std::string("holds ") + name + " but is not a locobench results directory (no " +
+                             kResultsMarker +
+                             " or journal.jsonl): a run would replace what is there; give another --out");
       }
     }
   }

@@ -12,8 +12,9 @@ void CheckNoControlCharacters(const std::string& value, const std::string& optio
   for (const char c : value) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte < 0x20 || byte == 0x7f) {
-      throw InputError(option, "", "holds a control character (byte " + std::to_string(byte) +
-                                       "), which would break the sbatch script it is written into");
+      throw InputError(option, "",
+                       "holds a control character (byte " + std::to_string(byte) +
+                           "), which would break the sbatch script it is written into");
     }
   }
 }
@@ -37,15 +38,17 @@ void CheckSlurmJob(const SlurmJob& job) {
   CheckNoControlCharacters(job.time_limit, "--time");
   static const std::regex kPartition(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
   if (!job.partition.empty() && !std::regex_match(job.partition, kPartition)) {
-    throw InputError("--partition", "", "'" + job.partition +
-                                            "' is not a Slurm partition name (letters, digits, '_', '-', '.'; "
-                                            "several separated by commas)");
+    throw InputError("--partition", "",
+                     "'" + job.partition +
+                         "' is not a Slurm partition name (letters, digits, '_', '-', '.'; "
+                         "several separated by commas)");
   }
   static const std::regex kTime(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2}|UNLIMITED|INFINITE)");
   if (!job.time_limit.empty() && !std::regex_match(job.time_limit, kTime)) {
-    throw InputError("--time", "", "'" + job.time_limit +
-                                       "' is not in Slurm's time format: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S, "
-                                       "UNLIMITED or INFINITE");
+    throw InputError("--time", "",
+                     "'" + job.time_limit +
+                         "' is not in Slurm's time format: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S, "
+                         "UNLIMITED or INFINITE");
   }
 }
 

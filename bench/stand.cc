@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "episodes/episode.h"
-#include "sim/pd_stability.h"
 #include "policies/builtin/stand_policy.h"
+#include "sim/pd_stability.h"
 #include "terrains/heightfield.h"
 
 namespace locobench::bench {

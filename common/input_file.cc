@@ -1,13 +1,12 @@
 #include "common/input_file.h"
 
-#include <filesystem>
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "common/error.h"
 

@@ -49,7 +49,7 @@ class FieldPathTracker : public nlohmann::json::json_sax_t {
     for (const Level& level : levels_) path = level.array ? IndexedPath(path, level.index) : FieldPath(path, level.key);
     return path;
   }
-  // The key an object repeats ("" when none does, or parsing stopped before it).
+  // The key an object repeats (none when no object does, or parsing stopped before one did).
   const std::optional<std::string>& repeated_key() const { return repeated_key_; }
 
  private:

@@ -26,9 +26,10 @@ void RefuseNonRegularTarget(const std::string& path) {
                      : status.type() == fs::file_type::character || status.type() == fs::file_type::block
                          ? "a device"
                          : "not a regular file";
-  throw InputError(path, "", std::string("exists and is ") + kind +
-                                 ": an output is written only as a new or a regular file, never through or over "
-                                 "anything else (give a path to a regular file)");
+  throw InputError(path, "",
+                   std::string("exists and is ") + kind +
+                       ": an output is written only as a new or a regular file, never through or over "
+                       "anything else (give a path to a regular file)");
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
@@ -58,6 +59,5 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw InputError(path, "", "cannot rename temporary file: " + ec.message());
   }
 }
-
 
 }  // namespace locobench

@@ -7,8 +7,8 @@
 
 namespace locobench {
 
-// InputError(path, "", "exists and is a symbolic link/device/…") when `path` exists and is not a regular file (a symlink
-// itself counts, whatever it points to): an output never replaces, or writes through, /dev/null or a link.
+// InputError(path, "", "exists and is a symbolic link/device/…") when `path` exists and is not a regular file (a
+// symlink itself counts, whatever it points to): an output never replaces, or writes through, /dev/null or a link.
 void RefuseNonRegularTarget(const std::string& path);
 
 // Refuses a target that is not a regular file (RefuseNonRegularTarget), then writes contents to

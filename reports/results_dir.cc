@@ -7,9 +7,9 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/output_file.h"
 #include "common/random.h"
 #include "reports/aggregation.h"
-#include "common/output_file.h"
 #include "reports/plots.h"
 #include "reports/results_json.h"
 #include "reports/summary_md.h"

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "common/error.h"
-#include "common/json_fields.h"
 #include "common/input_file.h"
+#include "common/json_fields.h"
 #include "common/output_file.h"
 
 namespace locobench::reports {
@@ -398,6 +398,8 @@ Results ResultsFromJsonString(const std::string& text, const std::string& source
   return out;
 }
 
-Results ReadResultsJson(const std::string& path) { return ResultsFromJsonString(ReadInputFile(path, "the file"), path); }
+Results ReadResultsJson(const std::string& path) {
+  return ResultsFromJsonString(ReadInputFile(path, "the file"), path);
+}
 
 }  // namespace locobench::reports

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <map>
 
-#include "reports/aggregation.h"
 #include "common/output_file.h"
+#include "reports/aggregation.h"
 
 namespace locobench::reports {
 namespace {

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "common/error.h"
-#include "metrics/base_frames.h"
-#include "metrics/foot_contact.h"
 #include "common/input_file.h"
 #include "common/output_file.h"
+#include "metrics/base_frames.h"
+#include "metrics/foot_contact.h"
 #include "reports/gzip.h"
 
 namespace locobench::reports {

@@ -13,7 +13,6 @@ namespace locobench::robots {
 
 namespace fs = std::filesystem;
 
-
 std::string ResolveMeshUri(const std::string& uri, const std::string& urdf_dir,
                            const std::map<std::string, std::string>& package_dirs) {
   static const std::string kPackage = "package://";

@@ -156,18 +156,21 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
     if (frame == nullptr) throw InputError(file, field, "no URDF link named " + foot);
     if (config.robot_json_path.empty()) continue;
     for (size_t j = 0; j < i; ++j) {
-      if (config.foot_frames[j] == foot) throw InputError(file, field, "repeats foot_links[" + std::to_string(j) + "] (" + foot + ")");
+      if (config.foot_frames[j] == foot)
+        throw InputError(file, field, "repeats foot_links[" + std::to_string(j) + "] (" + foot + ")");
     }
     if (frame->link == 0) {
       throw InputError(file, field, foot + " is on the trunk's body (" + tree.links[0].name + "): a foot ends a leg");
     }
     if (const auto [it, inserted] = foot_of_body.emplace(frame->link, i); !inserted) {
-      throw InputError(file, field, foot + " is on the same body as foot_links[" + std::to_string(it->second) +
-                                        "] (" + config.foot_frames[it->second] + "): each foot ends its own leg");
+      throw InputError(file, field,
+                       foot + " is on the same body as foot_links[" + std::to_string(it->second) + "] (" +
+                           config.foot_frames[it->second] + "): each foot ends its own leg");
     }
     for (const Joint& joint : tree.joints) {
       if (joint.parent_link == frame->link) {
-        throw InputError(file, field, foot + " is not at the end of a leg: joint " + joint.name + " moves a link below it");
+        throw InputError(file, field,
+                         foot + " is not at the end of a leg: joint " + joint.name + " moves a link below it");
       }
     }
   }
@@ -177,9 +180,9 @@ RobotModel Resolve(UrdfTree tree, RobotJson robot_json) {
     }
   }
   if (tree.joints.size() > kMaxMovableJoints) {
-    throw InputError(config.urdf_path, "", std::to_string(tree.joints.size()) + " movable joints; the limit is " +
-                                               std::to_string(kMaxMovableJoints) +
-                                               " (docs/robots.md \"Physical bounds\")");
+    throw InputError(config.urdf_path, "",
+                     std::to_string(tree.joints.size()) + " movable joints; the limit is " +
+                         std::to_string(kMaxMovableJoints) + " (docs/robots.md \"Physical bounds\")");
   }
   const int nq = static_cast<int>(tree.joints.size());
   auto joint_index = [&](const std::string& name, const std::string& field) {

@@ -255,8 +255,9 @@ class TreeBuilder {
     }
     for (const double v : {pose.position.x, pose.position.y, pose.position.z}) {
       if (std::abs(v) > kMaxOffsetM) {
-        throw InputError(path_, field, "is " + FormatNumber(v) + " m from its parent; the bound is " +
-                                           FormatNumber(kMaxOffsetM) + " m (docs/robots.md \"Physical bounds\")");
+        throw InputError(path_, field,
+                         "is " + FormatNumber(v) + " m from its parent; the bound is " + FormatNumber(kMaxOffsetM) +
+                             " m (docs/robots.md \"Physical bounds\")");
       }
     }
   }
@@ -268,8 +269,9 @@ class TreeBuilder {
       throw InputError(path_, field, "must be a finite positive size [m], got " + FormatNumber(value));
     }
     if (value > kMaxOffsetM) {
-      throw InputError(path_, field, "must be at most " + FormatNumber(kMaxOffsetM) +
-                                         " m (docs/robots.md \"Physical bounds\"), got " + FormatNumber(value));
+      throw InputError(path_, field,
+                       "must be at most " + FormatNumber(kMaxOffsetM) +
+                           " m (docs/robots.md \"Physical bounds\"), got " + FormatNumber(value));
     }
   }
 
@@ -290,9 +292,9 @@ class TreeBuilder {
                        "must be finite and not negative [kg], got " + FormatNumber(inertial.mass));
     }
     if (inertial.mass > kMaxLinkMassKg) {
-      throw InputError(path_, field + ".mass", "must be at most " + FormatNumber(kMaxLinkMassKg) +
-                                                   " kg (docs/robots.md \"Physical bounds\"), got " +
-                                                   FormatNumber(inertial.mass));
+      throw InputError(path_, field + ".mass",
+                       "must be at most " + FormatNumber(kMaxLinkMassKg) +
+                           " kg (docs/robots.md \"Physical bounds\"), got " + FormatNumber(inertial.mass));
     }
     CheckPose(inertial.origin, field + ".origin");
     for (const auto& [name, value] :

@@ -11,7 +11,8 @@ namespace locobench::terrains {
 
 std::vector<ParamField> DiscreteObstaclesParams::Fields() {
   return {
-      {"obstacle_height_m", &obstacle_height_m, 0.0, 10.0, false, "H, heights from {-H, -H/2, H/2, H} [m]; 0.05 + 0.2·d"},
+      {"obstacle_height_m", &obstacle_height_m, 0.0, 10.0, false,
+       "H, heights from {-H, -H/2, H/2, H} [m]; 0.05 + 0.2·d"},
       {"min_size_m", &min_size_m, 0.0, 1000.0, true, "smallest rectangle side [m]", true},
       {"max_size_m", &max_size_m, 0.0, 1000.0, true, "rectangle sides stay below this [m]", true},
       {"size_step_m", &size_step_m, 0.0, 1000.0, true, "grid of sizes and positions [m]", true},

@@ -132,14 +132,17 @@ Entry MakeEntry(std::string name, std::string summary, TileGeometry default_geom
       const auto target = std::find_if(settable.begin(), settable.end(),
                                        [&param](const ParamField& field) { return field.name == param; });
       if (target->at_least_one_cell && value < geometry.cell_size_m) {
-        throw InputError("", "params." + key, "must be at least one cell (cell_size_m " +
-                                                  FormatNumber(geometry.cell_size_m) + " m), got " + FormatNumber(value));
+        throw InputError("", "params." + key,
+                         "must be at least one cell (cell_size_m " + FormatNumber(geometry.cell_size_m) + " m), got " +
+                             FormatNumber(value));
       }
     }
-    for (const auto& [name, value] : {std::pair{"length_m", geometry.length_m}, std::pair{"width_m", geometry.width_m}}) {
+    for (const auto& [name, value] :
+         {std::pair{"length_m", geometry.length_m}, std::pair{"width_m", geometry.width_m}}) {
       if (value < geometry.cell_size_m) {
-        throw InputError("", name, "must be at least one cell (cell_size_m " + FormatNumber(geometry.cell_size_m) +
-                                       " m), got " + FormatNumber(value));
+        throw InputError("", name,
+                         "must be at least one cell (cell_size_m " + FormatNumber(geometry.cell_size_m) + " m), got " +
+                             FormatNumber(value));
       }
     }
     if (geometry.vertical_quantum_m > 0.0 && geometry.vertical_quantum_m < kMinVerticalQuantumM) {

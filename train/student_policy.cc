@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "common/error.h"
-#include "policies/neural/ask1_actor.h"
 #include "common/output_file.h"
+#include "policies/neural/ask1_actor.h"
 
 namespace locobench::train {
 

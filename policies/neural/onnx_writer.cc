@@ -133,8 +133,6 @@ std::string OnnxGraphBuilder::Serialize() const {
   return bytes;
 }
 
-void OnnxGraphBuilder::Save(const std::string& path) const {
-  WriteFileAtomically(path, Serialize());
-}
+void OnnxGraphBuilder::Save(const std::string& path) const { WriteFileAtomically(path, Serialize()); }
 
 }  // namespace locobench::policies::neural

@@ -1,6 +1,5 @@
 #include "policies/neural/seed_policy.h"
 
-
 #include "common/error.h"
 #include "common/output_file.h"
 
@@ -20,8 +19,6 @@ std::string SeedInitOnnxBytes() {
        {"writer", "locobench policies/neural/ask1_actor.cc (OnnxGraphBuilder)"}});
 }
 
-void WriteSeedInitPolicy(const std::string& path) {
-  WriteFileAtomically(path, SeedInitOnnxBytes());
-}
+void WriteSeedInitPolicy(const std::string& path) { WriteFileAtomically(path, SeedInitOnnxBytes()); }
 
 }  // namespace locobench::policies::neural

@@ -47,14 +47,15 @@ std::string Go1With(const std::string& edit) {
 // A copy of the Go1 URDF as ./go1/go1.urdf with one text replacement (Python's str.replace, first match).
 std::string Go1UrdfWith(const std::string& old_text, const std::string& new_text) {
   return "cp -r \"$SRC/robots/go1\" go1 && python3 -c 'p = \"go1/go1.urdf\"; s = open(p).read(); "
-         "open(p, \"w\").write(s.replace(\"" + old_text + "\", \"" + new_text + "\", 1))'; ";
+         "open(p, \"w\").write(s.replace(\"" +
+         old_text + "\", \"" + new_text + "\", 1))'; ";
 }
 
 // A copy of the playground-go1 package in ./pkg whose ONNX has the first `old` bytes replaced by `new` (same length).
 std::string PlaygroundWithOnnxBytes(const std::string& old_bytes, const std::string& new_bytes) {
   return "cp -r \"$SRC/policies/playground-go1\" pkg && python3 -c 'import glob; p = glob.glob(\"pkg/*.onnx\")[0]; "
-         "b = open(p, \"rb\").read(); assert b" + old_bytes + " in b; open(p, \"wb\").write(b.replace(b" + old_bytes +
-         ", b" + new_bytes + ", 1))'; ";
+         "b = open(p, \"rb\").read(); assert b" +
+         old_bytes + " in b; open(p, \"wb\").write(b.replace(b" + old_bytes + ", b" + new_bytes + ", 1))'; ";
 }
 
 const std::string kRun = kTinySuite + "locobench run tiny.json --quiet --out r1 >/dev/null; ";
@@ -71,7 +72,8 @@ const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = {
       // 1. Outputs never replace or write through what is not a regular file.
       {"compare --json onto a symlink", (kRun + "echo keep > target.txt; ln -s target.txt link.json"),
-       "compare r1 r1 --json link.json", 2, "exists and is a symbolic link", "test -L link.json && grep -q keep target.txt"},
+       "compare r1 r1 --json link.json", 2, "exists and is a symbolic link",
+       "test -L link.json && grep -q keep target.txt"},
       {"compare --junit onto /dev/null", kRun, "compare r1 r1 --junit /dev/null", 2, "exists and is a device",
        "test -c /dev/null"},
       {"terrain --json onto /dev/full", "", "terrain --type flat --json /dev/full", 2, "exists and is a device"},
@@ -80,8 +82,8 @@ const std::vector<Case>& Cases() {
       // 2. Text that is not UTF-8 is refused before anything is written.
       {"--out not UTF-8", kTinySuite, "run tiny.json --out $'r\\xff'", 2, "is not valid UTF-8",
        "test -z \"$(ls -d r* 2>/dev/null)\""},
-      {"suite path not UTF-8", (kTinySuite + "cp tiny.json $'s\\xff.json'"),
-       "run $'s\\xff.json' --out r2", 2, "is not valid UTF-8", "test ! -e r2"},
+      {"suite path not UTF-8", (kTinySuite + "cp tiny.json $'s\\xff.json'"), "run $'s\\xff.json' --out r2", 2,
+       "is not valid UTF-8", "test ! -e r2"},
       {"robot inspect --json of a path not UTF-8", "mkdir $'d\\xff' && cp -r \"$SRC/robots/go1\" $'d\\xff/go1'",
        "robot inspect $'d\\xff/go1/robot.json' --json", 2, "is not valid UTF-8"},
       {"policy inspect --json of a path not UTF-8", "ln -s \"$SRC/policies/go1-seed\" $'p\\xff'",
@@ -89,7 +91,8 @@ const std::vector<Case>& Cases() {
       {"a suite's policy reached by a symlink to a folder not UTF-8",
        "cp -r \"$SRC/policies/go1-seed\" $'p\\xff' && ln -s $'p\\xff' pol && "
        "printf '{\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1\"], \"policies\": [\"pol\"], "
-       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1, \"episode_length_s\": 1}' > t.json",
+       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], "
+       "\"seeds\": 1, \"episode_length_s\": 1}' > t.json",
        "run t.json --out r3", 4, "model.onnx (the file's resolved path): is not valid UTF-8",
        "python3 -c 'import json; e = json.load(open(\"r3/results.json\"))[\"episodes\"]; "
        "assert e[0][\"status\"] == \"error\" and \"UTF-8\" in e[0][\"message\"]'"},
@@ -102,7 +105,8 @@ const std::vector<Case>& Cases() {
        "train \"$SRC/train/configs/go1_seed.json\" --out out --resume", 2, "parameters: checksum mismatch"},
       {"checkpoint with a section name of 0xFFFFFFF0 bytes",
        "mkdir -p out && python3 -c 'b = bytearray(open(\"'\"$SRC\"'/fuzz/corpus/checkpoint/small-v4.lbtrain\", "
-       "\"rb\").read()); b[12:16] = bytes([0xf0, 0xff, 0xff, 0xff]); open(\"out/checkpoint.lbtrain\", \"wb\").write(b)'",
+       "\"rb\").read()); b[12:16] = bytes([0xf0, 0xff, 0xff, 0xff]); open(\"out/checkpoint.lbtrain\", "
+       "\"wb\").write(b)'",
        "train \"$SRC/train/configs/go1_seed.json\" --out out --resume", 2, "a section name of 4294967280 bytes"},
       // 4. train locks its --out as run does.
       {"train into a directory another process holds",
@@ -119,7 +123,7 @@ const std::vector<Case>& Cases() {
       // 6. --out never deletes what a run did not write, nor writes among the sources.
       {"--out on a directory with someone's results.json",
        (kTinySuite + "mkdir mine && echo precious > mine/results.json && mkdir mine/plots && "
-                                  "echo png > mine/plots/a.png"),
+                     "echo png > mine/plots/a.png"),
        "run tiny.json --out mine", 2, "is not a locobench results directory",
        "grep -q precious mine/results.json && test -f mine/plots/a.png"},
       {"--out inside the project's tree", kTinySuite, "run tiny.json --out \"$SRC/suites/out\"", 2,
@@ -133,7 +137,8 @@ const std::vector<Case>& Cases() {
        "must be 0 (no rounding) or at least"},
       {"a suite with downsample_m = 1e-9",
        "printf '{\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1\"], \"policies\": [\"builtin:stand\"], "
-       "\"terrains\": [{\"type\": \"random_uniform\", \"params\": {\"downsample_m\": 1e-9}}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1, "
+       "\"terrains\": [{\"type\": \"random_uniform\", \"params\": {\"downsample_m\": 1e-9}}], \"commands\": "
+       "[{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1, "
        "\"episode_length_s\": 1}' > t.json",
        "run t.json --out r4", 2, "must be at least one cell", "test ! -e r4/journal.jsonl"},
       {"terrain --seed -1", "", "terrain --type flat --seed -1", 2, "must be a non-negative integer"},
@@ -148,30 +153,36 @@ const std::vector<Case>& Cases() {
        "is on the trunk's body"},
       {"a 3000-joint chain", kChain3000, "robot inspect chain.urdf", 2, "movable joints; the limit is 256"},
       // 9. Gains past the stability limit are named, not read as falls.
-      {"robot stand with kp 1e6", kUnstableGo1, "robot stand go1/robot.json --seconds 1", 1, "verdict: "
+      {"robot stand with kp 1e6", kUnstableGo1, "robot stand go1/robot.json --seconds 1", 1,
+       "verdict: "
        "UNSTABLE"},
       {"a run with kp 1e6 flags its episodes",
        (kUnstableGo1 + "printf '{\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1/robot.json\"], "
-                       "\"policies\": [\"builtin:stand\"], \"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1, "
+                       "\"policies\": [\"builtin:stand\"], \"terrains\": [{\"type\": \"flat\"}], \"commands\": "
+                       "[{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1, "
                        "\"episode_length_s\": 1}' > t.json"),
        "run t.json --out r5 --quiet", 0, "episodes", "grep -q unstable_pd_gains_ratio r5/results.json"},
       // 10. JSON: keys once, integers whole.
       {"a suite repeating a key",
        "printf '{\"schema_version\": 1, \"name\": \"t\", \"name\": \"u\", \"robots\": [\"go1\"], \"policies\": "
-       "[\"builtin:stand\"], \"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": 1}' > t.json",
+       "[\"builtin:stand\"], \"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": "
+       "[{\"start_s\": 0}]}], \"seeds\": 1}' > t.json",
        "run t.json --out r6", 2, "repeats the key \"name\""},
       {"seeds.count 2.7",
        "printf '{\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1\"], \"policies\": [\"builtin:stand\"], "
-       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": {\"count\": 2.7}}' > t.json",
+       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], "
+       "\"seeds\": {\"count\": 2.7}}' > t.json",
        "run t.json --out r7", 2, "seeds.count: must be an integer"},
       {"seeds.first 0.5",
        "printf '{\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1\"], \"policies\": [\"builtin:stand\"], "
-       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], \"seeds\": {\"first\": 0.5, \"count\": 2}}' > t.json",
+       "\"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"still\", \"segments\": [{\"start_s\": 0}]}], "
+       "\"seeds\": {\"first\": 0.5, \"count\": 2}}' > t.json",
        "run t.json --out r8", 2, "seeds.first: must be an integer"},
       // 11. A package's files stay inside it; --jobs 0 means all cores for train as for run.
       {"model.onnx outside the package",
        "cp -r \"$SRC/policies/go1-seed\" pkg && python3 -c 'import json; p = json.load(open(\"pkg/policy.json\")); "
-       "p[\"model\"][\"onnx\"] = \"../../../../../../../../etc/passwd\"; json.dump(p, open(\"pkg/policy.json\", \"w\"))'",
+       "p[\"model\"][\"onnx\"] = \"../../../../../../../../etc/passwd\"; json.dump(p, open(\"pkg/policy.json\", "
+       "\"w\"))'",
        "policy inspect pkg", 2, "is outside the package folder"},
       {"train --jobs 0", "", "train no-such-config.json --jobs 0", 2, "no-such-config.json"},
       // The sweep (scripts/bad_input_sweep.py) found CLI11 reading an empty value as the option's default.
@@ -186,8 +197,8 @@ class HardeningTest : public ::testing::TestWithParam<size_t> {};
 TEST_P(HardeningTest, IsRefusedAndDamagesNothing) {
   const Case& c = Cases()[GetParam()];
   const fs::path dir = locobench::testing::UniqueTempDir("hardening");
-  const std::string cd = "cd '" + dir.string() + "' && export SRC='" + LOCOBENCH_SOURCE_DIR +
-                         "' && locobench() { '" + LOCOBENCH_CLI + "' \"$@\"; } && ";
+  const std::string cd = "cd '" + dir.string() + "' && export SRC='" + LOCOBENCH_SOURCE_DIR + "' && locobench() { '" +
+                         LOCOBENCH_CLI + "' \"$@\"; } && ";
   if (!c.setup.empty()) {
     const auto setup = Shell("bash -c " + Quote(cd + c.setup));
     ASSERT_EQ(setup.exit_code, 0) << c.name << ": setup failed:\n" << setup.output;

@@ -310,10 +310,9 @@ TEST(RunnerTest, AFreshRunRemovesAnEarlierRunsFiles) {
   const fs::path dir = TempDir("fresh");
   fs::create_directories(dir / "traces");
   fs::create_directories(dir / "plots");
-  for (const fs::path& file :
-       {dir / "results.json", dir / "summary.md", dir / "report.html", dir / "traces" / "old-1234abcd.csv.gz",
-        dir / "plots" / "old-1234abcd_velocity.png", dir / "notes.txt", dir / "plots" / "README",
-        dir / "journal.jsonl"}) {
+  for (const fs::path& file : {dir / "results.json", dir / "summary.md", dir / "report.html",
+                               dir / "traces" / "old-1234abcd.csv.gz", dir / "plots" / "old-1234abcd_velocity.png",
+                               dir / "notes.txt", dir / "plots" / "README", dir / "journal.jsonl"}) {
     std::ofstream(file) << "earlier run";
   }
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "paired_episodes.h"
 #include "common/output_file.h"
+#include "paired_episodes.h"
 #include "reports/compare.h"
 #include "reports/compare_markdown.h"
 #include "reports/markdown_html.h"

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "reports/aggregation.h"
 #include "common/input_file.h"
 #include "common/output_file.h"
+#include "reports/aggregation.h"
 #include "reports/results_json.h"
 
 namespace locobench::reports {

@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "json_schema_subset.h"
 #include "common/input_file.h"
 #include "common/output_file.h"
+#include "json_schema_subset.h"
 #include "sample_results.h"
 
 namespace locobench::reports {

@@ -9,11 +9,11 @@
 #include <numeric>
 
 #include "common/error.h"
+#include "common/input_file.h"
+#include "common/output_file.h"
 #include "gradient_check.h"
 #include "policies/neural/ask1_actor.h"
 #include "policies/neural/onnx_model.h"
-#include "common/input_file.h"
-#include "common/output_file.h"
 #include "tests/temp_dir.h"
 #include "train/checkpoint.h"
 #include "train/distillation.h"
