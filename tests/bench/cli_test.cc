@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "bench/suite.h"
 #include "shell.h"
 #include "tests/temp_dir.h"
 
@@ -254,6 +256,43 @@ TEST(CliTest, PolicyInspectShowsTheTensors) {
   const Result r = Locobench(std::string("policy inspect ") + LOCOBENCH_SOURCE_DIR + "/policies/playground-go1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("continuous_actions"), std::string::npos) << r.output;
+}
+
+// `list` names what the build finds, with the facts a user chooses by.
+TEST(CliTest, ListNamesRobotsPoliciesSuitesAndTerrains) {
+  Result r = Locobench("list robots");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ask1  20 kg, 12 DOF, 4 feet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("go1  13.1 kg, 12 DOF, 4 feet"), std::string::npos) << r.output;
+  r = Locobench("list policies");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("builtin:trot  builtin, robot any (tuned: ask1, go1)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ask1-seed-descent  onnx, robot ask1, trained gait 2.5 Hz, 0.1–0.25 m swing"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("playground-go1  onnx, robot go1\n"), std::string::npos) << r.output;
+  // Every shipped suite, with the episode count its expansion gives.
+  r = Locobench("list suites --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json listed = nlohmann::json::parse(r.output);
+  size_t suites = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(LOCOBENCH_SOURCE_DIR) + "/suites")) {
+    const locobench::bench::Suite suite = locobench::bench::LoadSuite(entry.path().string());
+    bool found = false;
+    for (const auto& row : listed["suites"]) {
+      if (row["name"] == suite.name) {
+        found = true;
+        EXPECT_EQ(row["episodes"].get<size_t>(), locobench::bench::ExpandSuite(suite).size()) << suite.name;
+      }
+    }
+    EXPECT_TRUE(found) << suite.name;
+    ++suites;
+  }
+  EXPECT_EQ(listed["suites"].size(), suites);
+  r = Locobench("list terrains");
+  EXPECT_NE(r.output.find("stairs_straight  stepped, "), std::string::npos) << r.output;
+  r = Locobench("list meshes");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
 }  // namespace
