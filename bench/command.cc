@@ -23,11 +23,13 @@ std::string DataRoot() {
 
 std::string ResolveSuiteArgument(const std::string& argument) {
   namespace fs = std::filesystem;
-  if (fs::is_regular_file(argument)) return argument;
-  if (fs::exists(argument)) CheckInputFile(argument, "the suite file");  // a FIFO, a device: say what it is
+  std::error_code error;
+  if (fs::is_regular_file(argument, error)) return argument;
+  // A FIFO or a device: say what it is.
+  if (PathExists(argument, argument, "")) CheckInputFile(argument, "the suite file");
   const fs::path suites = fs::path(DataRoot()) / "suites";
   const bool bare_name = argument.find('/') == std::string::npos && fs::path(argument).extension().empty();
-  if (bare_name && !argument.empty() && fs::is_regular_file(suites / (argument + ".json"))) {
+  if (bare_name && !argument.empty() && fs::is_regular_file(suites / (argument + ".json"), error)) {
     return (suites / (argument + ".json")).string();
   }
   std::vector<std::string> shipped;

@@ -8,6 +8,7 @@
 #include "bench/command.h"
 #include "common/checked_size.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/random.h"
 #include "common/utf8.h"
@@ -67,9 +68,9 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
   fs::path package(ref.package_path);
   if (package.is_relative()) {
     const fs::path near_suite = suite_dir / package;
-    package = fs::exists(near_suite) ? near_suite : fs::path(DataRoot()) / "policies" / package;
+    package = PathExists(near_suite, file, path) ? near_suite : fs::path(DataRoot()) / "policies" / package;
   }
-  if (!fs::exists(package / "policy.json")) {
+  if (!PathExists(package / "policy.json", file, path)) {
     throw InputError(file, path, "no policy package at " + package.string() + " (policy.json missing)");
   }
   ref.package_path = package.lexically_normal().string();

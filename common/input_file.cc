@@ -69,6 +69,13 @@ void CheckInputFile(const std::string& path, const std::string& what) {
   CheckStat(st, path, what);
 }
 
+bool PathExists(const std::string& path, const std::string& file, const std::string& field) {
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  if (error) throw InputError(file, field, "cannot look up " + path + ": " + error.message());
+  return exists;
+}
+
 std::string ResolvedPath(const std::string& path) {
   std::error_code error;
   const std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(path), error);

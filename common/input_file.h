@@ -20,6 +20,10 @@ std::string ReadInputFile(const std::string& path, const std::string& what);
 // The same checks without reading, for files another library opens by name (assimp's meshes).
 void CheckInputFile(const std::string& path, const std::string& what);
 
+// Whether `path` exists. Where std::filesystem would throw (a name longer than the system allows, no permission to
+// look), InputError(file, field, "cannot look up PATH: why"): a name from an input file is bad input, not a crash.
+bool PathExists(const std::string& path, const std::string& file, const std::string& field);
+
 // `path` with every symbolic link and `..` resolved (as far as it exists), absolute; empty when it cannot be.
 std::string ResolvedPath(const std::string& path);
 

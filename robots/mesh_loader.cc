@@ -66,7 +66,8 @@ void CollectMeshes(const aiScene& scene, const aiNode& node, const aiMatrix4x4& 
 }  // namespace
 
 TriangleMesh LoadMeshTriangles(const std::string& path, const Eigen::Vector3d& scale) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("file not found: " + path);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw std::runtime_error("file not found: " + path);
   Assimp::Importer importer;
   // URDF meshes are in the file's own axes: Collada's up-axis conversion would rotate them away from what ROS
   // tools (and the URDF author) see. Collada unit scales are still applied.

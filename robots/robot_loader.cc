@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/utf8.h"
 #include "robots/kinematics.h"
@@ -253,13 +254,14 @@ RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const Load
 
 RobotModel LoadRobot(const std::string& robot, const LoadOptions& options) {
   fs::path path(robot);
-  if (!fs::exists(path) && path.extension().empty() && robot.find('/') == std::string::npos) {
+  if (!PathExists(path, robot, "") && path.extension().empty() && robot.find('/') == std::string::npos) {
     const std::string dir = options.robots_dir.empty() ? BuiltinRobotsDir() : options.robots_dir;
     path = fs::path(dir) / robot;
-    if (!fs::exists(path)) throw InputError(robot, "", "no such robot (looked for " + path.string() + ")");
+    if (!PathExists(path, robot, "")) throw InputError(robot, "", "no such robot (looked for " + path.string() + ")");
   }
-  if (fs::is_directory(path)) path /= "robot.json";
-  if (!fs::exists(path)) throw InputError(path.string(), "", "no such file");
+  std::error_code error;
+  if (fs::is_directory(path, error)) path /= "robot.json";
+  if (!PathExists(path, path.string(), "")) throw InputError(path.string(), "", "no such file");
   if (path.extension() == ".urdf" || path.extension() == ".xml") return LoadUrdf(path.string(), RobotConfig{}, options);
   return Build(ReadRobotJson(path.string()), options);
 }

@@ -78,7 +78,8 @@ int PolicySpec::observation_size() const {
 
 PolicySpec LoadPolicySpec(const std::string& path) {
   fs::path file = path;
-  if (fs::is_directory(file)) file /= "policy.json";
+  std::error_code error;
+  if (fs::is_directory(file, error)) file /= "policy.json";
   return ParsePolicySpec(ReadJsonFile(file.string(), "the policy file"), file.string(), fs::absolute(file).parent_path().string());
 }
 
@@ -191,7 +192,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
   const std::string onnx = model.Required("onnx").String();
   fs::path onnx_path = onnx;
   if (onnx_path.is_relative()) onnx_path = fs::path(dir) / onnx_path;
-  if (!fs::exists(onnx_path)) model.Fail("onnx", "'" + onnx_path.string() + "' does not exist");
+  if (!PathExists(onnx_path, file, "model.onnx")) model.Fail("onnx", "'" + onnx_path.string() + "' does not exist");
   if (!IsInsideDirectory(onnx_path.string(), dir)) {
     model.Fail("onnx", "'" + onnx + "' is outside the package folder " + dir + " (a package's files stay inside it)");
   }

@@ -185,6 +185,13 @@ const std::vector<Case>& Cases() {
        "\"w\"))'",
        "policy inspect pkg", 2, "is outside the package folder"},
       {"train --jobs 0", "", "train no-such-config.json --jobs 0", 2, "no-such-config.json"},
+      // fuzz_suite found a policy name longer than a file name may be: std::filesystem threw (exit 3 in a fuzzer,
+      // "filesystem error" from the command line); kept as fuzz/corpus/suite/policy-name-too-long.json.
+      {"a policy name of 300 characters",
+       "python3 -c 'import json; json.dump({\"schema_version\": 1, \"name\": \"t\", \"robots\": [\"go1\"], "
+       "\"policies\": [\"p\" * 300], \"terrains\": [{\"type\": \"flat\"}], \"commands\": [{\"name\": \"s\", "
+       "\"segments\": [{\"start_s\": 0}]}], \"seeds\": 1}, open(\"t.json\", \"w\"))'",
+       "run t.json --out r9", 2, "t.json: policies[0]: cannot look up", "test ! -e r9/journal.jsonl"},
       // The sweep (scripts/bad_input_sweep.py) found CLI11 reading an empty value as the option's default.
       {"an empty --difficulty", "", "terrain --type flat --difficulty ''", 2, "gives an empty value"},
       {"an empty --length=", "", "terrain --type flat --length=", 2, "gives an empty value"},
