@@ -15,7 +15,7 @@
 namespace locobench::reports {
 
 std::string ResultsToJsonString(const Results& results);
-// Atomic (atomic_file.h).
+// Atomic (common/output_file.h).
 void WriteResultsJson(const Results& results, const std::string& path);
 
 // `source` names the input in error messages (a file path).
