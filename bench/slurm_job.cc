@@ -27,6 +27,11 @@ void CommonDirectives(const SlurmJob& job, std::ostringstream& s) {
   s << "#SBATCH --open-mode=append\n";
 }
 
+// An option's value, when given, must match `syntax`.
+void CheckSyntax(const std::string& value, const std::regex& syntax, const std::string& option, const std::string& why) {
+  if (!value.empty() && !std::regex_match(value, syntax)) throw InputError(option, "", "'" + value + "' " + why);
+}
+
 }  // namespace
 
 void CheckSlurmJob(const SlurmJob& job) {
@@ -37,19 +42,11 @@ void CheckSlurmJob(const SlurmJob& job) {
   CheckNoControlCharacters(job.partition, "--partition");
   CheckNoControlCharacters(job.time_limit, "--time");
   static const std::regex kPartition(R"([A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*)");
-  if (!job.partition.empty() && !std::regex_match(job.partition, kPartition)) {
-    throw InputError("--partition", "",
-                     "'" + job.partition +
-                         "' is not a Slurm partition name (letters, digits, '_', '-', '.'; "
-                         "several separated by commas)");
-  }
+  CheckSyntax(job.partition, kPartition, "--partition",
+              "is not a Slurm partition name (letters, digits, '_', '-', '.'; several separated by commas)");
   static const std::regex kTime(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2}|UNLIMITED|INFINITE)");
-  if (!job.time_limit.empty() && !std::regex_match(job.time_limit, kTime)) {
-    throw InputError("--time", "",
-                     "'" + job.time_limit +
-                         "' is not in Slurm's time format: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S, "
-                         "UNLIMITED or INFINITE");
-  }
+  CheckSyntax(job.time_limit, kTime, "--time",
+              "is not in Slurm's time format: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED or INFINITE");
 }
 
 std::string ShellQuote(const std::string& text) {
