@@ -8,6 +8,7 @@
 #include "episodes/observe.h"
 #include "episodes/randomisation.h"
 #include "episodes/spawn.h"
+#include "robots/foot_sphere.h"
 #include "sim/pd_stability.h"
 
 namespace locobench::episodes {
@@ -39,6 +40,8 @@ metrics::EpisodeRecord RecordHeader(const EpisodeSetup& setup, double control_dt
   record.gravity_mps2 = setup.world.gravity_mps2;
   record.settle_window_s = setup.settle_window_s;
   record.nominal_base_height_m = config.nominal_base_height_m;
+  for (int foot = 0; foot < 4; ++foot)
+    record.foot_radius_m[static_cast<size_t>(foot)] = robots::FootSphereRadius(model, foot);
   record.effort_limit = config.effort_limit;
   record.joint_lower.resize(model.nq());
   record.joint_upper.resize(model.nq());
@@ -155,6 +158,7 @@ void Episode::Step(const policies::Action& action) {
     sample.q_target = action.q_target;
     for (size_t foot = 0; foot < 4; ++foot) {
       sample.terrain_height_under_foot_m[foot] = GroundHeight(setup_.terrain, s.p_WF[foot].x(), s.p_WF[foot].y());
+      sample.sole_ground_height_m[foot] = SoleGroundHeight(setup_.terrain, s.p_WF[foot], record_.foot_radius_m[foot]);
     }
     sample.terrain_height_under_base_m = GroundHeight(setup_.terrain, s.p_WB.x(), s.p_WB.y());
     record_.samples.push_back(std::move(sample));

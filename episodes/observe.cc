@@ -1,6 +1,8 @@
 #include "episodes/observe.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "terrains/height_scan.h"
 #include "terrains/heightfield.h"
@@ -16,6 +18,27 @@ bool Needs(const std::vector<policies::ObsTerm>& terms, policies::ObsTerm term) 
 
 double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m) {
   return terrain ? terrain->HeightAt(x_m, y_m) : 0.0;
+}
+
+double SoleGroundHeight(const terrains::Heightfield* terrain, const Eigen::Vector3d& p_WF, double radius_m) {
+  // Contacts sink a few millimetres into the ground; a point 1 cm above the sole is still under it.
+  constexpr double kPenetrationM = 0.01;
+  const double sole_z = p_WF.z() - radius_m;
+  double highest = GroundHeight(terrain, p_WF.x(), p_WF.y());
+  if (terrain == nullptr || !(radius_m > 0.0)) return highest;
+  // A sphere over ground point p at horizontal distance d from its centre rests with its bottom at
+  // h(p) - r + sqrt(r² - d²). Points higher than the sole are beside the foot (a riser it stands against), not under
+  // it.
+  for (const double fraction : {0.25, 0.5, 0.75, 1.0}) {
+    const double d = fraction * radius_m, lift = std::sqrt(radius_m * radius_m - d * d) - radius_m;
+    for (int k = 0; k < 8; ++k) {
+      const double angle = k * (std::numbers::pi / 4.0);
+      const double rest_z =
+          GroundHeight(terrain, p_WF.x() + d * std::cos(angle), p_WF.y() + d * std::sin(angle)) + lift;
+      if (rest_z <= sole_z + kPenetrationM) highest = std::max(highest, rest_z);
+    }
+  }
+  return highest;
 }
 
 void Observe(const robots::RobotState& s, const std::vector<policies::ObsTerm>& terms,

@@ -20,5 +20,9 @@ void Observe(const robots::RobotState& state, const std::vector<policies::ObsTer
 
 // Terrain height under (x, y): 0 on flat ground.
 double GroundHeight(const terrains::Heightfield* terrain, double x_m, double y_m);
+// The terrain under the sole of a foot sphere of radius radius_m centred at p_WF: the highest z at which the sphere's
+// bottom could rest, over its centre and 32 points on rings at 1/4 … 4/4 of the radius, among those not above the sole
+// (a riser the foot stands against is beside it, not under it). GroundHeight at the centre for radius 0.
+double SoleGroundHeight(const terrains::Heightfield* terrain, const Eigen::Vector3d& p_WF, double radius_m);
 
 }  // namespace locobench::episodes

@@ -22,6 +22,10 @@ struct EpisodeSample {
   Eigen::VectorXd action;          // the policy's raw output (empty if none)
   Eigen::VectorXd q_target;        // joint targets sent to the PD [rad]
   std::array<double, 4> terrain_height_under_foot_m{0.0, 0.0, 0.0, 0.0};  // terrain z under each foot (x, y)
+  // Lowest z of the foot sphere's bottom where it rests on the terrain at its (x, y): the terrain under the sole,
+  // which stays on a tread's edge while the sphere's centre is past it (terrain_height_under_foot_m drops there).
+  // Equals terrain_height_under_foot_m on level ground and for feet without a sphere.
+  std::array<double, 4> sole_ground_height_m{0.0, 0.0, 0.0, 0.0};
   double terrain_height_under_base_m = 0.0;
   // Commanded contact probability per foot (WTW C(t)) when the policy follows a gait clock; NaN otherwise.
   std::array<double, 4> desired_contact{std::numeric_limits<double>::quiet_NaN(),
@@ -42,6 +46,7 @@ struct EpisodeRecord {
   double gravity_mps2 = kDefaultGravity_mps2;  // the world's [m/s²]
   double settle_window_s = 1.0;           // excluded after the start and after each command change
   double nominal_base_height_m = 0.0;
+  std::array<double, 4> foot_radius_m{0.0, 0.0, 0.0, 0.0};  // foot spheres (robots/foot_sphere.h); 0: none [m]
   Eigen::VectorXd effort_limit;           // [N m] (nq)
   Eigen::VectorXd joint_lower;            // [rad] (nq)
   Eigen::VectorXd joint_upper;            // [rad] (nq)

@@ -14,6 +14,7 @@
 #include "reports/replay_frames.h"
 #include "reports/replay_geometry.h"
 #include "reports/replay_viewer.h"
+#include "reports/report_tables.h"
 #include "reports/results_dir.h"
 #include "reports/summary_md.h"
 #include "reports/trace.h"
@@ -129,6 +130,38 @@ std::string MetricsTable(const EpisodeRow& row) {
   return html + "</tbody></table>\n";
 }
 
+// Whether a row is a failure to show first: scored for success and not successful.
+bool Failed(const EpisodeRow& row) {
+  if (!IsScoredForSuccess(row.status)) return false;
+  const auto it = row.metrics.find("success");
+  return row.status != EpisodeStatus::kCompleted || it == row.metrics.end() || !it->second.value ||
+         *it->second.value < 0.5;
+}
+
+// The replay the page opens on: the first fall (or divergence), else the first episode that completed without
+// success, else the hardest success (highest difficulty, then sweep value), else the first.
+int FirstReplay(const std::vector<TracedEpisode>& traced) {
+  const TracedEpisode* best = nullptr;
+  for (const bool fell : {true, false}) {
+    for (const TracedEpisode& e : traced) {
+      if (e.replay >= 0 && Failed(*e.row) && fell == (e.row->status != EpisodeStatus::kCompleted)) return e.replay;
+    }
+  }
+  for (const TracedEpisode& e : traced) {
+    if (e.replay < 0) continue;
+    if (best == nullptr ||
+        std::pair{e.row->difficulty, e.row->sweep.value} > std::pair{best->row->difficulty, best->row->sweep.value}) {
+      best = &e;
+    }
+  }
+  return best != nullptr ? best->replay : 0;
+}
+
+std::string ShortOutcome(const EpisodeRow& row) {
+  const std::string outcome = Outcome(row);
+  return outcome.substr(0, outcome.find(": "));
+}
+
 std::string Title(const EpisodeRow& row) {
   return row.robot + " / " + row.policy + " / " + row.terrain_type + " " + FormatSignificant(row.difficulty, 2) +
          " / " + row.command.name + " / seed " + std::to_string(row.seed);
@@ -162,8 +195,9 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
   const std::string suite = results.context.suite.value("name", "");
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>locobench: " + HtmlEscape(suite) +
-      "</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>" + kReportStyle +
-      "</style>\n</head>\n<body>\n<nav><a href=\"#summary\">summary</a><a href=\"#sweeps\">sweeps</a>"
+      "</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>" + kReportStyle + kReportTablesStyle +
+      "</style>\n</head>\n<body data-compact-columns=\"" + std::to_string(kCompactColumns) +
+      "\">\n<nav><a href=\"#summary\">summary</a><a href=\"#sweeps\">sweeps</a>"
       "<a href=\"#replay-section\">3D replay</a><a href=\"#episodes\">traced episodes</a></nav>\n";
   html += "<section id=\"summary\">\n" + MarkdownToHtml(SummaryMarkdown(results)) + "</section>\n";
 
@@ -179,10 +213,13 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
 
   html += "<section id=\"replay-section\">\n<h2>3D replay</h2>\n";
   if (has_replays) {
-    html += "<div id=\"replay\" data-ready=\"0\">\n<div class=\"controls\"><select id=\"replay-episode\">";
+    const int first = FirstReplay(traced);
+    html += "<div id=\"replay\" data-ready=\"0\" data-first=\"" + std::to_string(first) +
+            "\">\n<div class=\"controls\"><select id=\"replay-episode\">";
     for (const TracedEpisode& e : traced) {
       if (e.replay >= 0) {
-        html += "<option value=\"" + std::to_string(e.replay) + "\">" + HtmlEscape(e.row->id) + "</option>";
+        html += "<option value=\"" + std::to_string(e.replay) + "\"" + (e.replay == first ? " selected" : "") + ">" +
+                HtmlEscape(e.row->id + " (" + ShortOutcome(*e.row) + ")") + "</option>";
       }
     }
     html +=
@@ -199,18 +236,23 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
 
   html += "<section id=\"episodes\">\n<h2>Traced episodes</h2>\n";
   if (!traced.empty()) {
-    html += "<table><thead><tr><th>episode</th><th>status</th><th>message</th></tr></thead><tbody>\n";
+    html +=
+        "<table class=\"episode-list\"><thead><tr><th>robot</th><th>policy</th><th>terrain</th>"
+        "<th class=\"num\">difficulty</th><th>command</th><th class=\"num\">seed</th><th>outcome</th></tr></thead>"
+        "<tbody>\n";
     for (const TracedEpisode& e : traced) {
-      html += "<tr><td><a href=\"#" + ElementId(*e.row) + "\">" + HtmlEscape(e.row->id) + "</a></td><td>" +
-              std::string(ToString(e.row->status)) + "</td><td>" + HtmlEscape(e.row->message) + "</td></tr>\n";
+      const EpisodeRow& row = *e.row;
+      html += "<tr><td>" + HtmlEscape(row.robot) + "</td><td>" + HtmlEscape(row.policy) + "</td><td>" +
+              HtmlEscape(row.terrain_type) + "</td><td class=\"num\">" + FormatSignificant(row.difficulty, 2) +
+              "</td><td>" + HtmlEscape(row.command.name) + "</td><td class=\"num\">" + std::to_string(row.seed) +
+              "</td><td><a href=\"#" + ElementId(row) + "\">" + HtmlEscape(Outcome(row)) + "</a></td></tr>\n";
     }
     html += "</tbody></table>\n";
   }
   for (const TracedEpisode& e : traced) {
     const EpisodeRow& row = *e.row;
     html += "<article class=\"episode\" id=\"" + ElementId(row) + "\">\n<h3>" + HtmlEscape(Title(row)) + "</h3>\n";
-    html += "<p><code>" + HtmlEscape(row.id) + "</code>: " + std::string(ToString(row.status)) +
-            (row.message.empty() ? "" : " (" + HtmlEscape(row.message) + ")") + "; trace <a href=\"" +
+    html += "<p><code>" + HtmlEscape(row.id) + "</code>: " + HtmlEscape(Outcome(row)) + "; trace <a href=\"" +
             HtmlEscape(row.trace) + "\">" + HtmlEscape(row.trace) + "</a></p>\n";
     if (e.replay >= 0) {
       html += "<p><button type=\"button\" data-replay=\"" + std::to_string(e.replay) +
@@ -231,6 +273,7 @@ std::string HtmlReport(const Results& results, const std::string& dir, const Rep
     if (orbit) html += "<script>" + *orbit + "</script>\n";
     html += std::string("<script>") + kReplayViewerScript + "</script>\n";
   }
+  html += std::string("<script>") + kReportTablesScript + "</script>\n";
   return html + "</body>\n</html>\n";
 }
 

@@ -220,6 +220,21 @@ void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line) {
   }
 }
 
+namespace {
+
+constexpr int kLegendSample = 28, kLegendPad = 7;
+
+// A legend entry's sample line (or marker) starting at `sample_left`, its label after it.
+void DrawLegendEntry(cv::Mat& img, const cv::Rect& clip, const LegendEntry& e, cv::Point sample_left) {
+  const cv::Point2d a(sample_left.x, sample_left.y), b(sample_left.x + kLegendSample, sample_left.y);
+  if (e.line != LineStyle::kNone) Polyline(img, clip, {a, b}, e.color, e.thickness, e.line);
+  if (e.markers)
+    cv::circle(img, Sub((a + b) * 0.5), static_cast<int>(4 * kSub), e.color, cv::FILLED, cv::LINE_AA, kShift);
+  PutText(img, e.label, {sample_left.x + kLegendSample + kLegendPad, sample_left.y + 5}, kTickScale, kBlack);
+}
+
+}  // namespace
+
 void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries,
                 const std::vector<cv::Point2d>& avoid) {
   if (entries.empty()) return;
@@ -227,7 +242,7 @@ void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& 
   for (const LegendEntry& e : entries) {
     width = std::max(width, cv::getTextSize(e.label, kFont, kTickScale, 1, &baseline).width);
   }
-  constexpr int kRow = 18, kSample = 28, kPad = 7, kInset = 6;
+  constexpr int kRow = 18, kSample = kLegendSample, kPad = kLegendPad, kInset = 6;
   const int box_w = width + kSample + 3 * kPad, box_h = static_cast<int>(entries.size()) * kRow + kPad;
   const cv::Rect& p = axes.plot_px;
   const int left = p.x + kInset, right = p.x + p.width - box_w - kInset, centre_x = p.x + (p.width - box_w) / 2;
@@ -249,12 +264,17 @@ void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& 
   cv::rectangle(img, box, kWhite, cv::FILLED);
   cv::rectangle(img, box, kGray, 1);
   for (size_t i = 0; i < entries.size(); ++i) {
-    const LegendEntry& e = entries[i];
-    const int y = box.y + kPad + static_cast<int>(i) * kRow + kRow / 2 - 2;
-    const cv::Point2d a(box.x + kPad, y), b(box.x + kPad + kSample, y);
-    if (e.line != LineStyle::kNone) Polyline(img, box, {a, b}, e.color, e.thickness, e.line);
-    if (e.markers) cv::circle(img, Sub((a + b) * 0.5), static_cast<int>(4 * kSub), e.color, cv::FILLED, cv::LINE_AA, kShift);
-    PutText(img, e.label, {box.x + 2 * kPad + kSample, y + 5}, kTickScale, kBlack);
+    DrawLegendEntry(img, box, entries[i], {box.x + kPad, box.y + kPad + static_cast<int>(i) * kRow + kRow / 2 - 2});
+  }
+}
+
+void DrawLegendRow(cv::Mat& img, cv::Point left_centre, const std::vector<LegendEntry>& entries) {
+  constexpr int kGap = 26;
+  const cv::Rect all(0, 0, img.cols, img.rows);
+  int x = left_centre.x, baseline = 0;
+  for (const LegendEntry& e : entries) {
+    DrawLegendEntry(img, all, e, {x, left_centre.y});
+    x += kLegendSample + kLegendPad + cv::getTextSize(e.label, kFont, kTickScale, 1, &baseline).width + kGap;
   }
 }
 

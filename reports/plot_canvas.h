@@ -92,6 +92,9 @@ void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line);
 void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries,
                 const std::vector<cv::Point2d>& avoid = {});
 
+// Legend entries side by side in one row starting at `left_centre` (a figure's legend outside its panels).
+void DrawLegendRow(cv::Mat& img, cv::Point left_centre, const std::vector<LegendEntry>& entries);
+
 // Axes + series + hlines + legend of a panel in `area`.
 Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel);
 

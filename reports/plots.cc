@@ -104,39 +104,116 @@ void PlotVelocityTracking(const Trace& trace, const std::string& title, const st
   plot::WritePng(img, png_path);
 }
 
-void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path) {
+namespace {
+
+// The terrain a foot stands on: under its sole where the trace has it, else under the foot frame (older traces).
+std::string FootGroundColumn(const Trace& trace, const std::string& foot) {
+  return trace.Has(foot + "_sole_ground_m") ? foot + "_sole_ground_m" : foot + "_terrain_m";
+}
+std::string FootHeightColumn(const Trace& trace, const std::string& foot) {
+  return trace.Has(foot + "_sole_z_m") ? foot + "_sole_z_m" : foot + "_z_m";
+}
+
+// Samples of `t` inside [lo, hi] (indices), one more on each side so lines reach the edges.
+std::pair<size_t, size_t> SampleSpan(const std::vector<double>& t, double lo, double hi) {
+  size_t first = 0, last = t.size();
+  while (first < t.size() && t[first] < lo) ++first;
+  while (last > first && t[last - 1] > hi) --last;
+  return {first > 0 ? first - 1 : 0, std::min(t.size(), last + 1)};
+}
+
+std::vector<double> Slice(const std::vector<double>& v, std::pair<size_t, size_t> span) {
+  return {v.begin() + static_cast<std::ptrdiff_t>(span.first), v.begin() + static_cast<std::ptrdiff_t>(span.second)};
+}
+
+}  // namespace
+
+std::pair<double, double> DefaultFootPlotWindow(const Trace& trace) {
+  constexpr double kRiserM = 0.02, kBeforeS = 1.0, kAfterS = 1.5, kSettleS = 1.0;
+  const std::vector<double> t = trace.Column("time_s");
+  if (t.empty()) return {0.0, 0.0};
+  const double t0 = t.front(), t1 = t.back();
+  double riser_s = INFINITY;
+  for (std::string_view f : metrics::kFootNames) {
+    const std::vector<double> ground = trace.Column(FootGroundColumn(trace, std::string(f)));
+    for (size_t i = 1; i < ground.size() && t[i] < riser_s; ++i) {
+      if (std::abs(ground[i] - ground.front()) > kRiserM) riser_s = t[i];
+    }
+  }
+  double lo = std::isfinite(riser_s) ? riser_s - kBeforeS : t0 + kSettleS;
+  lo = std::clamp(lo, t0, t1);
+  const double hi = std::min(t1, lo + kBeforeS + kAfterS);
+  if (hi - lo < 0.5 * (kBeforeS + kAfterS)) return {std::max(t0, hi - (kBeforeS + kAfterS)), hi};
+  return {lo, hi};
+}
+
+void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path,
+                     const FootPlotOptions& options) {
   std::vector<std::string> needed{"time_s"};
   for (std::string_view f : metrics::kFootNames) {
     needed.push_back(std::string(f) + "_z_m");
     needed.push_back(std::string(f) + "_terrain_m");
   }
   RequireColumns(trace, needed, png_path);
-  constexpr int kPanelWidth = 620, kPanelHeight = 330;
-  cv::Mat img = BlankFigure(2 * kPanelWidth, kFigureTitleHeight + 2 * kPanelHeight, title);
+  const std::pair<double, double> window = options.window_s ? *options.window_s : DefaultFootPlotWindow(trace);
+  if (!(window.second > window.first)) {
+    throw InputError(png_path, "window_s", "the window must be an interval of positive length");
+  }
+  constexpr int kWholeWidth = 840, kWindowWidth = 560, kRowHeight = 250, kLegendHeight = 30;
+  constexpr int kTop = kFigureTitleHeight + kLegendHeight;
+  cv::Mat img = BlankFigure(kWholeWidth + kWindowWidth, kTop + 4 * kRowHeight, title);
   const std::vector<double> t = trace.Column("time_s");
   const cv::Scalar kStanceShade(238, 226, 214);  // light blue-gray
+  const cv::Scalar kEndColor(0, 0, 200);         // red
+  const bool sole = trace.Has("FL_sole_z_m");
+  std::vector<plot::LegendEntry> legend{
+      {sole ? "terrain under the sole" : "terrain under the foot", plot::kGray, LineStyle::kSolid, false, 2},
+      {sole ? "sole (foot sphere bottom)" : "foot frame z", plot::PaletteColor(0), LineStyle::kSolid, false, 2}};
+  const bool has_force = trace.Has("FL_force_N");
+  if (has_force) legend.push_back({"stance (contact > 1 N)", kStanceShade, LineStyle::kSolid, false, 10});
+  if (options.end_time_s) legend.push_back({options.end_label, kEndColor, LineStyle::kSolid, false, 2});
+  legend.push_back(
+      {"window on the right: " + FormatSignificant(window.first, 3) + "-" + FormatSignificant(window.second, 3) + " s",
+       plot::kBlack, LineStyle::kDashed, false, 1});
+  plot::DrawLegendRow(img, {70, kFigureTitleHeight + kLegendHeight / 2}, legend);
+
   for (int f = 0; f < 4; ++f) {
     const std::string foot(metrics::kFootNames[static_cast<size_t>(f)]);
-    Panel p;
-    p.title = foot + " foot";
-    p.x_label = "time [s]";
-    p.y_label = "height [m]";
-    p.series.push_back(Line("terrain under foot", t, trace.Column(foot + "_terrain_m"), plot::kGray,
-                            LineStyle::kSolid, 2));
-    p.series.push_back(Line("foot z", t, trace.Column(foot + "_z_m"), plot::PaletteColor(0), LineStyle::kSolid, 2));
-    if (trace.Has(foot + "_force_N")) {
-      const std::vector<double> force = trace.Column(foot + "_force_N");
-      p.underlay = [t, force, kStanceShade](cv::Mat& m, const Axes& a) {
+    const std::vector<double> ground = trace.Column(FootGroundColumn(trace, foot));
+    const std::vector<double> height = trace.Column(FootHeightColumn(trace, foot));
+    const std::vector<double> force = has_force ? trace.Column(foot + "_force_N") : std::vector<double>{};
+    for (int part = 0; part < 2; ++part) {
+      const bool whole = part == 0;
+      const std::pair<size_t, size_t> span =
+          whole ? std::pair<size_t, size_t>{0, t.size()} : SampleSpan(t, window.first, window.second);
+      const std::vector<double> ts = Slice(t, span);
+      Panel p;
+      p.title = foot + (whole ? " foot, whole episode" : " foot, window");
+      p.x_label = "time [s]";
+      p.y_label = "height [m]";
+      p.legend = false;
+      if (!whole) p.x_range = plot::Range{window.first, window.second};
+      p.series.push_back(Line("", ts, Slice(ground, span), plot::kGray, LineStyle::kSolid, 2));
+      p.series.push_back(Line("", ts, Slice(height, span), plot::PaletteColor(0), LineStyle::kSolid, 2));
+      const std::vector<double> fs = has_force ? Slice(force, span) : std::vector<double>{};
+      const std::optional<double> end = options.end_time_s;
+      p.underlay = [ts, fs, kStanceShade, end, kEndColor, whole, window](cv::Mat& m, const Axes& a) {
         // One band per sample in contact, reaching to the next sample time.
-        for (size_t i = 0; i + 1 < t.size(); ++i) {
-          if (force[i] > metrics::kContactForceThresholdN) plot::ShadeXSpan(m, a, t[i], t[i + 1], kStanceShade);
+        for (size_t i = 0; i + 1 < fs.size(); ++i) {
+          if (fs[i] > metrics::kContactForceThresholdN) plot::ShadeXSpan(m, a, ts[i], ts[i + 1], kStanceShade);
+        }
+        if (whole) {
+          plot::DrawVLine(m, a, window.first, plot::kBlack);
+          plot::DrawVLine(m, a, window.second, plot::kBlack);
+        }
+        if (end && *end >= a.x0 && *end <= a.x1) {
+          const cv::Point2d top = a.ToPixel(*end, a.y1), bottom = a.ToPixel(*end, a.y0);
+          cv::line(m, top, bottom, kEndColor, 2, cv::LINE_AA);
         }
       };
-      p.extra_legend.push_back({"stance (contact > 1 N)", kStanceShade, LineStyle::kSolid, false, 10});
+      const int x = whole ? 0 : kWholeWidth;
+      plot::DrawPanel(img, cv::Rect(x, kTop + f * kRowHeight, whole ? kWholeWidth : kWindowWidth, kRowHeight), p);
     }
-    plot::DrawPanel(img, cv::Rect((f % 2) * kPanelWidth, kFigureTitleHeight + (f / 2) * kPanelHeight, kPanelWidth,
-                                  kPanelHeight),
-                    p);
   }
   plot::WritePng(img, png_path);
 }

@@ -6,7 +6,9 @@
 // the figure needs (a trace without the columns, no aggregates for the terrain type).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reports/height_grid.h"
@@ -19,9 +21,21 @@ namespace locobench::reports {
 // Command changes are marked with vertical lines.
 void PlotVelocityTracking(const Trace& trace, const std::string& title, const std::string& png_path);
 
-// Foot height over time, one panel per foot (FL, FR, RL, RR): the foot frame's world z and the terrain height under
-// the foot, with stance (contact force > 1 N) shaded (the seed's Fig. 7).
-void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path);
+// Foot heights, one row per foot (FL, FR, RL, RR): the whole episode on the left and a window of a few gait cycles
+// on the right (the seed's Fig. 7). Each panel draws the sole height (the foot sphere's bottom, F_sole_z_m, so that
+// stance sits on the ground) and the terrain under the sole (F_sole_ground_m, with no drop at tread edges), with
+// stance (contact force > 1 N) shaded; traces without those columns draw F_z_m and F_terrain_m. The legend is a row
+// above the panels; dashed lines mark the window on the whole-episode panels; the episode's end (a fall) is a red line.
+struct FootPlotOptions {
+  std::optional<std::pair<double, double>> window_s;  // [start, end] of the window; empty: DefaultFootPlotWindow
+  std::optional<double> end_time_s;                   // marked when set (a fall, a divergence)
+  std::string end_label;                              // its legend text, e.g. "fell at 7.30 s: FL_thigh touched …"
+};
+void PlotFootHeights(const Trace& trace, const std::string& title, const std::string& png_path,
+                     const FootPlotOptions& options = {});
+// 2.5 s around the first riser: from 1 s before the terrain under any foot first differs from its start by more
+// than 2 cm; on level ground, from 1 s after the start (the settle window). Clamped to the episode.
+std::pair<double, double> DefaultFootPlotWindow(const Trace& trace);
 
 // Success rate vs difficulty with 95 % Wilson interval bars, one curve per robot × policy, for one terrain type and
 // command (empty command: every command, each its own curve). The 50 % level is drawn; thresholds, when given,

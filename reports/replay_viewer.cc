@@ -9,7 +9,6 @@ nav a { margin-right: 16px; }
 section, article, #replay { scroll-margin-top: 48px; }  /* clear of the sticky nav when scrolled to */
 table { border-collapse: collapse; margin: 8px 0 16px; font-size: 13px; }
 th, td { border: 1px solid #ccc; padding: 3px 6px; text-align: left; vertical-align: top; white-space: nowrap; }
-#summary { overflow-x: auto; }
 th { background: #f2f2f2; }
 td.num, th.num { text-align: right; }
 code { font-size: 12px; }
@@ -261,7 +260,8 @@ const char kReplayViewerScript[] = R"js(
     });
   });
   window.locobenchReplay = { show: showOrFail, setFrame: setFrame };
-  showOrFail(0).then(function () { if (!view.dataset.error) view.dataset.ready = '1'; });
+  // The page opens on the episode it chose (html_report.cc: a failure, else the hardest success).
+  showOrFail(+(view.dataset.first || 0)).then(function () { if (!view.dataset.error) view.dataset.ready = '1'; });
 })();
 )js";
 

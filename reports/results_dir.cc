@@ -67,12 +67,22 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
   const std::string sweep =
       row->sweep.empty() ? "" : " / " + row->sweep.parameter + " " + FormatSignificant(row->sweep.value, 3);
   const std::string title = row->robot + " / " + row->policy + " / " + row->terrain_type + " " + difficulty + sweep +
-                            " / " + row->command.name + " / seed " + std::to_string(row->seed) + " (" +
-                            std::string(ToString(row->status)) + ")";
-  if (options.velocity_plot) PlotVelocityTracking(trace, title, dir + "/" + VelocityPlotRelativePath(row->id));
-  if (options.foot_plot) PlotFootHeights(trace, title, dir + "/" + FootPlotRelativePath(row->id));
+                            " / " + row->command.name + " / seed " + std::to_string(row->seed);
+  const std::string outcome = Outcome(*row);
+  // Titles leave out the detail ("fell at 7.30 s", not what touched): the foot plot's legend names it.
+  const std::string full_title = title + " (" + outcome.substr(0, outcome.find(": ")) + ")";
+  if (options.velocity_plot) PlotVelocityTracking(trace, full_title, dir + "/" + VelocityPlotRelativePath(row->id));
+  if (options.foot_plot) {
+    FootPlotOptions foot;
+    foot.window_s = options.foot_plot_window_s;
+    if (row->status != EpisodeStatus::kCompleted && std::isfinite(record.termination_time_s)) {
+      foot.end_time_s = record.termination_time_s;
+      foot.end_label = outcome;
+    }
+    PlotFootHeights(trace, full_title, dir + "/" + FootPlotRelativePath(row->id), foot);
+  }
   if (terrain && options.terrain_plot) {
-    PlotTerrainTopView(*terrain, trace, title, dir + "/" + TerrainPlotRelativePath(row->id));
+    PlotTerrainTopView(*terrain, trace, full_title, dir + "/" + TerrainPlotRelativePath(row->id));
   }
 }
 

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "metrics/episode_record.h"
 #include "reports/height_grid.h"
@@ -51,6 +52,7 @@ struct EpisodeArtifactOptions {
   bool velocity_plot = true;
   bool foot_plot = true;
   bool terrain_plot = true;  // drawn only when a height grid is given
+  std::optional<std::pair<double, double>> foot_plot_window_s;  // the foot plot's window; empty: its default
 };
 
 // For one episode the suite marks: writes its trace and the plots the options ask for under dir, and sets row->trace

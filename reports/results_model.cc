@@ -1,5 +1,7 @@
 #include "reports/results_model.h"
 
+#include <cstdio>
+
 #include "metrics/falls.h"
 
 namespace locobench::reports {
@@ -12,6 +14,38 @@ std::string_view ToString(EpisodeStatus status) {
       return "left_terrain";
     case EpisodeStatus::kDiverged: return "diverged";
     case EpisodeStatus::kError: return "error";
+  }
+  return "error";
+}
+
+std::string Outcome(const EpisodeRow& row) {
+  const auto metric = [&row](const char* name) -> std::optional<double> {
+    const auto it = row.metrics.find(name);
+    return it == row.metrics.end() ? std::nullopt : it->second.value;
+  };
+  const auto seconds = [](std::optional<double> t) {
+    char text[32];
+    std::snprintf(text, sizeof text, " at %.2f s", t.value_or(0.0));
+    return t ? std::string(text) : std::string();
+  };
+  const std::string detail = row.message.empty() ? "" : ": " + row.message;
+  switch (row.status) {
+    case EpisodeStatus::kCompleted: {
+      const std::optional<double> success = metric("success"), progress = metric("progress_ratio");
+      if (!success) return "completed";
+      if (*success > 0.5) return "completed, successful";
+      char text[64];
+      std::snprintf(text, sizeof text, " (progress %.2f)", progress.value_or(0.0));
+      return std::string("completed, not successful") + (progress ? text : "");
+    }
+    case EpisodeStatus::kFell:
+      return "fell" + seconds(metric("time_to_fall_s")) + detail;
+    case EpisodeStatus::kLeftTerrain:
+      return "left the terrain" + detail;
+    case EpisodeStatus::kDiverged:
+      return "diverged" + detail;
+    case EpisodeStatus::kError:
+      return "error" + detail;
   }
   return "error";
 }

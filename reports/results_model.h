@@ -109,6 +109,10 @@ struct EpisodeRow {
   std::optional<double> unstable_pd_gains_ratio;
 };
 
+// The episode's outcome in words, status and success together: "completed, successful", "completed, not successful
+// (progress 0.66)", "fell at 7.30 s: FL_thigh touched the ground", "left the terrain at …", "diverged …", "error: …".
+std::string Outcome(const EpisodeRow& row);
+
 // Cell of the aggregate table: one robot × policy × terrain type × difficulty × sweep point × command name.
 struct AggregateKey {
   std::string robot;

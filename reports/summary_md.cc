@@ -27,6 +27,8 @@ std::string SuccessCell(const metrics::SuccessRate& r) {
   return buf;
 }
 
+// The "ended early" column: episodes that stopped before their time, by status; "none" when every one ran to the
+// end (whether they reached the goal is the success column's).
 std::string StatusCell(const AggregateRow& a) {
   std::string out;
   for (const char* s : {"fell", "left_terrain", "diverged", "error"}) {
@@ -35,7 +37,7 @@ std::string StatusCell(const AggregateRow& a) {
     if (!out.empty()) out += ", ";
     out += std::string(s) + " " + std::to_string(it->second);
   }
-  return out.empty() ? "all completed" : out;
+  return out.empty() ? "none" : out;
 }
 
 // A `|` inside a cell would split the Markdown table.
@@ -101,7 +103,7 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   const bool sweeps = std::any_of(results.aggregates.begin(), results.aggregates.end(),
                                   [](const AggregateRow& a) { return !a.key.sweep.empty(); });
   md += "## Aggregates\n\n| robot | policy | terrain | difficulty | " + std::string(sweeps ? "sweep | " : "") +
-        "command | n | statuses | success |";
+        "command | n | ended early | success |";
   for (const std::string& m : options.metric_columns) md += ' ' + m + " |";
   md += "\n|---|---|---|---:|" + std::string(sweeps ? "---|" : "") + "---|---:|---|---|";
   for (size_t i = 0; i < options.metric_columns.size(); ++i) md += "---|";

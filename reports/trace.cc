@@ -38,7 +38,8 @@ Trace MakeTrace(const metrics::EpisodeRecord& record) {
                "terrain_under_base_m"};
   for (std::string_view foot : metrics::kFootNames) {
     const std::string f(foot);
-    for (const char* suffix : {"_x_m", "_y_m", "_z_m", "_terrain_m", "_force_N", "_desired_contact"}) {
+    for (const char* suffix :
+         {"_x_m", "_y_m", "_z_m", "_terrain_m", "_force_N", "_desired_contact", "_sole_z_m", "_sole_ground_m"}) {
       t.columns.push_back(f + suffix);
     }
   }
@@ -79,7 +80,8 @@ Trace MakeTrace(const metrics::EpisodeRecord& record) {
                             s.terrain_height_under_base_m};
     for (size_t f = 0; f < 4; ++f) {
       row.insert(row.end(), {s.state.p_WF[f].x(), s.state.p_WF[f].y(), s.state.p_WF[f].z(),
-                             s.terrain_height_under_foot_m[f], s.state.foot_normal_force_N[f], s.desired_contact[f]});
+                             s.terrain_height_under_foot_m[f], s.state.foot_normal_force_N[f], s.desired_contact[f],
+                             s.state.p_WF[f].z() - record.foot_radius_m[f], s.sole_ground_height_m[f]});
     }
     for (Eigen::Index j = 0; j < nq; ++j) row.insert(row.end(), {at(s.state.q, j), at(s.state.qd, j), at(s.state.tau, j)});
     t.rows.push_back(std::move(row));

@@ -6,7 +6,9 @@
 //   vx_mps, vy_mps, yaw_rate_radps                                   measured base velocity in Y, yaw rate
 //   p_WB_x_m, p_WB_y_m, p_WB_z_m, roll_rad, pitch_rad, yaw_rad, terrain_under_base_m
 //   per foot F in FL, FR, RL, RR: F_x_m, F_y_m, F_z_m (foot frame in W), F_terrain_m (terrain z under the foot),
-//     F_force_N (normal contact force), F_desired_contact (blank without a gait)
+//     F_force_N (normal contact force), F_desired_contact (blank without a gait), F_sole_z_m (bottom of the foot
+//     sphere: F_z_m minus its radius), F_sole_ground_m (terrain under the sole: where the sphere's bottom rests, on
+//     a tread's edge while the centre is past it; EpisodeSample::sole_ground_height_m)
 //   per joint J (EpisodeRecord::joint_names, else j0, j1, …): J_q_rad, J_qd_radps, J_tau_nm
 // CSV: one header line, then one line per control step; numbers as the shortest text of the nearest float (about 7
 // significant digits; metrics are computed from the full-precision record, never from a trace); a non-finite value

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robots/foot_sphere.h"
 #include "robots/kinematics.h"
 
 namespace locobench::policies::builtin {
@@ -10,14 +11,7 @@ namespace locobench::policies::builtin {
 Quadruped::Quadruped(const robots::RobotModel& model) : model_(&model) {
   for (int i = 0; i < kNumFeet; ++i) legs_[static_cast<size_t>(i)] = ExtractLegGeometry(model, i);
   mass_kg_ = model.total_mass_kg();
-  // The foot sphere: a sphere collision on the foot frame's link, centred on the frame.
-  const robots::Frame& frame = model.frames()[static_cast<size_t>(model.foot_frame(0))];
-  for (const robots::Geometry& g : model.links()[static_cast<size_t>(frame.link)].collisions) {
-    if (g.kind == robots::Geometry::Kind::kSphere &&
-        (g.X_LG.translation() - frame.X_LF.translation()).norm() < 1e-6) {
-      foot_radius_m_ = g.radius_m;
-    }
-  }
+  foot_radius_m_ = robots::FootSphereRadius(model, 0);
   for (int i = 0; i < kNumFeet; ++i) {
     default_p_BF_B_[static_cast<size_t>(i)] = LegForwardKinematics(leg(i), LegAngles(model.config().default_q, i));
   }

@@ -226,6 +226,29 @@ TEST(SuiteTest, SeedsMayBeACount) {
   EXPECT_EQ(SuiteError(doc), "suite.json: seeds: must be an integer in [1, 1e+06], got 0");
 }
 
+// "plots" is a list of figures, or an object with the figures and the foot plot's window.
+TEST(SuiteTest, PlotsMayGiveTheFootPlotWindow) {
+  json doc = SmallSuite();
+  doc["plots"] = {{"figures", {"feet"}}, {"window_s", {2.0, 4.5}}};
+  const Suite suite = ParseSuite(doc, "suite.json");
+  EXPECT_FALSE(suite.artifacts.velocity_plot);
+  EXPECT_TRUE(suite.artifacts.foot_plot);
+  EXPECT_FALSE(suite.artifacts.terrain_plot);
+  ASSERT_TRUE(suite.artifacts.foot_plot_window_s.has_value());
+  EXPECT_EQ(*suite.artifacts.foot_plot_window_s, (std::pair{2.0, 4.5}));
+  EXPECT_EQ(suite.resolved["plots"], doc["plots"]);
+  // Without figures, every figure; without a window, the default one.
+  doc["plots"] = {{"window_s", {1.0, 2.0}}};
+  EXPECT_TRUE(ParseSuite(doc, "suite.json").artifacts.velocity_plot);
+  EXPECT_FALSE(ParseSuite(SmallSuite(), "suite.json").artifacts.foot_plot_window_s.has_value());
+  doc["plots"] = {{"window_s", {3.0, 2.0}}};
+  EXPECT_EQ(SuiteError(doc), "suite.json: plots.window_s: must be [start, end] with end > start");
+  doc["plots"] = {{"figures", {"feet", "map"}}};
+  EXPECT_EQ(SuiteError(doc), "suite.json: plots.figures[1]: must be \"velocity\", \"feet\" or \"terrain\"");
+  doc["plots"] = {{"window", {1.0, 2.0}}};
+  EXPECT_EQ(SuiteError(doc).rfind("suite.json: plots.window: unknown field", 0), 0u) << SuiteError(doc);
+}
+
 // The resolved suite in results.json has every section with its defaults filled in.
 TEST(SuiteTest, TheResolvedSuiteHasEverySection) {
   const Suite suite = ParseSuite(SmallSuite(), "suite.json");

@@ -8,6 +8,11 @@ directory, opens its report.html from disk (file://) and checks what a person wo
     (the camera looks at the base);
   - moving the time slider with the keyboard moves the robot: the pose the page exposes (data-base-pose) changes,
     the base has walked, and the screenshot changes; play advances the frame.
+A second suite (two robots, two policies, level ground and stairs, two seeds) checks the page's tables and choices:
+  - at 1400 px the page has no horizontal scroll, and neither has any table of its first section (the summary);
+  - a click on a header sorts the rows by that column, both ways; choosing a robot, or typing a filter, hides the
+    other rows; the wide aggregates table opens compact and shows every column on demand;
+  - the replay opens on the episode that fell, and the episode list words every outcome.
 Exit 0 pass, 1 fail, 77 skipped (no browser here; fails instead when LOCOBENCH_REQUIRE_BROWSER=1, as in CI).
 """
 import argparse
@@ -59,6 +64,20 @@ SUITE = {
     "traces": "first_seed",
 }
 
+# Ask1's level-ground seed policy falls on 0.19 m stairs (docs/training.md); builtin:trot climbs 0.05 m ones.
+TABLE_SUITE = {
+    "schema_version": 1,
+    "name": "browser_tables",
+    "robots": ["go1", "ask1"],
+    "policies": ["builtin:trot", {"name": "ask1-seed", "robots": ["ask1"]}],
+    "terrains": [{"type": "flat"}, {"type": "stairs_straight", "difficulties": [0.0, 0.8]}],
+    "commands": [{"name": "forward", "vx_mps": 0.4}],
+    "seeds": [0, 1],
+    "episode_length_s": 4,
+    "gait": {"frequency_hz": 2.5, "swing_height_m": 0.1},
+    "traces": "first_seed",
+}
+
 
 def robot_pixels(image, box):
     """Pixels of the robot's colour (orange: red well above green and blue; terrain and sky never are) in box."""
@@ -82,6 +101,68 @@ def terrain_pixels(image):
 def changed_fraction(a, b):
     changed = sum(1 for p, q in zip(a.getdata(), b.getdata()) if max(abs(x - y) for x, y in zip(p, q)) > 24)
     return changed / (a.width * a.height)
+
+
+def column_texts(driver, table, column):
+    """The text of one column in the table's visible rows, top to bottom."""
+    return driver.execute_script(
+        "return Array.from(arguments[0].tBodies[0].rows).filter(r => r.style.display !== 'none')"
+        ".map(r => r.cells[arguments[1]].textContent.trim());", table, column)
+
+
+def check_tables(driver, report, check):
+    driver.set_window_size(1400, 1000)
+    driver.get("file://" + report)
+    WebDriverWait(driver, 120).until(lambda d: d.execute_script(
+        "const v = document.getElementById('replay'); return !!v && (v.dataset.ready === '1' || !!v.dataset.error);"))
+    inner = driver.execute_script("return window.innerWidth;")
+    page = driver.execute_script("return document.documentElement.scrollWidth;")
+    check(page <= inner, f"no horizontal scroll at 1400 px (page {page} px, window {inner} px)")
+    boxes = driver.execute_script(
+        "return Array.from(document.querySelectorAll('#summary .table-box')).map(b => [b.scrollWidth, b.clientWidth]);")
+    check(boxes and all(w <= c for w, c in boxes), f"every summary table fits its section: {boxes}")
+
+    table = driver.find_element(By.CSS_SELECTOR, "#summary table")
+    check(table.get_attribute("data-sortable") == "1", "the aggregates table is sortable")
+    headers = [th.text.strip().rstrip(" ▲▼") for th in table.find_elements(By.CSS_SELECTOR, "thead th")]
+    difficulty = headers.index("difficulty")
+    header = table.find_elements(By.CSS_SELECTOR, "thead th")[difficulty]
+    header.click()
+    up = [float(t.split()[0]) for t in column_texts(driver, table, difficulty)]
+    check(up == sorted(up) and up[0] < up[-1], f"a click sorts by difficulty, ascending: {up}")
+    header.click()
+    down = [float(t.split()[0]) for t in column_texts(driver, table, difficulty)]
+    check(down == sorted(up, reverse=True), f"a second click sorts descending: {down}")
+
+    robots = column_texts(driver, table, headers.index("robot"))
+    choice = table.find_element(By.XPATH, "preceding::select[@data-filter-column='robot'][1]")
+    choice.send_keys("ask1")
+    shown = column_texts(driver, table, headers.index("robot"))
+    check(shown and set(shown) == {"ask1"} and len(shown) < len(robots),
+          f"choosing robot ask1 leaves only its rows ({len(shown)} of {len(robots)})")
+    text = table.find_element(By.XPATH, "preceding::input[@data-filter-text][1]")
+    text.send_keys("ask1-seed")
+    policies = column_texts(driver, table, headers.index("policy"))
+    check(policies and set(policies) == {"ask1-seed"}, f"the text filter keeps rows that contain it: {set(policies)}")
+
+    hidden = driver.execute_script(
+        "return Array.from(arguments[0].tHead.rows[0].cells).filter(c => c.style.display === 'none').length;", table)
+    check(len(headers) > 10 and hidden > 0, f"the {len(headers)}-column table opens compact ({hidden} hidden)")
+    button = table.find_element(By.XPATH, "preceding::button[@data-columns][1]")
+    button.click()
+    hidden = driver.execute_script(
+        "return Array.from(arguments[0].tHead.rows[0].cells).filter(c => c.style.display === 'none').length;", table)
+    check(hidden == 0 and button.get_attribute("data-columns") == "all", "one click shows every column")
+
+    view = driver.find_element(By.ID, "replay")
+    opened = driver.execute_script(
+        "const s = document.getElementById('replay-episode'); return s.options[s.selectedIndex].text;")
+    check(view.get_attribute("data-episode") == view.get_attribute("data-first"),
+          "the replay shows the episode the page chose")
+    check("fell at" in opened, f"the replay opens on the episode that fell: {opened}")
+    outcomes = [td.text for td in driver.find_elements(By.CSS_SELECTOR, "table.episode-list tbody td:last-child")]
+    check(any(o.startswith("fell at") for o in outcomes) and any(o.startswith("completed, ") for o in outcomes),
+          f"the episode list words each outcome: {outcomes}")
 
 
 def main():
@@ -164,6 +245,13 @@ def main():
 
             severe = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
             check(not severe, f"no console errors: {severe}")
+
+            tables = os.path.join(work, "tables.json")
+            with open(tables, "w") as f:
+                json.dump(TABLE_SUITE, f)
+            tables_out = os.path.join(work, "tables")
+            subprocess.run([args.locobench, "run", tables, "--out", tables_out, "--quiet"], check=True)
+            check_tables(driver, os.path.join(tables_out, "report.html"), check)
         finally:
             driver.quit()
     finally:

@@ -41,5 +41,30 @@ TEST(Observe, TheTerrainMapIsFilledOnlyWhenDeclared) {
   EXPECT_NEAR(flat.terrain.SurfaceZ_H({0.3, 0.1}), -s.p_WB.z(), 1e-12);
 }
 
+TEST(SoleGroundHeight, StaysOnATreadEdgeAndIgnoresARiserBeside) {
+  // A 0.1 m riser: samples at x < 0 are 0.1 m high, those at x ≥ 0 level 0, on 5 mm cells: the tread's edge is at
+  // x = -5 mm, the last sample before the ramp down.
+  const int n = 81;
+  std::vector<double> heights(static_cast<size_t>(n * n));
+  for (int iy = 0; iy < n; ++iy) {
+    for (int ix = 0; ix < n; ++ix) heights[static_cast<size_t>(iy * n + ix)] = -0.2 + 0.005 * ix < 0.0 ? 0.1 : 0.0;
+  }
+  const terrains::Heightfield field(n, n, 0.005, Eigen::Vector2d(-0.2, -0.2), heights);
+  constexpr double r = 0.02;
+  // The centre 15 mm past the edge, the sphere resting on it: its bottom is at 0.1 - r + sqrt(r² - 0.015²), which
+  // the ring at 3/4 of the radius finds exactly; the terrain under the centre is the lower level.
+  const double rest_z = 0.1 - r + std::sqrt(r * r - 0.015 * 0.015);
+  EXPECT_NEAR(SoleGroundHeight(&field, Eigen::Vector3d(0.01, 0.0, rest_z + r), r), rest_z, 1e-9);
+  EXPECT_NEAR(GroundHeight(&field, 0.01, 0.0), 0.0, 1e-9);
+  // The same spot with the foot down on the lower level, against the riser: the riser is beside it, not under it.
+  // (Ground up to 1 cm above the sole counts as under it, for contacts that sink in: here the foot of the
+  // heightfield's ramp between its last tread sample and the first lower one.)
+  EXPECT_LT(SoleGroundHeight(&field, Eigen::Vector3d(0.01, 0.0, r), r), 0.01);
+  // Away from edges, and for a foot without a sphere, the terrain under the centre.
+  EXPECT_NEAR(SoleGroundHeight(&field, Eigen::Vector3d(-0.1, 0.0, 0.1 + r), r), 0.1, 1e-9);
+  EXPECT_NEAR(SoleGroundHeight(&field, Eigen::Vector3d(0.015, 0.0, 0.2), 0.0), 0.0, 1e-9);
+  EXPECT_NEAR(SoleGroundHeight(nullptr, Eigen::Vector3d(0.015, 0.0, 0.2), r), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace locobench::episodes

@@ -5,3 +5,6 @@ endforeach()
 # The replay data test inflates what the page inflates.
 find_package(ZLIB REQUIRED)
 target_link_libraries(reports_replay_data_test PRIVATE ZLIB::ZLIB)
+# The plot tests count pixels of a colour in a region of the PNGs they draw.
+target_link_libraries(reports_plots_test PRIVATE opencv_core opencv_imgcodecs)
+target_include_directories(reports_plots_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

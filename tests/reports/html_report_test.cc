@@ -92,6 +92,39 @@ TEST(HtmlReportTest, TablesPlotsAndOneRobotAndTerrainForTwoReplays) {
   EXPECT_NE(html.find("data-replay=\"1\""), std::string::npos);
 }
 
+// The replay opens on a failed episode if there is one, else on the hardest success; outcomes are words.
+TEST(HtmlReportTest, TheReplayOpensOnAFailureAndOutcomesAreWords) {
+  TracedResults t = MakeTracedResults("html-report-first");
+  int calls = 0;
+  HtmlReportOptions options;
+  options.three_js_dir = t.three_dir;
+  std::string html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&calls), options);
+  EXPECT_NE(html.find("data-first=\"0\""), std::string::npos);  // two successes on the same difficulty: the first
+  EXPECT_NE(html.find("<option value=\"0\" selected>"), std::string::npos);
+  EXPECT_NE(html.find("(completed, successful)</option>"), std::string::npos);
+
+  t.results.episodes[1].metrics["success"] = metrics::MetricValue::Of(0.0);
+  t.results.episodes[1].metrics["progress_ratio"] = metrics::MetricValue::Of(0.31);
+  html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&calls), options);
+  EXPECT_NE(html.find("data-first=\"1\""), std::string::npos);
+  EXPECT_NE(html.find("<option value=\"1\" selected>"), std::string::npos);
+  EXPECT_NE(html.find("completed, not successful (progress 0.31)"), std::string::npos);
+  EXPECT_NE(html.find("<table class=\"episode-list\">"), std::string::npos);
+  EXPECT_NE(html.find("data-compact-columns=\"10\""), std::string::npos);
+
+  // A fall comes before a completed episode without success.
+  t.results.episodes[0].status = EpisodeStatus::kFell;
+  html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&calls), options);
+  EXPECT_NE(html.find("data-first=\"0\""), std::string::npos);
+  t.results.episodes[0].status = EpisodeStatus::kCompleted;
+
+  // A harder success beats an easier one when nothing failed.
+  t.results.episodes[1].metrics["success"] = metrics::MetricValue::Of(1.0);
+  t.results.episodes[1].difficulty = 0.5;
+  html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&calls), options);
+  EXPECT_NE(html.find("data-first=\"1\""), std::string::npos);
+}
+
 TEST(HtmlReportTest, MissingThreeJsOrSourcesOrRobotAreNotedOnThePage) {
   const TracedResults t = MakeTracedResults("html-report-notes");
   int calls = 0;

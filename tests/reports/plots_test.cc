@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 #include "common/error.h"
 #include "sample_results.h"
@@ -35,7 +36,66 @@ TEST(Plots, FootHeightsWithTerrainProfile) {
   const std::string dir = testing::TestOutputDir("plots_feet");
   const Trace trace = MakeTrace(testing::MakeWalkingRecord(0.08));
   PlotFootHeights(trace, "go1 / builtin:trot / stairs (0.08 m risers) / seed 1", dir + "/foot_heights.png");
-  ExpectDrawn(dir + "/foot_heights.png", 1240, 36 + 2 * 330);
+  // Four rows of a whole-episode panel (840 px) and a window (560 px), under the title and the legend row.
+  ExpectDrawn(dir + "/foot_heights.png", 1400, 36 + 30 + 4 * 250);
+}
+
+// Pixels of one BGR colour in a rectangle of a PNG.
+long CountColor(const std::string& png, const cv::Rect& area, const cv::Vec3b& bgr) {
+  const cv::Mat img = cv::imread(png, cv::IMREAD_COLOR);
+  long n = 0;
+  for (int r = area.y; r < area.y + area.height; ++r) {
+    for (int c = area.x; c < area.x + area.width; ++c) n += img.at<cv::Vec3b>(r, c) == bgr;
+  }
+  return n;
+}
+
+TEST(Plots, FootHeightsMarkTheFallAndKeepTheLegendOffTheData) {
+  const std::string dir = testing::TestOutputDir("plots_feet_fall");
+  const Trace trace = MakeTrace(testing::MakeWalkingRecord(0.08, 6.0));
+  FootPlotOptions options;
+  options.end_time_s = 4.0;
+  options.end_label = "fell at 4.00 s: FL_thigh touched the ground";
+  options.window_s = std::pair{3.0, 5.0};
+  const std::string marked = dir + "/fall.png", plain = dir + "/plain.png";
+  PlotFootHeights(trace, "fall", marked, options);
+  options.end_time_s.reset();
+  PlotFootHeights(trace, "no fall", plain, options);
+  // The fall is a red line through every panel: in the whole-episode panels (at 4 s of 6 s) and in the windows.
+  const cv::Vec3b red(0, 0, 200);
+  const cv::Rect rows(0, 66, 1400, 1000);
+  EXPECT_GT(CountColor(marked, rows, red), 8 * 150);
+  EXPECT_EQ(CountColor(plain, rows, red), 0);
+  // The legend is its own row above the panels (the sole's blue sample line is there), not a box over the data.
+  EXPECT_GT(CountColor(plain, cv::Rect(0, 36, 1400, 30), cv::Vec3b(178, 114, 0)), 0);
+  // A window of no length is refused.
+  options.window_s = std::pair{2.0, 2.0};
+  EXPECT_THROW(PlotFootHeights(trace, "", dir + "/x.png", options), InputError);
+}
+
+TEST(Plots, TheDefaultFootWindowStartsBeforeTheFirstRiser) {
+  // The walking record climbs 0.08 m risers: the first is under a foot at some time t1.
+  const Trace trace = MakeTrace(testing::MakeWalkingRecord(0.08));
+  const std::vector<double> t = trace.Column("time_s"), ground = trace.Column("FL_sole_ground_m");
+  double first_riser = INFINITY;
+  for (std::string foot : {"FL", "FR", "RL", "RR"}) {
+    const std::vector<double> g = trace.Column(foot + "_sole_ground_m");
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (std::abs(g[i] - g.front()) > 0.02) {
+        first_riser = std::min(first_riser, t[i]);
+        break;
+      }
+    }
+  }
+  ASSERT_TRUE(std::isfinite(first_riser));
+  const auto [lo, hi] = DefaultFootPlotWindow(trace);
+  EXPECT_NEAR(lo, std::max(t.front(), first_riser - 1.0), 1e-9);
+  EXPECT_NEAR(hi - lo, 2.5, 1e-9);
+  // Level ground: from the end of the 1 s settle window.
+  const Trace flat = MakeTrace(testing::MakeWalkingRecord(0.0));
+  const auto [flat_lo, flat_hi] = DefaultFootPlotWindow(flat);
+  EXPECT_NEAR(flat_lo, flat.Column("time_s").front() + 1.0, 1e-9);
+  EXPECT_NEAR(flat_hi - flat_lo, 2.5, 1e-9);
 }
 
 TEST(Plots, SuccessVsDifficultyWithIntervals) {

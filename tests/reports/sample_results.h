@@ -29,6 +29,7 @@ inline metrics::EpisodeRecord MakeWalkingRecord(double riser_m = 0.05, double du
   r.total_mass_kg = 12.8;
   r.settle_window_s = 1.0;
   r.nominal_base_height_m = 0.3;
+  r.foot_radius_m = {0.02, 0.02, 0.02, 0.02};
   r.effort_limit = Eigen::VectorXd::Constant(12, 23.7);
   r.joint_lower = Eigen::VectorXd::Constant(12, -1.5);
   r.joint_upper = Eigen::VectorXd::Constant(12, 1.5);
@@ -79,6 +80,7 @@ inline metrics::EpisodeRecord MakeWalkingRecord(double riser_m = 0.05, double du
       s.state.v_WF[f] = stance ? Eigen::Vector3d(0.01, 0.0, 0.0) : Eigen::Vector3d(1.0, 0.0, 0.2);
       s.state.foot_normal_force_N[f] = stance ? 60.0 : 0.0;
       s.terrain_height_under_foot_m[f] = under;
+      s.sole_ground_height_m[f] = under;
       s.desired_contact[f] = stance ? 1.0 : 0.0;
     }
     r.samples.push_back(s);

@@ -16,8 +16,9 @@ namespace {
 TEST(SummaryMarkdown, AggregateTableAndThresholds) {
   const Results r = testing::MakeSweepResults();
   const std::string md = SummaryMarkdown(r);
-  EXPECT_NE(md.find("| robot | policy | terrain | difficulty | command | n | statuses | success | lin_vel_error_mps |"),
-            std::string::npos);
+  EXPECT_NE(
+      md.find("| robot | policy | terrain | difficulty | command | n | ended early | success | lin_vel_error_mps |"),
+      std::string::npos);
   // One row per aggregate, header and separator lines: 3 cells → 3 rows starting with "| go1 |" in the table.
   size_t rows = 0;
   for (size_t pos = md.find("| go1 | builtin:trot | stairs |"); pos != std::string::npos;
@@ -36,6 +37,25 @@ TEST(SummaryMarkdown, AggregateTableAndThresholds) {
   EXPECT_EQ(ReadInputFile(path, "the file"), md);
 }
 
+TEST(Outcome, StatusAndSuccessInWords) {
+  EpisodeRow row;
+  row.metrics["success"] = metrics::MetricValue::Of(1.0);
+  EXPECT_EQ(Outcome(row), "completed, successful");
+  row.metrics["success"] = metrics::MetricValue::Of(0.0);
+  row.metrics["progress_ratio"] = metrics::MetricValue::Of(0.664);
+  EXPECT_EQ(Outcome(row), "completed, not successful (progress 0.66)");
+  row.status = EpisodeStatus::kFell;
+  row.message = "FL_thigh touched the ground";
+  row.metrics["time_to_fall_s"] = metrics::MetricValue::Of(7.3);
+  EXPECT_EQ(Outcome(row), "fell at 7.30 s: FL_thigh touched the ground");
+  row.status = EpisodeStatus::kLeftTerrain;
+  row.message.clear();
+  EXPECT_EQ(Outcome(row), "left the terrain");
+  row.status = EpisodeStatus::kError;
+  row.message = "policy failed";
+  EXPECT_EQ(Outcome(row), "error: policy failed");
+}
+
 TEST(SummaryMarkdown, SignificantDigits) {
   EXPECT_EQ(FormatSignificant(0.123456), "0.123");
   EXPECT_EQ(FormatSignificant(12.3456), "12.3");
@@ -52,9 +72,13 @@ TEST(Trace, ColumnsFromAnEpisodeRecord) {
                         "FL_force_N", "FL_desired_contact", "FL_hip_q_rad", "RR_calf_tau_nm"}) {
     EXPECT_TRUE(t.Has(c)) << c;
   }
-  EXPECT_EQ(t.columns.size(), 15u + 4u * 6u + 12u * 3u);
+  EXPECT_EQ(t.columns.size(), 15u + 4u * 8u + 12u * 3u);
   EXPECT_DOUBLE_EQ(t.Column("time_s")[9], rec.samples[9].state.time_s);
   EXPECT_DOUBLE_EQ(t.Column("FL_z_m")[9], rec.samples[9].state.p_WF[0].z());
+  // The sole is the bottom of the foot sphere: in stance it sits on the ground under it.
+  EXPECT_DOUBLE_EQ(t.Column("FL_sole_z_m")[9], rec.samples[9].state.p_WF[0].z() - rec.foot_radius_m[0]);
+  EXPECT_DOUBLE_EQ(t.Column("FL_sole_ground_m")[9], rec.samples[9].sole_ground_height_m[0]);
+  EXPECT_NEAR(t.Column("FL_sole_z_m")[1], t.Column("FL_sole_ground_m")[1], 1e-12);  // FL is in stance at 0.04 s
   EXPECT_DOUBLE_EQ(t.Column("cmd_yaw_rate_radps").back(), 0.4);
 }
 
