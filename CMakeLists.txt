@@ -67,6 +67,17 @@ foreach(room IN LISTS LOCOBENCH_ROOMS)
   add_subdirectory(${room})
 endforeach()
 
+# `cmake --install build --prefix P`: the binary in P/bin and the shipped data in P/share/locobench, where the
+# installed binary finds it (common/data_root.h).
+if("bench" IN_LIST LOCOBENCH_ROOMS)
+  install(TARGETS locobench RUNTIME DESTINATION bin)
+  install(DIRECTORY robots/ DESTINATION share/locobench/robots FILES_MATCHING PATTERN "*.urdf" PATTERN "*.json"
+          PATTERN "*.md" PATTERN "*.stl" PATTERN "*.STL" PATTERN "*.dae" PATTERN "*.obj")
+  install(DIRECTORY policies/ DESTINATION share/locobench/policies FILES_MATCHING PATTERN "*.json" PATTERN "*.onnx"
+          PATTERN "*.md" PATTERN "LICENSE")
+  install(DIRECTORY suites/ DESTINATION share/locobench/suites FILES_MATCHING PATTERN "*.json")
+endif()
+
 if(LOCOBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

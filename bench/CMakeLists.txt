@@ -12,8 +12,7 @@ add_dependencies(locobench_bench locobench_build_commit)
 target_include_directories(locobench_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(locobench_bench PUBLIC locobench_episodes locobench_neural locobench_reports locobench_train CLI11::CLI11
                       nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(locobench_bench PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           LOCOBENCH_VERSION="${PROJECT_VERSION}" LOCOBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+target_compile_definitions(locobench_bench PRIVATE LOCOBENCH_VERSION="${PROJECT_VERSION}" LOCOBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            LOCOBENCH_BULLET_VERSION="${BULLET_VERSION}")
 add_executable(locobench main.cc)
 target_link_libraries(locobench PRIVATE locobench_bench)

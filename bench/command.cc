@@ -6,20 +6,12 @@
 #include <filesystem>
 #include <vector>
 
+#include "common/data_root.h"
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/json_fields.h"
 
-#ifndef LOCOBENCH_SOURCE_DIR
-#define LOCOBENCH_SOURCE_DIR "."
-#endif
-
 namespace locobench::bench {
-
-std::string DataRoot() {
-  if (const char* home = std::getenv("LOCOBENCH_HOME"); home != nullptr && *home != '\0') return home;
-  return LOCOBENCH_SOURCE_DIR;
-}
 
 std::string ResolveSuiteArgument(const std::string& argument) {
   namespace fs = std::filesystem;

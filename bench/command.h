@@ -10,10 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-namespace locobench::bench {
+#include "common/data_root.h"  // DataRoot(): where robots/, policies/ and suites/ are
 
-// Directory that holds robots/, suites/ and policies/ (the source tree, or $LOCOBENCH_HOME when set).
-std::string DataRoot();
+namespace locobench::bench {
 
 // A suite argument: a file path, or a shipped suite's name (`smoke` → DataRoot()/suites/smoke.json). Throws
 // InputError naming the argument and the shipped suites when neither exists.

@@ -152,7 +152,8 @@ void RunList(const ListArgs& args) {
               : args.what == "suites"   ? ListSuites()
                                         : ListTerrains();
   if (args.json_output) {
-    std::cout << json{{"data_root", DataRoot()}, {args.what, rows}}.dump(2) << "\n";
+    std::cout << json{{"data_root", DataRoot()}, {"data_root_rule", FindDataRoot().rule}, {args.what, rows}}.dump(2)
+              << "\n";
   } else {
     PrintRows(args.what, rows);
   }

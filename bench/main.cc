@@ -8,6 +8,7 @@
 #include "bench/compare_command.h"
 #include "bench/list_command.h"
 #include "bench/merge_command.h"
+#include "bench/play_command.h"
 #include "bench/policy_command.h"
 #include "bench/report_command.h"
 #include "bench/robot_command.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   locobench::bench::AddMergeCommand(app);
   locobench::bench::AddSlurmCommand(app);
   locobench::bench::AddListCommand(app);
+  locobench::bench::AddPlayCommand(app);
   // Paths and names from the command line reach results.json and --json output, which hold only UTF-8: refused here,
   // before anything is read or written. So is an empty argument: CLI11 reads `--difficulty ''` as the default, and
   // no option or positional has a meaning for "".

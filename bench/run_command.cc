@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -22,17 +23,6 @@
 namespace locobench::bench {
 namespace {
 
-struct RunArgs {
-  std::string suite;
-  std::string out;
-  int jobs = 0;
-  bool quiet = false;
-  bool json_output = false;
-  bool resume = false;
-  bool strict = false;  // refuse robots whose PD gains are over the stability limit
-  std::string shard;  // "I/N" or empty
-};
-
 // Seconds between progress lines when stderr is not a terminal.
 constexpr double kProgressLineInterval_s = 30.0;
 
@@ -47,8 +37,9 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
-void RunSuiteCommand(const RunArgs& args) {
-  const Suite suite = LoadSuite(ResolveSuiteArgument(args.suite));
+}  // namespace
+
+reports::Results RunSuite(const Suite& suite, const RunSettings& args) {
   const std::vector<EpisodeSpec> suite_episodes = ExpandSuite(suite);
   std::optional<reports::ShardInfo> shard;
   std::vector<EpisodeSpec> episodes;  // this run's: the whole suite, or one shard of it
@@ -110,6 +101,7 @@ void RunSuiteCommand(const RunArgs& args) {
   options.on_record = [&](const EpisodeSpec& spec, reports::EpisodeRow* row, const metrics::EpisodeRecord& record,
                           const terrains::Heightfield* terrain) {
     directory.WriteEpisodeFiles(spec, row, record, terrain);
+    if (args.on_record) args.on_record(spec, record, terrain);
     simulated_us += std::lround(static_cast<double>(record.samples.size()) * record.control_dt_s * 1e6);
   };
   options.on_episode = [&](const EpisodeSpec&, const reports::EpisodeRow& row, size_t done, size_t total) {
@@ -170,8 +162,23 @@ void RunSuiteCommand(const RunArgs& args) {
                 label.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
                 todo.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
   }
-  if (statuses.count("error")) {
-    std::cerr << "error: " << statuses.at("error") << " of " << episodes.size()
+  return results;
+}
+
+namespace {
+
+struct RunArgs {
+  std::string suite;
+  RunSettings settings;
+};
+
+void RunSuiteCommand(const RunArgs& args) {
+  const reports::Results results = RunSuite(LoadSuite(ResolveSuiteArgument(args.suite)), args.settings);
+  const auto errors = std::count_if(results.episodes.begin(), results.episodes.end(), [](const reports::EpisodeRow& r) {
+    return r.status == reports::EpisodeStatus::kError;
+  });
+  if (errors > 0) {
+    std::cerr << "error: " << errors << " of " << results.episodes.size()
               << " episodes ended in error (harness failures, listed in results.json); exit " << kExitEpisodeErrors
               << "\n";
     throw CLI::RuntimeError(kExitEpisodeErrors);
@@ -186,18 +193,20 @@ void AddRunCommand(CLI::App& root) {
   run->add_option("SUITE", args->suite,
                   "suite file, or the name of a shipped suite (smoke → suites/smoke.json; format in docs/suites.md)")
       ->required();
-  run->add_option("--out", args->out, "results directory (default: results/SUITE_NAME)")->check(NonEmptyPath());
-  run->add_option("--jobs,-j", args->jobs, "worker threads (default: all cores); results do not depend on it")
+  run->add_option("--out", args->settings.out, "results directory (default: results/SUITE_NAME)")
+      ->check(NonEmptyPath());
+  run->add_option("--jobs,-j", args->settings.jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(WorkerCount());
-  run->add_flag("--quiet,-q", args->quiet, "print only the final line");
-  run->add_flag("--strict", args->strict, "refuse (exit 2) a robot whose PD gains are over the stability limit");
-  run->add_flag("--resume", args->resume,
+  run->add_flag("--quiet,-q", args->settings.quiet, "print only the final line");
+  run->add_flag("--strict", args->settings.strict,
+                "refuse (exit 2) a robot whose PD gains are over the stability limit");
+  run->add_flag("--resume", args->settings.resume,
                 "keep the episodes already in DIR/journal.jsonl (from a run that stopped) and run only the rest");
-  run->add_option("--shard", args->shard,
+  run->add_option("--shard", args->settings.shard,
                   "run only shard I of N (I/N, 1 <= I <= N): a fixed split of the suite's episodes that keeps a "
                   "terrain's episodes together; `locobench merge` joins the shards (default --out: "
                   "results/SUITE_NAME/shards/I-of-N)");
-  run->add_flag("--json", args->json_output, "print the final summary as JSON (results.json has everything)");
+  run->add_flag("--json", args->settings.json_output, "print the final summary as JSON (results.json has everything)");
   run->callback([args] { RunSuiteCommand(*args); });
 }
 

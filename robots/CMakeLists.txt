@@ -4,4 +4,3 @@ file(GLOB robots_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(locobench_robots ${robots_sources})
 target_link_libraries(locobench_robots PUBLIC locobench_common Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::URDFDOM assimp::assimp)
-target_compile_definitions(locobench_robots PRIVATE LOCOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,16 +7,13 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/data_root.h"
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/utf8.h"
 #include "robots/kinematics.h"
 #include "robots/urdf_import.h"
-
-#ifndef LOCOBENCH_SOURCE_DIR
-#define LOCOBENCH_SOURCE_DIR "."
-#endif
 
 namespace locobench::robots {
 namespace {
@@ -235,12 +232,7 @@ RobotModel Build(RobotJson robot_json, const LoadOptions& options) {
 
 }  // namespace
 
-std::string BuiltinRobotsDir() {
-  if (const char* home = std::getenv("LOCOBENCH_HOME"); home != nullptr && *home != '\0') {
-    return (fs::path(home) / "robots").string();
-  }
-  return (fs::path(LOCOBENCH_SOURCE_DIR) / "robots").string();
-}
+std::string BuiltinRobotsDir() { return (fs::path(DataRoot()) / "robots").string(); }
 
 RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const LoadOptions& options) {
   RobotJson robot_json;

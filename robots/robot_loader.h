@@ -34,7 +34,7 @@ RobotModel LoadRobot(const std::string& robot, const LoadOptions& options = {});
 // empty are filled with defaults).
 RobotModel LoadUrdf(const std::string& urdf_path, RobotConfig config, const LoadOptions& options = {});
 
-// The folder of built-in robots (robots/ of the source tree, or $LOCOBENCH_HOME/robots).
+// The folder of built-in robots: robots/ of the data root (common/data_root.h).
 std::string BuiltinRobotsDir();
 
 }  // namespace locobench::robots
