@@ -268,13 +268,47 @@ void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& 
   }
 }
 
-void DrawLegendRow(cv::Mat& img, cv::Point left_centre, const std::vector<LegendEntry>& entries) {
-  constexpr int kGap = 26;
-  const cv::Rect all(0, 0, img.cols, img.rows);
-  int x = left_centre.x, baseline = 0;
+namespace {
+
+constexpr int kLegendRowHeight = 22, kLegendGap = 26;
+
+int LegendEntryWidth(const LegendEntry& e) {
+  int baseline = 0;
+  return kLegendSample + kLegendPad + cv::getTextSize(e.label, kFont, kTickScale, 1, &baseline).width + kLegendGap;
+}
+
+// Entries per row, wrapped to `width`.
+std::vector<std::vector<const LegendEntry*>> LegendRows(const std::vector<LegendEntry>& entries, int width) {
+  std::vector<std::vector<const LegendEntry*>> rows(1);
+  int x = 0;
   for (const LegendEntry& e : entries) {
-    DrawLegendEntry(img, all, e, {x, left_centre.y});
-    x += kLegendSample + kLegendPad + cv::getTextSize(e.label, kFont, kTickScale, 1, &baseline).width + kGap;
+    const int w = LegendEntryWidth(e);
+    if (x > 0 && x + w > width) {
+      rows.emplace_back();
+      x = 0;
+    }
+    rows.back().push_back(&e);
+    x += w;
+  }
+  return rows;
+}
+
+}  // namespace
+
+int LegendRowsHeight(const std::vector<LegendEntry>& entries, int width) {
+  return entries.empty() ? 0 : static_cast<int>(LegendRows(entries, width).size()) * kLegendRowHeight + 8;
+}
+
+void DrawLegendRows(cv::Mat& img, const cv::Rect& area, const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return;
+  const auto rows = LegendRows(entries, area.width);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    int x = area.x;
+    const int y = area.y + 4 + static_cast<int>(r) * kLegendRowHeight + kLegendRowHeight / 2;
+    for (const LegendEntry* e : rows[r]) {
+      DrawLegendEntry(img, area, *e, {x, y});
+      x += LegendEntryWidth(*e);
+    }
   }
 }
 

@@ -92,8 +92,10 @@ void DrawHLine(cv::Mat& img, const Axes& axes, const HLine& line);
 void DrawLegend(cv::Mat& img, const Axes& axes, const std::vector<LegendEntry>& entries,
                 const std::vector<cv::Point2d>& avoid = {});
 
-// Legend entries side by side in one row starting at `left_centre` (a figure's legend outside its panels).
-void DrawLegendRow(cv::Mat& img, cv::Point left_centre, const std::vector<LegendEntry>& entries);
+// A figure's legend outside its panels: entries side by side in rows that wrap at `area`'s width, drawn from its top
+// left; LegendRowsHeight is the height they take (0 for none), to lay the figure out first.
+int LegendRowsHeight(const std::vector<LegendEntry>& entries, int width);
+void DrawLegendRows(cv::Mat& img, const cv::Rect& area, const std::vector<LegendEntry>& entries);
 
 // Axes + series + hlines + legend of a panel in `area`.
 Axes DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel);

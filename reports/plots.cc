@@ -22,6 +22,7 @@ using plot::Panel;
 using plot::Series;
 
 constexpr int kFigureTitleHeight = 36;
+constexpr int kLegendLeft = 70;  // figure legends start at the panels' left axis
 
 Series Line(std::string label, std::vector<double> x, std::vector<double> y, const cv::Scalar& color, LineStyle style,
             int thickness) {
@@ -59,14 +60,6 @@ std::vector<double> SegmentChangeTimes(const Trace& trace) {
   return out;
 }
 
-std::vector<cv::Point2d> PathPixels(const Axes& axes, const std::vector<double>& x, const std::vector<double>& y) {
-  std::vector<cv::Point2d> out;
-  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
-    if (std::isfinite(x[i]) && std::isfinite(y[i])) out.push_back(axes.ToPixel(x[i], y[i]));
-  }
-  return out;
-}
-
 }  // namespace
 
 void PlotVelocityTracking(const Trace& trace, const std::string& title, const std::string& png_path) {
@@ -74,9 +67,15 @@ void PlotVelocityTracking(const Trace& trace, const std::string& title, const st
                  {"time_s", "cmd_vx_mps", "cmd_vy_mps", "cmd_yaw_rate_radps", "vx_mps", "vy_mps", "yaw_rate_radps"},
                  png_path);
   constexpr int kWidth = 1100, kPanelHeight = 290;
-  cv::Mat img = BlankFigure(kWidth, kFigureTitleHeight + 3 * kPanelHeight, title);
   const std::vector<double> t = trace.Column("time_s");
   const std::vector<double> changes = SegmentChangeTimes(trace);
+  std::vector<plot::LegendEntry> legend{{"measured", plot::PaletteColor(0), LineStyle::kSolid, false, 2},
+                                        {"commanded", plot::PaletteColor(1), LineStyle::kDashed, false, 2}};
+  if (!changes.empty()) legend.push_back({"command change", plot::kGray, LineStyle::kDashed, false, 1});
+  const int legend_height = plot::LegendRowsHeight(legend, kWidth - 2 * kLegendLeft);
+  const int top = kFigureTitleHeight + legend_height;
+  cv::Mat img = BlankFigure(kWidth, top + 3 * kPanelHeight, title);
+  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, kWidth - 2 * kLegendLeft, legend_height), legend);
   struct Row {
     const char* cmd;
     const char* meas;
@@ -91,15 +90,15 @@ void PlotVelocityTracking(const Trace& trace, const std::string& title, const st
     p.title = rows[k].name;
     p.x_label = "time [s]";
     p.y_label = rows[k].y_label;
-    p.series.push_back(Line("measured", t, trace.Column(rows[k].meas), plot::PaletteColor(0), LineStyle::kSolid, 2));
-    p.series.push_back(Line("commanded", t, trace.Column(rows[k].cmd), plot::PaletteColor(1), LineStyle::kDashed, 2));
+    p.legend = false;
+    p.series.push_back(Line("", t, trace.Column(rows[k].meas), plot::PaletteColor(0), LineStyle::kSolid, 2));
+    p.series.push_back(Line("", t, trace.Column(rows[k].cmd), plot::PaletteColor(1), LineStyle::kDashed, 2));
     if (!changes.empty()) {
       p.underlay = [changes](cv::Mat& m, const Axes& a) {
         for (double x : changes) plot::DrawVLine(m, a, x, plot::kGray);
       };
-      p.extra_legend.push_back({"command change", plot::kGray, LineStyle::kDashed, false, 1});
     }
-    plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight + k * kPanelHeight, kWidth, kPanelHeight), p);
+    plot::DrawPanel(img, cv::Rect(0, top + k * kPanelHeight, kWidth, kPanelHeight), p);
   }
   plot::WritePng(img, png_path);
 }
@@ -175,7 +174,7 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
   legend.push_back(
       {"window on the right: " + FormatSignificant(window.first, 3) + "-" + FormatSignificant(window.second, 3) + " s",
        plot::kBlack, LineStyle::kDashed, false, 1});
-  plot::DrawLegendRow(img, {70, kFigureTitleHeight + kLegendHeight / 2}, legend);
+  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, img.cols - kLegendLeft, kLegendHeight), legend);
 
   for (int f = 0; f < 4; ++f) {
     const std::string foot(metrics::kFootNames[static_cast<size_t>(f)]);
@@ -278,8 +277,8 @@ void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const 
 
   constexpr int kWidth = 1000, kHeight = 620;
   const std::string title = "success rate vs " + axis + ": " + terrain_type + (command.empty() ? "" : ", " + command);
-  cv::Mat img = BlankFigure(kWidth, kHeight, title);
   Panel p;
+  p.legend = false;  // a legend row above the panel instead, off the data
   p.title = "95 % Wilson intervals";
   p.x_label = on_difficulty ? "terrain difficulty d [0-1]" + SweptParamsNote(aggregates, terrain_type)
                             : axis + (HarderWhenLower(axis) ? " (harder to the left)" : "");
@@ -325,9 +324,14 @@ void PlotSuccessVsDifficulty(const std::vector<AggregateRow>& aggregates, const 
         cv::fillConvexPoly(m, diamond, color, cv::LINE_AA);
       }
     };
-    p.extra_legend.push_back({"50 % threshold and interval", plot::kGray, LineStyle::kSolid, true, 7});
   }
-  plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight, kWidth, kHeight - kFigureTitleHeight), p);
+  std::vector<plot::LegendEntry> legend;
+  for (const Series& series : p.series) legend.push_back({series.label, series.color, LineStyle::kSolid, true, 2});
+  if (!marks.empty()) legend.push_back({"50 % threshold and interval", plot::kGray, LineStyle::kSolid, true, 7});
+  const int legend_height = plot::LegendRowsHeight(legend, kWidth - 2 * kLegendLeft);
+  cv::Mat img = BlankFigure(kWidth, kHeight + legend_height, title);
+  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, kWidth - 2 * kLegendLeft, legend_height), legend);
+  plot::DrawPanel(img, cv::Rect(0, kFigureTitleHeight + legend_height, kWidth, kHeight - kFigureTitleHeight), p);
   plot::WritePng(img, png_path);
 }
 
@@ -353,8 +357,14 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
   // Equal axis scales: the plot is as wide as the space left of the colour bar allows (at most kMaxPlotHeight
   // tall), and the figure's height follows from the grid's aspect ratio.
   constexpr int kWidth = 1000, kMaxPlotHeight = 800, kColorbarSpace = 110;
-  const cv::Rect layout = plot::PlotRectIn(cv::Rect(0, kFigureTitleHeight, kWidth - kColorbarSpace, 1000));
-  const int margin_y = layout.y, margin_below = 1000 + kFigureTitleHeight - layout.y - layout.height;
+  const cv::Scalar kStart(115, 158, 0), kEnd(0, 94, 213);
+  const std::vector<plot::LegendEntry> legend{{"base path", plot::kBlack, LineStyle::kSolid, false, 2},
+                                              {"start", kStart, LineStyle::kNone, true, 2},
+                                              {"end", kEnd, LineStyle::kNone, true, 2}};
+  const int legend_height = plot::LegendRowsHeight(legend, kWidth - 2 * kLegendLeft);
+  const int top = kFigureTitleHeight + legend_height;
+  const cv::Rect layout = plot::PlotRectIn(cv::Rect(0, top, kWidth - kColorbarSpace, 1000));
+  const int margin_y = layout.y, margin_below = 1000 + top - layout.y - layout.height;
   const double sx = grid.size_x_m(), sy = grid.size_y_m();
   const double px_per_m = std::min(layout.width / sx, kMaxPlotHeight / sy);
   const cv::Rect plot_px(layout.x, margin_y, std::max(10, static_cast<int>(sx * px_per_m)),
@@ -403,7 +413,6 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
   plot::DrawSeries(img, axes, path);
   const auto first = std::find_if(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
   const auto last = std::find_if(x.rbegin(), x.rend(), [](double v) { return std::isfinite(v); });
-  const cv::Scalar kStart(115, 158, 0), kEnd(0, 94, 213);
   if (first != x.end()) {
     const size_t i0 = static_cast<size_t>(first - x.begin());
     const size_t i1 = x.size() - 1 - static_cast<size_t>(last - x.rbegin());
@@ -413,11 +422,7 @@ void PlotTerrainTopView(const HeightGrid& grid, const Trace& trace, const std::s
     cv::drawMarker(img, e, plot::kBlack, cv::MARKER_TILTED_CROSS, 18, 5, cv::LINE_AA);
     cv::drawMarker(img, e, kEnd, cv::MARKER_TILTED_CROSS, 16, 3, cv::LINE_AA);
   }
-  plot::DrawLegend(img, axes,
-                   {{"base path", plot::kBlack, LineStyle::kSolid, false, 2},
-                    {"start", kStart, LineStyle::kNone, true, 2},
-                    {"end", kEnd, LineStyle::kNone, true, 2}},
-                   PathPixels(axes, x, y));
+  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, kWidth - 2 * kLegendLeft, legend_height), legend);
   plot::WritePng(img, png_path);
 }
 

@@ -29,7 +29,7 @@ TEST(Plots, VelocityTrackingFromATrace) {
   const std::string dir = testing::TestOutputDir("plots");
   const Trace trace = MakeTrace(testing::MakeWalkingRecord());
   PlotVelocityTracking(trace, "go1 / builtin:trot / stairs 0.2 / seed 1", dir + "/velocity_tracking.png");
-  ExpectDrawn(dir + "/velocity_tracking.png", 1100, 36 + 3 * 290);
+  ExpectDrawn(dir + "/velocity_tracking.png", 1100, 36 + 30 + 3 * 290);  // title, legend row, panels
 }
 
 TEST(Plots, FootHeightsWithTerrainProfile) {
@@ -111,7 +111,7 @@ TEST(Plots, SuccessVsDifficultyWithIntervals) {
   r.episodes.insert(r.episodes.end(), more.begin(), more.end());
   FillAggregatesAndThresholds(&r);
   PlotSuccessVsDifficulty(r.aggregates, r.thresholds, "stairs", "", dir + "/success_vs_difficulty_stairs.png");
-  ExpectDrawn(dir + "/success_vs_difficulty_stairs.png", 1000, 620);
+  ExpectDrawn(dir + "/success_vs_difficulty_stairs.png", 1000, 620 + 30);  // and a legend row
   EXPECT_THROW(PlotSuccessVsDifficulty(r.aggregates, r.thresholds, "gaps", "", dir + "/none.png"), InputError);
 }
 
@@ -132,8 +132,8 @@ TEST(Plots, TerrainTopViewWithBasePath) {
   const Trace trace = MakeTrace(testing::MakeWalkingRecord(0.08));
   PlotTerrainTopView(grid, trace, "stairs, difficulty 0.4, seed 1", dir + "/terrain_top_view.png");
   // Height from the grid's 3:2 aspect: the 6 m × 4 m grid drawn 794 px wide is 529 px tall; 68 px of title and
-  // margin above, 50 px of tick labels and axis label below.
-  ExpectDrawn(dir + "/terrain_top_view.png", 1000, 68 + 529 + 50);
+  // margin above, 50 px of tick labels and axis label below, and the legend row under the title.
+  ExpectDrawn(dir + "/terrain_top_view.png", 1000, 68 + 30 + 529 + 50);
   HeightGrid broken = grid;
   broken.heights_m.pop_back();
   EXPECT_THROW(PlotTerrainTopView(broken, trace, "", dir + "/x.png"), InputError);
