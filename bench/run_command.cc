@@ -19,6 +19,7 @@
 #include "bench/shard.h"
 #include "bench/suite.h"
 #include "common/error.h"
+#include "reports/summary_md.h"
 
 namespace locobench::bench {
 namespace {
@@ -139,6 +140,9 @@ reports::Results RunSuite(const Suite& suite, const RunSettings& args) {
   context.inputs = inputs;
   context.shard = shard;
   const reports::Results results = directory.Finish(std::move(rows), std::move(context));
+  if (const std::string warning = reports::IdenticalSeedsWarning(results.aggregates); !warning.empty()) {
+    std::cerr << "warning: " << warning << "\n";
+  }
 
   std::map<std::string, int> statuses;
   for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];

@@ -33,6 +33,14 @@ std::vector<AggregateRow> BuildAggregates(const std::vector<EpisodeRow>& episode
       if (it != e->metrics.end() && it->second.value && *it->second.value >= 0.5) ++successes;
     }
     row.success_rate = metrics::MakeSuccessRate(successes, scored_for_success);
+    row.identical_across_seeds =
+        members.size() >= 2 && scored.size() == members.size() &&
+        std::all_of(scored.begin() + 1, scored.end(), [&](const metrics::MetricMap* m) {
+          return std::equal(
+              m->begin(), m->end(), scored.front()->begin(), scored.front()->end(), [](const auto& a, const auto& b) {
+                return a.first == b.first && a.second.value == b.second.value && a.second.status == b.second.status;
+              });
+        });
     row.metrics = metrics::SummarizeMetricMaps(scored);
     rows.push_back(std::move(row));
   }

@@ -112,6 +112,7 @@ ojson AggregateToJson(const AggregateRow& a) {
   if (!a.key.sweep.empty()) j["sweep"] = SweepToJson(a.key.sweep);
   j["command"] = a.key.command;
   j["n_episodes"] = a.n_episodes;
+  if (a.identical_across_seeds) j["identical_across_seeds"] = true;
   j["status_counts"] = ojson::object();
   for (const auto& [status, n] : a.status_counts) j["status_counts"][status] = n;
   j["success_rate"] = {{"successes", a.success_rate.successes}, {"n", a.success_rate.n},
@@ -294,6 +295,7 @@ AggregateRow ReadAggregate(const JsonValue& value) {
   if (const auto v = f.Optional("sweep")) a.key.sweep = ReadSweep(*v);
   if (const auto v = f.Optional("terrain_params")) a.terrain_params = ReadParams(*v);
   a.n_episodes = Int(f.Required("n_episodes"));
+  if (const auto v = f.Optional("identical_across_seeds")) a.identical_across_seeds = v->Bool();
   if (const auto v = f.Optional("status_counts")) {
     const JsonFields counts = Object(*v);
     for (const auto& [status, n] : counts.object().items()) a.status_counts[status] = Int(counts.Required(status));

@@ -131,6 +131,9 @@ struct AggregateRow {
   std::map<std::string, int> status_counts;                 // "completed" → n, … (every status, zeros included)
   metrics::SuccessRate success_rate;                        // over episodes scored for success (IsScoredForSuccess)
   std::map<std::string, metrics::MetricSummary> metrics;    // name → n, mean, std, median, 95 % t-interval
+  // Two or more episodes (seeds), none an error, with every metric identical, value for value: one trajectory
+  // counted n times (no noise source differs between the seeds), so the cell's intervals mean nothing.
+  bool identical_across_seeds = false;
 };
 
 // Per robot × policy × terrain type × command: where success falls through `level` as difficulty grows; in a suite

@@ -7,6 +7,7 @@
 
 #include "common/output_file.h"
 #include "reports/aggregation.h"
+#include "reports/gate_rules.h"
 
 namespace locobench::reports {
 namespace {
@@ -90,14 +91,35 @@ std::string FormatSignificant(double value, int digits) {
   return buf;
 }
 
+std::string IdenticalSeedsWarning(const std::vector<AggregateRow>& aggregates) {
+  std::vector<std::string> cells;
+  for (const AggregateRow& a : aggregates) {
+    if (a.identical_across_seeds) cells.push_back(CellLabel(a.key));
+  }
+  if (cells.empty()) return "";
+  std::string named;
+  for (size_t i = 0; i < std::min<size_t>(cells.size(), 5); ++i) named += (i ? ", " : "") + cells[i];
+  if (cells.size() > 5) named += ", …";
+  return std::to_string(cells.size()) + " of " + std::to_string(aggregates.size()) +
+         " cells have episodes identical across their seeds: one trajectory counted n times, so their rates and "
+         "intervals say nothing about seed variation (give the suite a noise source: initial.joint_noise_rad, "
+         "initial.random_yaw, randomisation): " +
+         named;
+}
+
 std::string SummaryMarkdown(const Results& results, const SummaryOptions& options) {
   const Context& c = results.context;
   std::string md = "# locobench results\n\n";
   md += "- commit: `" + (c.git_commit.empty() ? std::string("unknown") : c.git_commit) + "`, build " +
         c.build_type + ", locobench " + c.locobench_version + ", Bullet " + c.bullet_version + "\n";
   md += "- host: " + c.host + " (" + c.cpu + "), " + std::to_string(c.jobs) + " jobs, " + c.created_utc + "\n";
-  md += "- episodes: " + std::to_string(results.episodes.size()) + "; intervals are 95 %: Wilson for success rates, "
-        "Student t for metric means\n\n";
+  md += "- episodes: " + std::to_string(results.episodes.size()) +
+        "; intervals are 95 %: Wilson for success rates, "
+        "Student t for metric means\n";
+  if (const std::string warning = IdenticalSeedsWarning(results.aggregates); !warning.empty()) {
+    md += "- **warning**: " + EscapeMarkdownCell(warning) + "\n";
+  }
+  md += "\n";
 
   // A suite with sweeps gets a column for each row's sweep point ("friction 0.4").
   const bool sweeps = std::any_of(results.aggregates.begin(), results.aggregates.end(),

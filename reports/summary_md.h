@@ -19,6 +19,9 @@ struct SummaryOptions {
 };
 
 std::string SummaryMarkdown(const Results& results, const SummaryOptions& options = {});
+// The warning for cells whose episodes are identical across seeds (AggregateRow::identical_across_seeds), naming
+// the first five; empty when there are none. summary.md and `run` print it.
+std::string IdenticalSeedsWarning(const std::vector<AggregateRow>& aggregates);
 void WriteSummaryMarkdown(const Results& results, const std::string& path, const SummaryOptions& options = {});
 
 // "0.123", "12.3", "1.23e+04": 3 significant digits.

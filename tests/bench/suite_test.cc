@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "common/error.h"
 #include "common/json_fields.h"
 #include "small_suite.h"
@@ -247,6 +249,25 @@ TEST(SuiteTest, PlotsMayGiveTheFootPlotWindow) {
   EXPECT_EQ(SuiteError(doc), "suite.json: plots.figures[1]: must be \"velocity\", \"feet\" or \"terrain\"");
   doc["plots"] = {{"window", {1.0, 2.0}}};
   EXPECT_EQ(SuiteError(doc).rfind("suite.json: plots.window: unknown field", 0), 0u) << SuiteError(doc);
+}
+
+// Every shipped suite gives each seed its own episode: a seeded noise source in every cell (joint noise on the initial
+// pose, a random spawn or yaw, or domain randomisation), so that no cell counts one trajectory n times (the run
+// would warn: reports::IdenticalSeedsWarning).
+TEST(SuiteTest, EveryShippedSuiteHasASeededNoiseSource) {
+  namespace fs = std::filesystem;
+  int suites = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(fs::path(LOCOBENCH_SOURCE_DIR) / "suites")) {
+    if (entry.path().extension() != ".json") continue;
+    const Suite suite = LoadSuite(entry.path().string());
+    const episodes::Randomisation& d = suite.randomisation;
+    const bool randomised = d.friction_max > d.friction_min || d.added_base_mass_max_kg > d.added_base_mass_min_kg ||
+                            d.motor_strength_max > d.motor_strength_min;
+    EXPECT_TRUE(suite.init.joint_noise_rad > 0.0 || suite.init.base_xy_noise_m > 0.0 || randomised)
+        << entry.path() << ": its straight-stairs and flat cells would be one trajectory per seed";
+    ++suites;
+  }
+  EXPECT_GE(suites, 13);
 }
 
 // The resolved suite in results.json has every section with its defaults filled in.

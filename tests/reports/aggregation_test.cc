@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "metrics/statistics.h"
+#include "reports/summary_md.h"
 #include "sample_results.h"
 
 namespace locobench::reports {
@@ -28,6 +29,37 @@ TEST(Aggregation, CellsCountsAndSuccessRates) {
   const metrics::MetricSummary& fall = hard.metrics.at("time_to_fall_s");
   EXPECT_EQ(fall.n + fall.n_missing, 5);
   EXPECT_NEAR(*r.aggregates[1].metrics.at("time_to_fall_s").mean, (3.4 + 3.8) / 2.0, 1e-9);
+}
+
+// A cell whose seeds gave the same episode, metric for metric, is flagged; one that differs anywhere, a lone
+// episode or a cell with an error episode is not; summary.md says which cells.
+TEST(Aggregation, CellsWhoseSeedsAllGaveTheSameEpisodeAreFlagged) {
+  Results r = testing::MakeSweepResults();
+  std::vector<EpisodeRow> easy;
+  for (const EpisodeRow& e : r.episodes) {
+    if (e.difficulty == 0.0) easy.push_back(e);
+  }
+  ASSERT_EQ(easy.size(), 4u);
+  for (EpisodeRow& e : easy) e.metrics = easy.front().metrics;
+  EXPECT_TRUE(BuildAggregates(easy).at(0).identical_across_seeds);
+  easy.back().metrics["lin_vel_error_mps"] = metrics::MetricValue::Of(0.123456);
+  EXPECT_FALSE(BuildAggregates(easy).at(0).identical_across_seeds);
+  easy.back().metrics = easy.front().metrics;
+  easy.back().status = EpisodeStatus::kError;
+  EXPECT_FALSE(BuildAggregates(easy).at(0).identical_across_seeds);
+  EXPECT_FALSE(BuildAggregates({easy.front()}).at(0).identical_across_seeds);
+  // The sample results: difficulty 0's four seeds replay one walking record (the fixture has no noise source); the
+  // harder cells fall at different times.
+  EXPECT_TRUE(r.aggregates[0].identical_across_seeds);
+  EXPECT_FALSE(r.aggregates[1].identical_across_seeds);
+  EXPECT_FALSE(r.aggregates[2].identical_across_seeds);
+  const std::string warning = IdenticalSeedsWarning(r.aggregates);
+  EXPECT_EQ(warning.rfind("1 of 3 cells have episodes identical across their seeds", 0), 0u) << warning;
+  EXPECT_NE(warning.find(": go1/builtin:trot/stairs@0/forward_then_turn"), std::string::npos) << warning;
+  EXPECT_NE(SummaryMarkdown(r).find("- **warning**: 1 of 3 cells have episodes identical"), std::string::npos);
+  r.aggregates[0].identical_across_seeds = false;
+  EXPECT_EQ(IdenticalSeedsWarning(r.aggregates), "");
+  EXPECT_EQ(SummaryMarkdown(r).find("**warning**"), std::string::npos);
 }
 
 TEST(Aggregation, ThresholdPerRobotPolicyTerrain) {
