@@ -25,6 +25,7 @@ struct CompareArgs {
   std::vector<std::string> rules;
   std::string json;   // FILE or "-"
   std::string junit;  // FILE
+  bool allow_underpowered = false;
 };
 
 // The headline metrics compared when --metric is not given (success is always compared).
@@ -129,15 +130,16 @@ void RunCompare(const CompareArgs& args) {
   const std::vector<reports::GateCheck> checks = reports::EvaluateGate(comparison, rules);
 
   if (args.json == "-") {
-    std::cout << reports::ComparisonToJsonString(comparison, rules, checks);
+    std::cout << reports::ComparisonToJsonString(comparison, rules, checks, args.allow_underpowered);
   } else {
-    std::cout << reports::ComparisonMarkdown(comparison, checks);
+    std::cout << reports::ComparisonMarkdown(comparison, checks, args.allow_underpowered);
     if (!args.json.empty()) {
-      WriteFileAtomically(args.json, reports::ComparisonToJsonString(comparison, rules, checks));
+      WriteFileAtomically(args.json,
+                          reports::ComparisonToJsonString(comparison, rules, checks, args.allow_underpowered));
     }
   }
-  if (!args.junit.empty()) WriteFileAtomically(args.junit, reports::JunitXml(checks));
-  if (!reports::GatePassed(checks)) throw CLI::RuntimeError(1);
+  if (!args.junit.empty()) WriteFileAtomically(args.junit, reports::JunitXml(checks, args.allow_underpowered));
+  if (!reports::GatePassed(checks, args.allow_underpowered)) throw CLI::RuntimeError(1);
 }
 
 }  // namespace
@@ -168,6 +170,9 @@ void AddCompareCommand(CLI::App& root) {
       ->check(NonEmptyPath());
   compare->add_option("--junit", args->junit, "write the checks as a JUnit XML report to FILE, for CI")
       ->check(NonEmptyPath());
+  compare->add_flag("--allow-underpowered", args->allow_underpowered,
+                    "pass checks that could not detect their rule's magnitude (too few pairs, too wide intervals) "
+                    "instead of failing them as 'cannot tell'");
   compare->callback([args] { RunCompare(*args); });
 }
 

@@ -59,12 +59,15 @@ Json PerDifficultyJson(const ThresholdComparison& t) {
 }  // namespace
 
 std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRule>& rules,
-                                   const std::vector<GateCheck>& checks) {
+                                   const std::vector<GateCheck>& checks, bool allow_underpowered) {
   Json out;
   out["schema_version"] = kCompareSchemaVersion;
   out["a"] = c.a_label;
   out["b"] = c.b_label;
-  out["verdict"] = GatePassed(checks) ? "pass" : "regression";
+  out["verdict"] = GatePassed(checks, allow_underpowered) ? "pass"
+                   : GatePassed(checks, true)             ? "underpowered"
+                                                          : "regression";
+  out["allow_underpowered"] = allow_underpowered;
   out["pairs"] = c.pairs();
   Json& rule_list = out["rules"] = Json::array();
   for (const GateRule& r : rules) {
@@ -82,6 +85,9 @@ std::string ComparisonToJsonString(const Comparison& c, const std::vector<GateRu
                               {"kind", ToString(k.kind)},
                               {"subject", k.subject},
                               {"result", ToString(k.result)},
+                              {"detectable", !k.detectable                  ? Json(nullptr)
+                                             : std::isfinite(*k.detectable) ? Json(*k.detectable)
+                                                                            : Json("none")},
                               {"message", k.message}});
   }
   Json& cells = out["cells"] = Json::array();

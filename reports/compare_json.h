@@ -14,6 +14,6 @@ namespace locobench::reports {
 inline constexpr int kCompareSchemaVersion = 1;
 
 std::string ComparisonToJsonString(const Comparison& comparison, const std::vector<GateRule>& rules,
-                                   const std::vector<GateCheck>& checks);
+                                   const std::vector<GateCheck>& checks, bool allow_underpowered = false);
 
 }  // namespace locobench::reports

@@ -26,29 +26,43 @@ std::string IdList(const std::vector<std::string>& ids, size_t limit = 5) {
   return out;
 }
 
-std::string GateSection(const std::vector<GateCheck>& checks) {
+std::string GateSection(const std::vector<GateCheck>& checks, bool allow_underpowered) {
   std::vector<std::string> rules;                            // in the checks' order: no_errors, then the rules as given
   std::map<std::string, std::map<CheckResult, int>> counts;  // rule → result → n
   for (const GateCheck& c : checks) {
     if (!counts.count(c.rule)) rules.push_back(c.rule);
     ++counts[c.rule][c.result];
   }
-  int failed = 0;
-  for (const GateCheck& c : checks) failed += c.result == CheckResult::kFail;
-  std::string md = failed == 0 ? "**Verdict: pass** (" + std::to_string(checks.size()) + " checks, none failed)\n\n"
-                               : "**Verdict: regression** (" + std::to_string(failed) + " of " +
-                                     std::to_string(checks.size()) + " checks failed)\n\n";
-  md += "| rule | pass | fail | n/a |\n|---|---:|---:|---:|\n";
+  int failed = 0, underpowered = 0;
+  for (const GateCheck& c : checks) {
+    failed += c.result == CheckResult::kFail;
+    underpowered += c.result == CheckResult::kUnderpowered;
+  }
+  const std::string of = " of " + std::to_string(checks.size()) + " checks";
+  std::string md;
+  if (failed > 0) {
+    md = "**Verdict: regression** (" + std::to_string(failed) + of + " failed)\n\n";
+  } else if (underpowered > 0 && !allow_underpowered) {
+    md = "**Verdict: cannot tell** (none failed, but " + std::to_string(underpowered) + of +
+         " are underpowered: too few pairs or too wide intervals to detect their rule's magnitude; more seeds, or "
+         "--allow-underpowered)\n\n";
+  } else {
+    md = "**Verdict: pass** (" + std::to_string(checks.size()) + " checks, none failed" +
+         (underpowered > 0 ? ", " + std::to_string(underpowered) + " underpowered, allowed" : std::string()) + ")\n\n";
+  }
+  md += "| rule | pass | fail | underpowered | n/a |\n|---|---:|---:|---:|---:|\n";
   for (const std::string& rule : rules) {
     const std::map<CheckResult, int>& n = counts.at(rule);
-    const auto get = [&n](CheckResult r) { return n.count(r) ? n.at(r) : 0; };
-    md += "| " + E(rule) + " | " + std::to_string(get(CheckResult::kPass)) + " | " +
-          std::to_string(get(CheckResult::kFail)) + " | " + std::to_string(get(CheckResult::kNotApplicable)) + " |\n";
+    const auto get = [&n](CheckResult r) { return std::to_string(n.count(r) ? n.at(r) : 0); };
+    md += "| " + E(rule) + " | " + get(CheckResult::kPass) + " | " + get(CheckResult::kFail) + " | " +
+          get(CheckResult::kUnderpowered) + " | " + get(CheckResult::kNotApplicable) + " |\n";
   }
-  if (failed > 0) {
-    md += "\nFailed:\n\n| rule | cell | measured |\n|---|---|---|\n";
+  for (const CheckResult listed : {CheckResult::kFail, CheckResult::kUnderpowered}) {
+    if ((listed == CheckResult::kFail ? failed : underpowered) == 0) continue;
+    md += std::string("\n") + (listed == CheckResult::kFail ? "Failed" : "Underpowered") +
+          ":\n\n| rule | cell | measured |\n|---|---|---|\n";
     for (const GateCheck& c : checks) {
-      if (c.result == CheckResult::kFail) md += "| " + E(c.rule) + " | " + E(c.subject) + " | " + E(c.message) + " |\n";
+      if (c.result == listed) md += "| " + E(c.rule) + " | " + E(c.subject) + " | " + E(c.message) + " |\n";
     }
   }
   return md;
@@ -120,10 +134,10 @@ std::string UnpairedSection(const Comparison& c) {
 
 }  // namespace
 
-std::string ComparisonMarkdown(const Comparison& c, const std::vector<GateCheck>& checks) {
+std::string ComparisonMarkdown(const Comparison& c, const std::vector<GateCheck>& checks, bool allow_underpowered) {
   std::string md = "# locobench compare\n\nA (baseline): " + E(c.a_label) + ", B (candidate): " + E(c.b_label) + "; " +
                    std::to_string(c.pairs()) + " episode pairs in " + std::to_string(c.cells.size()) + " cells.\n\n";
-  md += GateSection(checks);
+  md += GateSection(checks, allow_underpowered);
   md += SuccessSection(c);
   md += MetricSection(c);
   md += ThresholdSection(c);

@@ -11,6 +11,7 @@
 
 namespace locobench::reports {
 
-std::string ComparisonMarkdown(const Comparison& comparison, const std::vector<GateCheck>& checks);
+std::string ComparisonMarkdown(const Comparison& comparison, const std::vector<GateCheck>& checks,
+                               bool allow_underpowered = false);
 
 }  // namespace locobench::reports

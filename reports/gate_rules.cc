@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/json_fields.h"
+#include "metrics/statistics.h"
 #include "reports/summary_md.h"
 
 namespace locobench::reports {
@@ -35,6 +36,16 @@ double ParseMagnitude(std::string_view text, std::string_view value) {
   return v;
 }
 
+// Sets the check's power and, when it passed but could not have detected its own magnitude, makes it underpowered.
+void ApplyPower(GateCheck* check, double detectable, double magnitude) {
+  check->detectable = detectable;
+  check->message += "; detects >= " + (std::isfinite(detectable) ? FormatSignificant(detectable) : std::string("none"));
+  if (check->result == CheckResult::kPass && !(detectable <= magnitude)) {
+    check->result = CheckResult::kUnderpowered;
+    check->message += ", more than the rule's " + FormatSignificant(magnitude) + ": underpowered";
+  }
+}
+
 std::string Signed(double v) {
   std::string text = FormatSignificant(v);
   if (v >= 0.0) text.insert(text.begin(), '+');
@@ -56,6 +67,8 @@ GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
                   FormatSignificant(rule.magnitude) + "), McNemar p = " + FormatSignificant(s.p_value) + " on " +
                   std::to_string(s.a_only) + "/" + std::to_string(s.b_only) + " discordant pairs" +
                   (significant ? "" : " (not significant)");
+  ApplyPower(&check, s.n >= MinimumDiscordantPairs() ? static_cast<double>(MinimumDiscordantPairs()) / s.n : INFINITY,
+             rule.magnitude);
   return check;
 }
 
@@ -81,6 +94,7 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
                   Signed(*m->ci_low) + ", " + Signed(*m->ci_high) + "], worse by " + Signed(worse_by) +
                   (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) +
                   (significant ? "" : " (not significantly worse)");
+  ApplyPower(&check, (*m->ci_high - *m->ci_low) / 2.0, rule.magnitude);
   return check;
 }
 
@@ -88,7 +102,7 @@ GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
   const std::string axis = t.axis == "difficulty" ? "" : "/" + t.axis + "@" + FormatNumber(t.at_difficulty);
   GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + axis + "/" + t.command,
                   CheckResult::kPass, ""};
-  double drop = t.drop;
+  double drop = t.drop, unit_scale = 1.0;  // unit_scale: the rule's unit per difficulty
   std::string unit = " difficulty";
   if (rule.metric.empty() && t.axis != "difficulty") {
     check.result = CheckResult::kNotApplicable;
@@ -103,7 +117,8 @@ GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
       check.message = t.terrain_type + " does not sweep " + rule.metric;
       return check;
     }
-    drop *= swept->second;
+    unit_scale = swept->second;
+    drop *= unit_scale;
     unit = " " + rule.metric;
   }
   const bool large = drop > rule.magnitude;
@@ -111,6 +126,7 @@ GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
   check.message = "50 % threshold " + ThresholdBoundsText(t.a) + " -> " + ThresholdBoundsText(t.b) + " (drop " +
                   Signed(drop) + unit + (large ? " > " : " <= ") + FormatSignificant(rule.magnitude) + ")" +
                   (t.significant ? "" : ", intervals overlap");
+  ApplyPower(&check, std::abs(unit_scale) * ((t.a.point - t.a.lower) + (t.b.upper - t.b.point)), rule.magnitude);
   return check;
 }
 
@@ -147,6 +163,8 @@ std::string_view ToString(CheckResult result) {
       return "fail";
     case CheckResult::kNotApplicable:
       return "n/a";
+    case CheckResult::kUnderpowered:
+      return "underpowered";
   }
   return "n/a";
 }
@@ -222,11 +240,18 @@ std::vector<GateRule> DefaultGateRules(const metrics::MetricRegistry& registry) 
   return rules;
 }
 
-bool GatePassed(const std::vector<GateCheck>& checks) {
+bool GatePassed(const std::vector<GateCheck>& checks, bool allow_underpowered) {
   for (const GateCheck& c : checks) {
     if (c.result == CheckResult::kFail) return false;
+    if (c.result == CheckResult::kUnderpowered && !allow_underpowered) return false;
   }
   return true;
+}
+
+int MinimumDiscordantPairs() {
+  int d = 1;
+  while (metrics::McNemarExactPValue(d, 0) >= kAlpha) ++d;
+  return d;
 }
 
 std::vector<GateCheck> EvaluateGate(const Comparison& comparison, const std::vector<GateRule>& rules) {

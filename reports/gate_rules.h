@@ -14,8 +14,17 @@
 // Besides the rules, every cell with a paired `error` episode on either side fails ("no_errors"): a harness failure
 // makes the comparison incomplete and must not pass as a pass.
 // A check that lacks the data to decide (no scored pair, fewer than two values, no curve) is "n/a": not a failure.
+//
+// Power: each check says the smallest change it could detect with its data at its level (GateCheck::detectable, in
+// the rule's unit): success_drop: d/n, where d is the fewest discordant pairs, all one way, that make McNemar's
+// exact p < 0.05 (d = 6) and n the scored pairs; metric_worse: the half-width of the 95 % paired interval (a mean
+// difference wider than it excludes 0); threshold_drop: how far apart the two points must be for B's interval to
+// lie wholly below A's, with the intervals' shapes as measured: (A − lower_A) + (upper_B − B). A check that did not
+// fail and could not detect a change of its own magnitude (detectable > magnitude) is "underpowered": it cannot
+// tell. It fails the gate unless underpowered checks are allowed (compare --allow-underpowered).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,8 +55,8 @@ std::string KnownMetricNames(const metrics::MetricRegistry& registry);
 // metric_worse:yaw_rate_error_radps=0.1.
 std::vector<GateRule> DefaultGateRules(const metrics::MetricRegistry& registry);
 
-enum class CheckResult { kPass, kFail, kNotApplicable };
-std::string_view ToString(CheckResult result);  // "pass", "fail", "n/a"
+enum class CheckResult { kPass, kFail, kNotApplicable, kUnderpowered };
+std::string_view ToString(CheckResult result);  // "pass", "fail", "n/a", "underpowered"
 
 struct GateCheck {
   std::string rule;  // GateRule::text, or "no_errors"
@@ -55,13 +64,18 @@ struct GateCheck {
   std::string subject;  // the cell ("go1/builtin:trot/flat@0/forward_0.5") or curve ("go1/builtin:trot/stairs/fwd")
   CheckResult result = CheckResult::kPass;
   std::string message;  // what was measured, e.g. "success 1 → 0.4 (drop 0.6 > 0.1), McNemar p = 0.031"
+  // The smallest change this check could detect (rule's unit; +inf: none at all); empty for no_errors and n/a.
+  std::optional<double> detectable;
 };
 
 // One check per cell × rule (curve × rule for threshold_drop), plus no_errors per cell; rules in the given order.
 std::vector<GateCheck> EvaluateGate(const Comparison& comparison, const std::vector<GateRule>& rules);
 
-// No check failed (n/a checks do not fail).
-bool GatePassed(const std::vector<GateCheck>& checks);
+// No check failed, and none was underpowered unless allow_underpowered (n/a checks do not fail).
+bool GatePassed(const std::vector<GateCheck>& checks, bool allow_underpowered = false);
+
+// The fewest discordant pairs, all one way, with McNemar's exact p below the gate's level (6 at 0.05).
+int MinimumDiscordantPairs();
 
 // "0.0833 [0.0727, 0.094]", or beyond the range "below_range 0.00 [-inf, 0.00]" (the bounds compared).
 std::string ThresholdBoundsText(const ThresholdBounds& b);

@@ -9,12 +9,20 @@ struct Counts {
   int tests = 0, failures = 0, skipped = 0;
 };
 
-Counts Count(const std::vector<const GateCheck*>& checks) {
+// An underpowered check fails as the gate does, unless allowed; then it is skipped, with its message.
+bool Fails(const GateCheck& c, bool allow_underpowered) {
+  return c.result == CheckResult::kFail || (c.result == CheckResult::kUnderpowered && !allow_underpowered);
+}
+bool Skipped(const GateCheck& c, bool allow_underpowered) {
+  return c.result == CheckResult::kNotApplicable || (c.result == CheckResult::kUnderpowered && allow_underpowered);
+}
+
+Counts Count(const std::vector<const GateCheck*>& checks, bool allow_underpowered) {
   Counts n;
   for (const GateCheck* c : checks) {
     ++n.tests;
-    n.failures += c->result == CheckResult::kFail;
-    n.skipped += c->result == CheckResult::kNotApplicable;
+    n.failures += Fails(*c, allow_underpowered);
+    n.skipped += Skipped(*c, allow_underpowered);
   }
   return n;
 }
@@ -68,7 +76,7 @@ std::string EscapeXml(std::string_view text) {
   return out;
 }
 
-std::string JunitXml(const std::vector<GateCheck>& checks) {
+std::string JunitXml(const std::vector<GateCheck>& checks, bool allow_underpowered) {
   std::vector<std::string> rules;  // in the order the checks have them
   std::map<std::string, std::vector<const GateCheck*>> by_rule;
   std::vector<const GateCheck*> all;
@@ -77,19 +85,19 @@ std::string JunitXml(const std::vector<GateCheck>& checks) {
     by_rule[c.rule].push_back(&c);
     all.push_back(&c);
   }
-  std::string xml =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" + Attributes("locobench compare", Count(all)) + ">\n";
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" +
+                    Attributes("locobench compare", Count(all, allow_underpowered)) + ">\n";
   for (const std::string& rule : rules) {
     const std::vector<const GateCheck*>& cases = by_rule.at(rule);
-    xml += "  <testsuite" + Attributes(rule, Count(cases)) + ">\n";
+    xml += "  <testsuite" + Attributes(rule, Count(cases, allow_underpowered)) + ">\n";
     for (const GateCheck* c : cases) {
       xml += "    <testcase classname=\"locobench.compare." + std::string(ToString(c->kind)) + "\" name=\"" +
              EscapeXml(c->subject) + "\"";
       const std::string message = EscapeXml(c->message);
-      if (c->result == CheckResult::kFail) {
+      if (Fails(*c, allow_underpowered)) {
         xml += ">\n      <failure type=\"" + std::string(ToString(c->kind)) + "\" message=\"" + message + "\">" +
                message + "</failure>\n    </testcase>\n";
-      } else if (c->result == CheckResult::kNotApplicable) {
+      } else if (Skipped(*c, allow_underpowered)) {
         xml += ">\n      <skipped message=\"" + message + "\"/>\n    </testcase>\n";
       } else {
         xml += "/>\n";

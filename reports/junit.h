@@ -19,7 +19,7 @@
 
 namespace locobench::reports {
 
-std::string JunitXml(const std::vector<GateCheck>& checks);
+std::string JunitXml(const std::vector<GateCheck>& checks, bool allow_underpowered = false);
 
 // Exposed for tests.
 std::string EscapeXml(std::string_view text);

@@ -48,9 +48,18 @@ Fixture MakeFixture(const std::string& label) {
 
 TEST(CompareCli, ExitZeroOnPassOneOnRegression) {
   const Fixture f = MakeFixture("compare-exit");
+  // 10 pairs cannot show the default rule's 10-point success drop (McNemar needs 6 discordant pairs: 60 points):
+  // the gate cannot tell, and says so, unless that is allowed.
   ShellResult r = Locobench("compare " + f.base + " " + f.same);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("**Verdict: cannot tell** (none failed, but 1 of 4 checks are underpowered"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("Underpowered:\n\n| rule | cell | measured |"), std::string::npos) << r.output;
+  r = Locobench("compare " + f.base + " " + f.same + " --allow-underpowered");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("**Verdict: pass**"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("**Verdict: pass** (4 checks, none failed, 1 underpowered, allowed)"), std::string::npos)
+      << r.output;
   r = Locobench("compare " + f.base + " " + f.regressed);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("**Verdict: regression**"), std::string::npos) << r.output;
@@ -75,9 +84,15 @@ TEST(CompareCli, WritesJunitAndJson) {
   EXPECT_EQ(j.at("verdict"), "regression");
   EXPECT_EQ(j.at("rules").size(), 4u);  // the default set
   // --json -: JSON instead of Markdown on stdout.
-  const ShellResult out = Locobench("compare " + f.base + " " + f.same + " --json -");
+  ShellResult out = Locobench("compare " + f.base + " " + f.same + " --json -");
+  EXPECT_EQ(out.exit_code, 1);
+  EXPECT_EQ(json::parse(out.output).at("verdict"), "underpowered");
+  out = Locobench("compare " + f.base + " " + f.same + " --json - --allow-underpowered");
   EXPECT_EQ(out.exit_code, 0);
   EXPECT_EQ(json::parse(out.output).at("verdict"), "pass");
+  for (const json& check : json::parse(out.output).at("checks")) {
+    if (check.at("rule") == "success_drop=0.1") EXPECT_EQ(check.at("detectable"), 0.6) << check;
+  }
 }
 
 TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
@@ -123,7 +138,10 @@ TEST(CompareCli, BadInputExitsTwoNamingWhatIsWrong) {
                           "step_heigth_m; swept: step_height_m"),
             std::string::npos)
       << r.output;
-  EXPECT_EQ(Locobench("compare " + stairs + " " + stairs + " --fail-on threshold_drop:step_height_m=0").exit_code, 0);
+  EXPECT_EQ(
+      Locobench("compare " + stairs + " " + stairs + " --fail-on threshold_drop:step_height_m=0 --allow-underpowered")
+          .exit_code,
+      0);
   r = Locobench("compare " + f.base + " --policy builtin:trot");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--policy: give it twice"), std::string::npos) << r.output;
@@ -148,7 +166,7 @@ TEST(CompareCli, ErrorEpisodesFailTheGate) {
 
 // A real run with two policies, compared inside its one results directory: builtin:stand does not walk the
 // forward command builtin:trot follows, so its velocity error is higher on every seed (a regression), while the
-// success drop over 3 seeds (3 discordant pairs, p = 0.25) cannot be significant.
+// success drop over 3 seeds (3 discordant pairs, p = 0.25) cannot be significant: underpowered.
 TEST(CompareCli, TwoPoliciesOfOneRealRun) {
   const fs::path dir = locobench::testing::UniqueTempDir("compare-policies");
   std::ofstream(dir / "two.json") << R"({"schema_version": 1, "name": "two", "robots": ["go1"],
@@ -169,12 +187,13 @@ TEST(CompareCli, TwoPoliciesOfOneRealRun) {
   for (const json& check : j.at("checks")) {
     if (check.at("rule") == "metric_worse:lin_vel_error_mps=0.05") velocity_failed = check.at("result") == "fail";
     if (check.at("rule") == "success_drop=0.1") {
-      EXPECT_EQ(check.at("result"), "pass") << check;  // at most 3 discordant pairs: p ≥ 0.25
+      EXPECT_EQ(check.at("result"), "underpowered") << check;  // at most 3 discordant pairs: p ≥ 0.25
+      EXPECT_EQ(check.at("detectable"), "none") << check;
     }
   }
   EXPECT_TRUE(velocity_failed) << r.output;
   // A policy against itself: every paired difference is 0.
-  r = Locobench("compare " + out + " --policy builtin:trot --policy builtin:trot");
+  r = Locobench("compare " + out + " --policy builtin:trot --policy builtin:trot --allow-underpowered");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 

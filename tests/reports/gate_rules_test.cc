@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "paired_episodes.h"
 
@@ -101,13 +103,38 @@ TEST(GateRules, SuccessDropOnBothSidesOfItsMagnitude) {
   ASSERT_EQ(c.cells.size(), 2u);  // flat, rough (key order)
   const std::vector<GateCheck> checks =
       EvaluateGate(c, {Rule("success_drop=0.5"), Rule("success_drop=0.6"), Rule("success_drop=0")});
-  EXPECT_EQ(Results(checks, "success_drop=0.5"), (std::vector<R>{R::kFail, R::kPass}));
+  // 10 pairs detect a drop of 6/10 at best: rough's pass at 0.5 (and at 0) cannot tell.
+  EXPECT_EQ(Results(checks, "success_drop=0.5"), (std::vector<R>{R::kFail, R::kUnderpowered}));
   EXPECT_EQ(Results(checks, "success_drop=0.6"), (std::vector<R>{R::kPass, R::kPass}));  // 0.6 is not > 0.6
-  EXPECT_EQ(Results(checks, "success_drop=0"), (std::vector<R>{R::kFail, R::kPass}));
+  EXPECT_EQ(Results(checks, "success_drop=0"), (std::vector<R>{R::kFail, R::kUnderpowered}));
   EXPECT_FALSE(GatePassed(checks));
   EXPECT_EQ(checks[2].message,
-            "success 1.00 -> 0.400 over 10 pairs (drop 0.600 > 0.500), McNemar p = 0.0313 on 6/0 discordant pairs");
+            "success 1.00 -> 0.400 over 10 pairs (drop 0.600 > 0.500), McNemar p = 0.0313 on 6/0 discordant pairs; "
+            "detects >= 0.600");
+  EXPECT_EQ(checks[2].detectable, 0.6);
   EXPECT_TRUE(GatePassed(EvaluateGate(c, {Rule("success_drop=0.6")})));
+}
+
+// The case: 5 seeds, success 100 % → 0 %, p = 0.0625. McNemar cannot reach p < 0.05 with fewer than 6
+// discordant pairs, so success_drop=0.1 cannot tell: underpowered, a gate failure unless allowed. 30 pairs detect
+// any drop of 0.2 or more.
+TEST(GateRules, ARuleThatCannotDetectItsMagnitudeIsUnderpowered) {
+  EXPECT_EQ(MinimumDiscordantPairs(), 6);
+  std::vector<EpisodeRow> a = MakeCell(5, 0), b = MakeCell(5, 5);
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {});
+  const std::vector<GateCheck> checks = EvaluateGate(c, {Rule("success_drop=0.1")});
+  EXPECT_EQ(Results(checks, "success_drop=0.1"), std::vector<R>{R::kUnderpowered});
+  EXPECT_NE(checks.back().message.find("detects >= none, more than the rule's 0.100: underpowered"), std::string::npos)
+      << checks.back().message;
+  EXPECT_FALSE(GatePassed(checks));
+  EXPECT_TRUE(GatePassed(checks, /*allow_underpowered=*/true));
+
+  a = MakeCell(30, 0);
+  b = MakeCell(30, 7);  // drop 0.233 > 0.2 on 7 discordant pairs: p = 0.0156
+  const std::vector<GateCheck> thirty =
+      EvaluateGate(CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {}), {Rule("success_drop=0.2")});
+  EXPECT_EQ(Results(thirty, "success_drop=0.2"), std::vector<R>{R::kFail});
+  EXPECT_NEAR(*thirty.back().detectable, 0.2, 1e-12);
 }
 
 TEST(GateRules, MetricWorseOnBothSidesOfItsMagnitude) {
@@ -130,9 +157,18 @@ TEST(GateRules, MetricWorseOnBothSidesOfItsMagnitude) {
   EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0.14"), std::vector<R>{R::kPass});
   EXPECT_EQ(Results(checks, "metric_worse:foot_clearance_m=0.005"), std::vector<R>{R::kFail});
   EXPECT_EQ(Results(checks, "metric_worse:foot_clearance_m=0.02"), std::vector<R>{R::kPass});
-  // Better is never a regression: the reverse comparison passes at magnitude 0.
+  // Better is never a regression: the reverse comparison does not fail at magnitude 0 (which no interval can
+  // resolve: underpowered).
   const Comparison reverse = CompareEpisodes({"B", &b, ""}, {"A", &a, ""}, {"lin_vel_error_mps"});
-  EXPECT_TRUE(GatePassed(EvaluateGate(reverse, {Rule("metric_worse:lin_vel_error_mps=0")})));
+  const std::vector<GateCheck> better = EvaluateGate(reverse, {Rule("metric_worse:lin_vel_error_mps=0")});
+  EXPECT_EQ(Results(better, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kUnderpowered});
+  EXPECT_TRUE(GatePassed(better, /*allow_underpowered=*/true));
+  // The interval's half-width is what the check detects: 0.0411 here, under 0.12's magnitude.
+  const auto check = std::find_if(checks.begin(), checks.end(),
+                                  [](const GateCheck& k) { return k.rule == "metric_worse:lin_vel_error_mps=0.12"; });
+  ASSERT_NE(check, checks.end());
+  ASSERT_TRUE(check->detectable.has_value());
+  EXPECT_NEAR(*check->detectable, (0.1711 - 0.0889) / 2.0, 1e-3);
 }
 
 TEST(GateRules, MetricWorseNeedsSignificance) {
@@ -148,8 +184,12 @@ TEST(GateRules, MetricWorseNeedsSignificance) {
   }
   const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"});
   const std::vector<GateCheck> checks = EvaluateGate(c, {Rule("metric_worse:lin_vel_error_mps=0")});
-  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kPass});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0"), std::vector<R>{R::kUnderpowered});
   EXPECT_NE(checks.back().message.find("(not significantly worse)"), std::string::npos) << checks.back().message;
+  // Its ±0.52 interval cannot resolve a change of 0.5 either.
+  EXPECT_EQ(
+      Results(EvaluateGate(c, {Rule("metric_worse:lin_vel_error_mps=0.5")}), "metric_worse:lin_vel_error_mps=0.5"),
+      std::vector<R>{R::kUnderpowered});
 }
 
 TEST(GateRules, ThresholdDropOnBothSidesOfItsMagnitude) {
@@ -161,7 +201,7 @@ TEST(GateRules, ThresholdDropOnBothSidesOfItsMagnitude) {
   EXPECT_EQ(Results(EvaluateGate(ab, {Rule("threshold_drop=0.6")}), "threshold_drop=0.6"), std::vector<R>{R::kPass});
   const Comparison ac = CompareEpisodes({"A", &a, ""}, {"C", &c, ""}, {});
   const std::vector<GateCheck> checks = EvaluateGate(ac, {Rule("threshold_drop=0")});
-  EXPECT_EQ(Results(checks, "threshold_drop=0"), std::vector<R>{R::kPass});
+  EXPECT_EQ(Results(checks, "threshold_drop=0"), std::vector<R>{R::kUnderpowered});
   EXPECT_EQ(checks.back().subject, "go1/builtin:trot/stairs/forward");
   EXPECT_NE(checks.back().message.find("intervals overlap"), std::string::npos) << checks.back().message;
 }
