@@ -79,6 +79,16 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
     if (candidate.metric == rule.metric) m = &candidate;
   }
   LOCO_DEMAND(m != nullptr, "metric_worse: " + rule.metric + " was not compared");
+  // A mean or interval that overflowed (values near 1e308 sum to infinity) proves nothing either way: a failure,
+  // never a "better".
+  for (const std::optional<double>& v : {m->mean_a, m->mean_b, m->mean_difference, m->ci_low, m->ci_high}) {
+    if (v && !std::isfinite(*v)) {
+      check.result = CheckResult::kFail;
+      check.message = rule.metric + ": a mean or interval over the " + std::to_string(m->n) +
+                      " pairs is not a finite number (values too large to average): the comparison is invalid";
+      return check;
+    }
+  }
   if (!m->ci_low || !m->ci_high) {
     check.result = CheckResult::kNotApplicable;
     check.message = rule.metric + ": " + std::to_string(m->n) + " pairs with values, the test needs 2";

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "common/error.h"
 #include "common/input_file.h"
 #include "common/json_fields.h"
 #include "common/output_file.h"
+#include "metrics/metric_registry.h"
 
 namespace locobench::reports {
 namespace {
@@ -165,6 +167,20 @@ std::optional<double> OptNumberOrNull(const JsonFields& f, const std::string& ke
 }
 
 int Int(const JsonValue& v) { return static_cast<int>(v.Integer(Range{INT32_MIN, INT32_MAX})); }
+// A count: 0 … 2^31 − 1 (docs/results-schema.json's minimum).
+int Count(const JsonValue& v, double minimum = 0.0) { return static_cast<int>(v.Integer(Range{minimum, INT32_MAX})); }
+// A rate or interval end: null, or in [0, 1].
+std::optional<double> Fraction(const JsonValue& v) {
+  const std::optional<double> x = v.NumberOrNull();
+  if (x && !(*x >= 0.0 && *x <= 1.0)) v.Fail("must be in [0, 1], got " + FormatNumber(*x));
+  return x;
+}
+
+// The metrics' documented ranges (metrics.md): a value outside its metric's range cannot have been measured.
+const metrics::MetricRegistry& Registry() {
+  static const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
+  return registry;
+}
 
 JsonFields Object(const JsonValue& v) { return JsonFields(v.json(), v.file(), v.path()); }
 
@@ -262,6 +278,11 @@ EpisodeRow ReadEpisode(const JsonValue& value) {
   for (const auto& [name, unused] : m.object().items()) {
     const std::optional<double> v = m.Required(name).NumberOrNull();
     if (v) {
+      if (const metrics::MetricInfo* info = Registry().Find(name);
+          info != nullptr && !(*v >= info->range.lower && *v <= info->range.upper)) {
+        m.Fail(name, FormatNumber(*v) + " is outside the metric's range [" + FormatNumber(info->range.lower) + ", " +
+                         FormatNumber(info->range.upper) + "] (docs/metrics.md)");
+      }
       e.metrics[name] = metrics::MetricValue::Of(*v);
     } else {
       const std::string reason = reasons && reasons->Has(name) ? reasons->Required(name).String() : "null";
@@ -294,18 +315,19 @@ AggregateRow ReadAggregate(const JsonValue& value) {
   a.key.command = f.Required("command").String();
   if (const auto v = f.Optional("sweep")) a.key.sweep = ReadSweep(*v);
   if (const auto v = f.Optional("terrain_params")) a.terrain_params = ReadParams(*v);
-  a.n_episodes = Int(f.Required("n_episodes"));
+  a.n_episodes = Count(f.Required("n_episodes"), 1.0);
   if (const auto v = f.Optional("identical_across_seeds")) a.identical_across_seeds = v->Bool();
   if (const auto v = f.Optional("status_counts")) {
     const JsonFields counts = Object(*v);
-    for (const auto& [status, n] : counts.object().items()) a.status_counts[status] = Int(counts.Required(status));
+    for (const auto& [status, n] : counts.object().items()) a.status_counts[status] = Count(counts.Required(status));
   }
   const JsonFields s = Object(f.Required("success_rate"));
-  a.success_rate.successes = Int(s.Required("successes"));
-  a.success_rate.n = Int(s.Required("n"));
-  a.success_rate.rate = s.Required("value").NumberOrNull();
-  a.success_rate.lower = s.Required("lower").NumberOrNull();
-  a.success_rate.upper = s.Required("upper").NumberOrNull();
+  a.success_rate.successes = Count(s.Required("successes"));
+  a.success_rate.n = Count(s.Required("n"));
+  if (a.success_rate.successes > a.success_rate.n) s.Fail("successes", "is more than n");
+  a.success_rate.rate = Fraction(s.Required("value"));
+  a.success_rate.lower = Fraction(s.Required("lower"));
+  a.success_rate.upper = Fraction(s.Required("upper"));
   if (const auto v = f.Optional("metrics")) {
     const JsonFields m = Object(*v);
     for (const auto& [name, summary] : m.object().items()) a.metrics[name] = ReadSummary(m.Required(name));
@@ -390,7 +412,13 @@ Results ResultsFromJsonString(const std::string& text, const std::string& source
   }
   out.context = ReadContext(f.Required("context"));
   const JsonValue episodes = f.Required("episodes");
-  for (size_t i = 0; i < episodes.ArraySize(); ++i) out.episodes.push_back(ReadEpisode(episodes.Element(i)));
+  std::set<std::string> ids;
+  for (size_t i = 0; i < episodes.ArraySize(); ++i) {
+    out.episodes.push_back(ReadEpisode(episodes.Element(i)));
+    if (!ids.insert(out.episodes.back().id).second) {
+      f.Fail(IndexedPath("episodes", i) + ".id", "'" + out.episodes.back().id + "' is listed twice");
+    }
+  }
   if (const auto v = f.Optional("aggregates")) {
     for (size_t i = 0; i < v->ArraySize(); ++i) out.aggregates.push_back(ReadAggregate(v->Element(i)));
   }

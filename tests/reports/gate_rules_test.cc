@@ -192,6 +192,24 @@ TEST(GateRules, MetricWorseNeedsSignificance) {
       std::vector<R>{R::kUnderpowered});
 }
 
+// Values near the largest double average to infinity: no verdict can come of that, so the check fails (it once
+// passed as "better").
+TEST(GateRules, NonFiniteMeansFailTheGate) {
+  std::vector<EpisodeRow> a, b;
+  for (int s = 0; s < 8; ++s) {
+    EpisodeSketch e{.seed = static_cast<std::uint64_t>(s)};
+    e.metrics = {{"lin_vel_error_mps", 1e308}};
+    a.push_back(MakeEpisode(e));
+    e.metrics = {{"lin_vel_error_mps", 0.05}};
+    b.push_back(MakeEpisode(e));
+  }
+  const Comparison c = CompareEpisodes({"A", &a, ""}, {"B", &b, ""}, {"lin_vel_error_mps"});
+  const std::vector<GateCheck> checks = EvaluateGate(c, {Rule("metric_worse:lin_vel_error_mps=0.05")});
+  EXPECT_EQ(Results(checks, "metric_worse:lin_vel_error_mps=0.05"), std::vector<R>{R::kFail});
+  EXPECT_NE(checks.back().message.find("is not a finite number"), std::string::npos) << checks.back().message;
+  EXPECT_FALSE(GatePassed(checks, /*allow_underpowered=*/true));
+}
+
 TEST(GateRules, ThresholdDropOnBothSidesOfItsMagnitude) {
   // compare_test.cc works these out: 0.75 [0.654, 0.846] → 0.25 [0.154, 0.346] (drop 0.5, significant);
   // → 0.643 [0.342, 0.819] (drop 0.107, overlapping: never a failure).

@@ -220,6 +220,44 @@ TEST(ResultsJson, ReaderErrorsNameTheField) {
   EXPECT_THROW(ReadResultsJson("/nonexistent/results.json"), InputError);
 }
 
+// Results that break their documented ranges are refused (report and compare exit 2), naming the field.
+TEST(ResultsJson, ValuesOutsideTheirRangesAndRepeatedIdsAreRefused) {
+  const json good = json::parse(ResultsToJsonString(testing::MakeSweepResults()));
+  json j = good;
+  j["episodes"][0]["metrics"]["success"] = 1.5;
+  EXPECT_NE(ReadError(j).find("episodes[0].metrics.success | results.json: episodes[0].metrics.success: 1.5 is outside "
+                              "the metric's range [0, 1]"),
+            std::string::npos)
+      << ReadError(j);
+  j = good;
+  j["episodes"][2]["metrics"]["lin_vel_error_mps"] = -0.1;
+  EXPECT_NE(ReadError(j).find("-0.1 is outside the metric's range [0, inf]"), std::string::npos) << ReadError(j);
+  j = good;
+  j["episodes"][4]["id"] = j["episodes"][1]["id"];
+  EXPECT_NE(ReadError(j).find("episodes[4].id | results.json: episodes[4].id: '" +
+                              good["episodes"][1]["id"].get<std::string>() + "' is listed twice"),
+            std::string::npos)
+      << ReadError(j);
+  j = good;
+  j["aggregates"][1]["status_counts"]["fell"] = -1;
+  EXPECT_NE(ReadError(j).find("aggregates[1].status_counts.fell | "), std::string::npos) << ReadError(j);
+  j = good;
+  j["aggregates"][0]["success_rate"]["value"] = 1.2;
+  EXPECT_NE(ReadError(j).find("aggregates[0].success_rate.value: must be in [0, 1], got 1.2"), std::string::npos)
+      << ReadError(j);
+  j = good;
+  j["aggregates"][0]["success_rate"]["successes"] = 9;
+  EXPECT_NE(ReadError(j).find("aggregates[0].success_rate.successes: is more than n"), std::string::npos)
+      << ReadError(j);
+  j = good;
+  j["aggregates"][0]["n_episodes"] = 0;
+  EXPECT_NE(ReadError(j).find("aggregates[0].n_episodes | "), std::string::npos) << ReadError(j);
+  // Large values inside a range still read (the gate judges them: gate_rules_test.cc).
+  j = good;
+  j["episodes"][0]["metrics"]["lin_vel_error_mps"] = 1e308;
+  EXPECT_EQ(ReadError(j), "no error");
+}
+
 TEST(ResultsJson, ShardAndMergeContextRoundTripAndValidate) {
   Results shard = testing::MakeSweepResults();
   shard.context.shard = ShardInfo{2, 3, "0123456789abcdef", 40, {}};
