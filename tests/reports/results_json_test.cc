@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -223,37 +225,32 @@ TEST(ResultsJson, ReaderErrorsNameTheField) {
 // Results that break their documented ranges are refused (report and compare exit 2), naming the field.
 TEST(ResultsJson, ValuesOutsideTheirRangesAndRepeatedIdsAreRefused) {
   const json good = json::parse(ResultsToJsonString(testing::MakeSweepResults()));
-  json j = good;
-  j["episodes"][0]["metrics"]["success"] = 1.5;
-  EXPECT_NE(ReadError(j).find("episodes[0].metrics.success | results.json: episodes[0].metrics.success: 1.5 is outside "
-                              "the metric's range [0, 1]"),
-            std::string::npos)
-      << ReadError(j);
-  j = good;
-  j["episodes"][2]["metrics"]["lin_vel_error_mps"] = -0.1;
-  EXPECT_NE(ReadError(j).find("-0.1 is outside the metric's range [0, inf]"), std::string::npos) << ReadError(j);
-  j = good;
-  j["episodes"][4]["id"] = j["episodes"][1]["id"];
-  EXPECT_NE(ReadError(j).find("episodes[4].id | results.json: episodes[4].id: '" +
-                              good["episodes"][1]["id"].get<std::string>() + "' is listed twice"),
-            std::string::npos)
-      << ReadError(j);
-  j = good;
-  j["aggregates"][1]["status_counts"]["fell"] = -1;
-  EXPECT_NE(ReadError(j).find("aggregates[1].status_counts.fell | "), std::string::npos) << ReadError(j);
-  j = good;
-  j["aggregates"][0]["success_rate"]["value"] = 1.2;
-  EXPECT_NE(ReadError(j).find("aggregates[0].success_rate.value: must be in [0, 1], got 1.2"), std::string::npos)
-      << ReadError(j);
-  j = good;
-  j["aggregates"][0]["success_rate"]["successes"] = 9;
-  EXPECT_NE(ReadError(j).find("aggregates[0].success_rate.successes: is more than n"), std::string::npos)
-      << ReadError(j);
-  j = good;
-  j["aggregates"][0]["n_episodes"] = 0;
-  EXPECT_NE(ReadError(j).find("aggregates[0].n_episodes | "), std::string::npos) << ReadError(j);
+  const std::string repeated = good["episodes"][1]["id"];
+  const struct {
+    std::function<void(json&)> edit;
+    std::string expected;  // "field | what"
+  } cases[] = {
+      {[](json& j) { j["episodes"][0]["metrics"]["success"] = 1.5; },
+       "episodes[0].metrics.success | results.json: episodes[0].metrics.success: 1.5 is outside the metric's range "
+       "[0, 1]"},
+      {[](json& j) { j["episodes"][2]["metrics"]["lin_vel_error_mps"] = -0.1; },
+       "-0.1 is outside the metric's range [0, inf]"},
+      {[](json& j) { j["episodes"][4]["id"] = j["episodes"][1]["id"]; },
+       "episodes[4].id | results.json: episodes[4].id: '" + repeated + "' is listed twice"},
+      {[](json& j) { j["aggregates"][1]["status_counts"]["fell"] = -1; }, "aggregates[1].status_counts.fell | "},
+      {[](json& j) { j["aggregates"][0]["success_rate"]["value"] = 1.2; },
+       "aggregates[0].success_rate.value: must be in [0, 1], got 1.2"},
+      {[](json& j) { j["aggregates"][0]["success_rate"]["successes"] = 9; },
+       "aggregates[0].success_rate.successes: is more than n"},
+      {[](json& j) { j["aggregates"][0]["n_episodes"] = 0; }, "aggregates[0].n_episodes | "},
+  };
+  for (const auto& c : cases) {
+    json j = good;
+    c.edit(j);
+    EXPECT_NE(ReadError(j).find(c.expected), std::string::npos) << ReadError(j);
+  }
   // Large values inside a range still read (the gate judges them: gate_rules_test.cc).
-  j = good;
+  json j = good;
   j["episodes"][0]["metrics"]["lin_vel_error_mps"] = 1e308;
   EXPECT_EQ(ReadError(j), "no error");
 }
