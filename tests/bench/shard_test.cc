@@ -89,9 +89,9 @@ TEST(ShardTest, HeightfieldEpisodesAreExpectedToCostMore) {
   const Suite suite = ShippedSuite("smoke.json");
   std::map<std::string, double> cost;
   for (const EpisodeSpec& e : ExpandSuite(suite)) cost[suite.terrains[e.terrain].label] = ExpectedEpisodeCost(suite, e);
-  EXPECT_DOUBLE_EQ(cost.at("flat"), 10.0);            // 10 s on the plane
-  EXPECT_DOUBLE_EQ(cost.at("stairs_8cm"), 10.0);      // exact stairs cost what the plane does
-  EXPECT_DOUBLE_EQ(cost.at("random_uniform"), 17.0);  // a heightfield: 1.7 times
+  EXPECT_DOUBLE_EQ(cost.at("flat"), 20.0);            // 20 s on the plane
+  EXPECT_DOUBLE_EQ(cost.at("stairs_18cm"), 20.0);     // exact stairs cost what the plane does
+  EXPECT_DOUBLE_EQ(cost.at("random_uniform"), 34.0);  // a heightfield: 1.7 times
 }
 
 TEST(ShardTest, ParsesIOfNAndNamesTheFlagOnBadInput) {
