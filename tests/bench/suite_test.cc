@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iterator>
+#include <fstream>
 
 #include "common/error.h"
 #include "common/json_fields.h"
@@ -268,6 +270,23 @@ TEST(SuiteTest, EveryShippedSuiteHasASeededNoiseSource) {
     ++suites;
   }
   EXPECT_GE(suites, 13);
+}
+
+// docs/suites.md's table of shipped suites cannot drift: every suite file has its row, "| `NAME.json` | N × L s |",
+// with N its expansion's episode count and L its episode length.
+TEST(SuiteTest, TheDocsListEveryShippedSuiteWithItsEpisodeCount) {
+  namespace fs = std::filesystem;
+  std::ifstream in(fs::path(LOCOBENCH_SOURCE_DIR) / "docs" / "suites.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const fs::directory_entry& entry : fs::directory_iterator(fs::path(LOCOBENCH_SOURCE_DIR) / "suites")) {
+    if (entry.path().extension() != ".json") continue;
+    const Suite suite = LoadSuite(entry.path().string());
+    std::string count = std::to_string(ExpandSuite(suite).size());
+    for (int at = static_cast<int>(count.size()) - 3; at > 0; at -= 3) count.insert(static_cast<size_t>(at), ",");
+    const std::string row = "| `" + entry.path().filename().string() + "` | " + count + " × " +
+                            FormatNumber(suite.episode_length_s) + " s |";
+    EXPECT_NE(docs.find(row), std::string::npos) << "docs/suites.md lacks the row " << row;
+  }
 }
 
 // The resolved suite in results.json has every section with its defaults filled in.
