@@ -163,7 +163,7 @@ void AddTerrainCommand(CLI::App& root) {
   command->add_option("--difficulty", args->difficulty, "difficulty in [0, 1] (default 0)");
   command->add_option("--seed", args->seed, "random seed (default 0); same seed, same terrain, byte for byte")
       ->check(SeedValue());
-  command->add_option("--length", args->length_m, "tile length along x [m] (default: the type's, 8; stairs_straight 24)");
+  command->add_option("--length", args->length_m, "tile length along x [m] (default: the type's, 8; flat and stairs_straight 24)");
   command->add_option("--width", args->width_m, "tile width along y [m] (default 8)");
   command->add_option("--cell", args->cell_size_m, "cell size [m] (default 0.1; stairs 0.02)");
   command->add_option("--ground", args->ground,
