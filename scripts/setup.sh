@@ -2,11 +2,12 @@
 # locobench on a fresh Debian 12 machine, as root:
 #   scripts/setup.sh run    install what is missing, build (Release), run the default benchmark suite
 #   scripts/setup.sh test   install what is missing, build (Release), run every test through CTest
+#   scripts/setup.sh build  install what is missing, build (Release), nothing else (docs/nightly.md's jobs)
 # A repeated call installs nothing that is already there and rebuilds only what changed.
 set -euo pipefail
 
 mode="${1:-run}"
-case "$mode" in run|test) ;; *) echo "usage: $0 run|test" >&2; exit 2 ;; esac
+case "$mode" in run|test|build) ;; *) echo "usage: $0 run|test|build" >&2; exit 2 ;; esac
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${LOCOBENCH_BUILD_DIR:-$root/build}"
@@ -58,6 +59,7 @@ if ! cmake --build "$build" -j"$jobs" >"$build/build.log" 2>&1; then
 fi
 
 locobench="$build/bench/locobench"
+[[ "$mode" == build ]] && exit 0
 if [[ "$mode" == test ]]; then
   cd "$build"
   # Here a missing browser or renderer fails its test instead of skipping it.
