@@ -30,6 +30,15 @@ nlohmann::json SuiteInputs(const Suite& suite, const SuiteResources& resources) 
     if (const auto& package = resources.packages[p]) {
       policy["policy_json"] = FileEntry(package->spec.source);
       policy["onnx"] = FileEntry(package->spec.model.onnx_path);
+      policy["trained_robot"] = package->spec.robot;
+      // The robots it runs on that it was not trained for: a transfer test the suite asked for by name.
+      nlohmann::json transfer = nlohmann::json::array();
+      for (size_t r = 0; r < resources.robots.size(); ++r) {
+        if (ref.RunsOn(suite.robots[r]) && resources.robots[r].name() != package->spec.robot) {
+          transfer.push_back(suite.robot_labels[r]);
+        }
+      }
+      if (!transfer.empty()) policy["transfer_to"] = std::move(transfer);
     } else if (ref.package_path.empty()) {
       // Per robot: the tuning file it read and the parameters it ran with.
       nlohmann::json per_robot = nlohmann::json::object();
@@ -38,7 +47,11 @@ nlohmann::json SuiteInputs(const Suite& suite, const SuiteResources& resources) 
         const nlohmann::json& tuning = resources.builtin_params[p][r];  // the whole file, the suite's params merged
         const std::string section = ref.name.substr(ref.name.find(':') + 1);
         nlohmann::json entry;
-        if (tuning.contains("source")) entry["tuning_file"] = FileEntry(tuning["source"].get<std::string>());
+        if (tuning.contains("source")) {
+          entry["tuning_file"] = FileEntry(tuning["source"].get<std::string>());
+        } else {
+          entry["untuned"] = true;  // no tuning file for this robot: the controller's defaults
+        }
         entry["params"] = tuning.value(section, nlohmann::json::object());
         per_robot[suite.robot_labels[r]] = std::move(entry);
       }

@@ -121,6 +121,19 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
       if (ref.package_path.empty()) {
         params[r] = policies::builtin::MergeBuiltinParams(
             ref.name, policies::builtin::LoadBuiltinParams(DataRoot(), resources.robots[r].name()), ref.params);
+        if (!params[r].contains("source")) {
+          resources.policy_warnings.push_back(
+              ref.label + " on " + suite.robot_labels[r] + ": no tuning file (policies/builtin/params/" +
+              resources.robots[r].name() + ".json): it runs on its default parameters, untuned for this robot");
+        }
+      }
+      // A package runs on the robot it was trained for, unless the suite names the robot for it on purpose.
+      if (package && package->spec.robot != resources.robots[r].name() && ref.robots.empty()) {
+        throw InputError(suite.file, IndexedPath("policies", p),
+                         ref.label + " was trained for " + package->spec.robot + ", not " + suite.robot_labels[r] +
+                             ": a package runs on its own robot; to run it on " + suite.robot_labels[r] +
+                             " as a deliberate transfer test, give its entry \"robots\": [\"" + suite.robot_labels[r] +
+                             "\"]");
       }
       try {
         MakePolicy(suite, resources, p, r);  // binds it to the robot: joint names, gains, tuning fields
