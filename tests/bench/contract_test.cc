@@ -35,11 +35,15 @@ json ReadJson(const fs::path& path) {
   return json::parse(in);
 }
 
+// Writes the suite into dir/NAME.json and runs it into dir/NAME.
+testing::ShellResult RunSuite(const fs::path& dir, const std::string& name, const json& suite) {
+  std::ofstream(dir / (name + ".json")) << suite.dump();
+  return Locobench("run " + (dir / (name + ".json")).string() + " --quiet --out " + (dir / name).string());
+}
+
 TEST(PackageContract, APackageOnAnotherRobotIsRefusedUnlessNamedForIt) {
   const fs::path dir = locobench::testing::UniqueTempDir("contract");
-  std::ofstream(dir / "mismatch.json") << Suite({"go1-seed"}, {"go1", "ask1"}).dump();
-  testing::ShellResult r =
-      Locobench("run " + (dir / "mismatch.json").string() + " --out " + (dir / "refused").string());
+  testing::ShellResult r = RunSuite(dir, "refused", Suite({"go1-seed"}, {"go1", "ask1"}));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("policies[0]: go1-seed was trained for go1, not ask1: a package runs on its own robot; to "
                           "run it on ask1 as a deliberate transfer test, give its entry \"robots\": [\"ask1\"]"),
@@ -47,9 +51,7 @@ TEST(PackageContract, APackageOnAnotherRobotIsRefusedUnlessNamedForIt) {
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "refused" / "results.json"));  // no episode ran
 
-  std::ofstream(dir / "transfer.json")
-      << Suite({{{"name", "go1-seed"}, {"robots", {"go1", "ask1"}}}}, {"go1", "ask1"}).dump();
-  r = Locobench("run " + (dir / "transfer.json").string() + " --quiet --out " + (dir / "transfer").string());
+  r = RunSuite(dir, "transfer", Suite({{{"name", "go1-seed"}, {"robots", {"go1", "ask1"}}}}, {"go1", "ask1"}));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json policy = ReadJson(dir / "transfer" / "results.json")["context"]["inputs"]["policies"][0];
   EXPECT_EQ(policy["trained_robot"], "go1");
@@ -64,9 +66,8 @@ TEST(PackageContract, TheTrotOnARobotWithoutATuningFileIsUntuned) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text = std::regex_replace(text, std::regex("\"name\": \"go1\""), "\"name\": \"dog\"");
   std::ofstream(dir / "dog/robot.json") << text;
-  std::ofstream(dir / "untuned.json") << Suite({"builtin:trot"}, {(dir / "dog/robot.json").string(), "go1"}).dump();
   const testing::ShellResult r =
-      Locobench("run " + (dir / "untuned.json").string() + " --quiet --out " + (dir / "out").string());
+      RunSuite(dir, "out", Suite({"builtin:trot"}, {(dir / "dog/robot.json").string(), "go1"}));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("warning: builtin:trot on dog: no tuning file (policies/builtin/params/dog.json): it runs "
                           "on its default parameters, untuned for this robot"),
