@@ -144,9 +144,9 @@ TEST(CliTest, BadShardsExitTwoNamingTheFlag) {
   EXPECT_NE(r.output.find("error: --shard: must be I/N with 1 <= I <= N (shard I of N), got '4/3'"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "never"));
-  r = Locobench("slurm " + smoke + " --shards 64 --out " + (dir / "never").string());
+  r = Locobench("slurm " + smoke + " --shards 73 --out " + (dir / "never").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("error: --shards: 64 shards for 63 episodes: some would be empty"), std::string::npos)
+  EXPECT_NE(r.output.find("error: --shards: 73 shards for 72 episodes: some would be empty"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "never"));
 }

@@ -60,7 +60,7 @@ TEST(SlurmTest, SmokeSuiteAsAThreeShardArrayMergesToTheUnshardedRun) {
   ASSERT_TRUE(queue.empty()) << "jobs still queued after 150 s:\n" << queue << slurm.Logs();
   const std::string merge_log = ReadText(out / "slurm" / "merge.log");
   ASSERT_TRUE(fs::exists(out / "results.json")) << "no merged results; merge.log:\n" << merge_log << slurm.Logs();
-  EXPECT_NE(merge_log.find("smoke: merged 3 shards, 63 episodes"), std::string::npos) << merge_log;
+  EXPECT_NE(merge_log.find("smoke: merged 3 shards, 72 episodes"), std::string::npos) << merge_log;
 
   // Each task ran with one worker on its CPU; the killed one ran only what its journal lacked.
   for (int i = 1; i <= 3; ++i) {
