@@ -37,10 +37,7 @@ std::string ResolveSuiteArgument(const std::string& argument) {
                        (bare_name && !known.empty() ? " or shipped suite (shipped: " + known + ")" : std::string()));
 }
 
-namespace {
-
-// The whole text as a number; NaN when it is not one (or has trailing characters).
-double ParseWholeText(const std::string& text) {
+double ParseWholeNumber(const std::string& text) {
   std::size_t used = 0;
   try {
     const double x = std::stod(text, &used);
@@ -50,12 +47,10 @@ double ParseWholeText(const std::string& text) {
   return std::nan("");
 }
 
-}  // namespace
-
 CLI::Validator FiniteRange(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& value) -> std::string {
-        const double x = ParseWholeText(value);
+        const double x = ParseWholeNumber(value);
         if (!(x >= lo && x <= hi)) {
           return "must be a number in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got '" + value + "'";
         }
@@ -72,7 +67,7 @@ CLI::Validator NonEmptyPath() {
 CLI::Validator WorkerCount() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
-        const double n = ParseWholeText(value);
+        const double n = ParseWholeNumber(value);
         if (!(n >= 0 && n <= 1024) || n != std::floor(n)) {
           return "must be a whole number from 0 (all cores) to 1024, got '" + value + "'";
         }

@@ -18,6 +18,9 @@ namespace locobench::bench {
 // InputError naming the argument and the shipped suites when neither exists.
 std::string ResolveSuiteArgument(const std::string& argument);
 
+// The whole text as a number (std::stod's syntax); NaN when it is not one or has characters after it.
+double ParseWholeNumber(const std::string& text);
+
 // --jobs: 0 (all cores) … 1024, with a message that says so.
 CLI::Validator WorkerCount();
 // A seed: a whole number from 0 to 2^64 − 1, written in decimal digits (no sign: "-1" would wrap to 2^64 − 1).

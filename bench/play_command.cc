@@ -1,5 +1,6 @@
 #include "bench/play_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -23,46 +24,36 @@ namespace {
 
 using nlohmann::json;
 
+// "a,b,,c" → {"a", "b", "", "c"}; "" → {""}.
+std::vector<std::string> SplitAtCommas(const std::string& text) {
+  std::vector<std::string> items;
+  for (size_t start = 0;;) {
+    const size_t end = text.find(',', start);
+    items.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return items;
+    start = end + 1;
+  }
+}
+
 // "a=1,b=2" → {"a": 1, "b": 2}; every value a number.
 json KeyValues(const std::string& text, const std::string& option) {
   json out = json::object();
-  size_t start = 0;
-  while (start < text.size()) {
-    const size_t end = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, end - start);
+  for (const std::string& item : SplitAtCommas(text)) {
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError(option, "", "'" + item + "' is not key=value");
     const std::string value = item.substr(eq + 1);
-    size_t used = 0;
-    double number = 0.0;
-    try {
-      number = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != value.size())
-      throw InputError(option, item.substr(0, eq), "'" + value + "' is not a number");
+    const double number = ParseWholeNumber(value);
+    if (std::isnan(number)) throw InputError(option, item.substr(0, eq), "'" + value + "' is not a number");
     out[item.substr(0, eq)] = number;
-    start = end + 1;
   }
   return out;
 }
 
 std::vector<double> CommandValues(const std::string& text) {
   std::vector<double> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t end = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, end - start);
-    size_t used = 0;
-    try {
-      out.push_back(std::stod(item, &used));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
-      throw InputError("--command", "", "'" + item + "' is not a number (vx,vy,wz)");
-    start = end + 1;
+  for (const std::string& item : SplitAtCommas(text)) {
+    out.push_back(ParseWholeNumber(item));
+    if (std::isnan(out.back())) throw InputError("--command", "", "'" + item + "' is not a number (vx,vy,wz)");
   }
   if (out.size() != 3) throw InputError("--command", "", "give three numbers: vx,vy,wz (m/s, m/s, rad/s)");
   return out;

@@ -1,5 +1,6 @@
 #include "bench/terrain_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -61,10 +62,8 @@ terrains::TerrainSpec SpecFromArgs(const TerrainArgs& args) {
       throw InputError("", "--param", "expects NAME=VALUE (e.g. step_height_m=0.18), got '" + item + "'");
     const std::string name = item.substr(0, eq);
     const std::string text = item.substr(eq + 1);
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0')
-      throw InputError("", "--param " + name, "expects a number, got '" + text + "'");
+    const double value = ParseWholeNumber(text);
+    if (std::isnan(value)) throw InputError("", "--param " + name, "expects a number, got '" + text + "'");
     spec.params[name] = value;
   }
   return spec;
