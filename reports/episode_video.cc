@@ -48,8 +48,8 @@ double HeightAt(const std::optional<HeightGrid>& grid, double x, double y) {
   if (!grid || grid->nx < 1 || grid->ny < 1) return 0.0;
   const double fx = std::clamp((x - grid->origin_W.x()) / grid->cell_m - 0.5, 0.0, grid->nx - 1.0);
   const double fy = std::clamp((y - grid->origin_W.y()) / grid->cell_m - 0.5, 0.0, grid->ny - 1.0);
-  const int ix = std::min(static_cast<int>(fx), grid->nx - 2 < 0 ? 0 : grid->nx - 2);
-  const int iy = std::min(static_cast<int>(fy), grid->ny - 2 < 0 ? 0 : grid->ny - 2);
+  const int ix = std::min(static_cast<int>(fx), std::max(0, grid->nx - 2));
+  const int iy = std::min(static_cast<int>(fy), std::max(0, grid->ny - 2));
   const int jx = std::min(ix + 1, grid->nx - 1), jy = std::min(iy + 1, grid->ny - 1);
   const double ax = fx - ix, ay = fy - iy;
   return (1 - ay) * ((1 - ax) * grid->At(ix, iy) + ax * grid->At(jx, iy)) +
@@ -161,8 +161,6 @@ void CheckVideoPath(const std::string& path) {
     throw InputError(path, "", "a video must end in .mp4, .avi or .gif");
   }
 }
-
-namespace {}  // namespace
 
 void WriteEpisodeVideo(const metrics::EpisodeRecord& record, const robots::RobotModel& robot,
                        const std::optional<HeightGrid>& terrain, const std::string& path, const VideoOptions& options) {
