@@ -158,9 +158,7 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
   if (!(window.second > window.first)) {
     throw InputError(png_path, "window_s", "the window must be an interval of positive length");
   }
-  constexpr int kWholeWidth = 840, kWindowWidth = 560, kRowHeight = 250, kLegendHeight = 30;
-  constexpr int kTop = kFigureTitleHeight + kLegendHeight;
-  cv::Mat img = BlankFigure(kWholeWidth + kWindowWidth, kTop + 4 * kRowHeight, title);
+  constexpr int kWholeWidth = 840, kWindowWidth = 560, kRowHeight = 250;
   const std::vector<double> t = trace.Column("time_s");
   const cv::Scalar kStanceShade(238, 226, 214);  // light blue-gray
   const cv::Scalar kEndColor(0, 0, 200);         // red
@@ -174,7 +172,10 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
   legend.push_back(
       {"window on the right: " + FormatSignificant(window.first, 3) + "-" + FormatSignificant(window.second, 3) + " s",
        plot::kBlack, LineStyle::kDashed, false, 1});
-  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, img.cols - kLegendLeft, kLegendHeight), legend);
+  const int legend_height = plot::LegendRowsHeight(legend, kWholeWidth + kWindowWidth - kLegendLeft);
+  const int top = kFigureTitleHeight + legend_height;
+  cv::Mat img = BlankFigure(kWholeWidth + kWindowWidth, top + 4 * kRowHeight, title);
+  plot::DrawLegendRows(img, cv::Rect(kLegendLeft, kFigureTitleHeight, img.cols - kLegendLeft, legend_height), legend);
 
   for (int f = 0; f < 4; ++f) {
     const std::string foot(metrics::kFootNames[static_cast<size_t>(f)]);
@@ -211,7 +212,7 @@ void PlotFootHeights(const Trace& trace, const std::string& title, const std::st
         }
       };
       const int x = whole ? 0 : kWholeWidth;
-      plot::DrawPanel(img, cv::Rect(x, kTop + f * kRowHeight, whole ? kWholeWidth : kWindowWidth, kRowHeight), p);
+      plot::DrawPanel(img, cv::Rect(x, top + f * kRowHeight, whole ? kWholeWidth : kWindowWidth, kRowHeight), p);
     }
   }
   plot::WritePng(img, png_path);
