@@ -53,7 +53,7 @@ std::string Signed(double v) {
 }
 
 GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
-  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, ""};
+  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, "", std::nullopt};
   const SuccessComparison& s = c.success;
   if (!s.drop) {
     check.result = CheckResult::kNotApplicable;
@@ -73,7 +73,7 @@ GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
 }
 
 GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
-  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, ""};
+  GateCheck check{rule.text, rule.kind, CellLabel(c.key), CheckResult::kPass, "", std::nullopt};
   const MetricComparison* m = nullptr;
   for (const MetricComparison& candidate : c.metrics) {
     if (candidate.metric == rule.metric) m = &candidate;
@@ -111,7 +111,7 @@ GateCheck MetricCheck(const GateRule& rule, const CellComparison& c) {
 GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
   const std::string axis = t.axis == "difficulty" ? "" : "/" + t.axis + "@" + FormatNumber(t.at_difficulty);
   GateCheck check{rule.text, rule.kind, t.robot + "/" + t.policy + "/" + t.terrain_type + axis + "/" + t.command,
-                  CheckResult::kPass, ""};
+                  CheckResult::kPass, "", std::nullopt};
   double drop = t.drop, unit_scale = 1.0;  // unit_scale: the rule's unit per difficulty
   std::string unit = " difficulty";
   if (rule.metric.empty() && t.axis != "difficulty") {
@@ -141,7 +141,7 @@ GateCheck ThresholdCheck(const GateRule& rule, const ThresholdComparison& t) {
 }
 
 GateCheck ErrorCheck(const CellComparison& c) {
-  GateCheck check{"no_errors", RuleKind::kNoErrors, CellLabel(c.key), CheckResult::kPass, ""};
+  GateCheck check{"no_errors", RuleKind::kNoErrors, CellLabel(c.key), CheckResult::kPass, "", std::nullopt};
   const bool errors = c.errors_a > 0 || c.errors_b > 0;
   check.result = errors ? CheckResult::kFail : CheckResult::kPass;
   check.message = std::to_string(c.errors_a) + " error episodes in A, " + std::to_string(c.errors_b) + " in B" +
