@@ -149,7 +149,8 @@ void AddCompareCommand(CLI::App& root) {
   CLI::App* compare = root.add_subcommand(
       "compare",
       "compare two results (A = baseline, B = candidate) or two policies of one results directory, episode by "
-      "episode (paired by seed), and gate on it: exit 0 pass, 1 regression, 2 bad input (docs/compare.md)");
+      "episode (paired by seed), and gate on it: exit 0 pass, 1 regression or cannot tell, 2 bad input "
+      "(docs/compare.md)");
   compare->add_option("A", args->a, "baseline results directory or results.json")->required();
   compare->add_option("B", args->b, "candidate results directory or results.json (default with --policy: A)");
   compare->add_option("--policy", args->policies,

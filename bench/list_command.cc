@@ -163,9 +163,10 @@ void RunList(const ListArgs& args) {
 
 void AddListCommand(CLI::App& root) {
   auto args = std::make_shared<ListArgs>();
-  CLI::App* list = root.add_subcommand(
-      "list", "list the robots, policies, suites or terrain types this build finds (under LOCOBENCH_HOME or the "
-              "source tree), one line each");
+  CLI::App* list =
+      root.add_subcommand("list",
+                          "list the robots, policies, suites or terrain types this build finds under its data root "
+                          "(docs/commands.md \"Data root\"), one line each");
   list->add_option("WHAT", args->what, "robots, policies, suites or terrains")
       ->required()
       ->check(CLI::IsMember({"robots", "policies", "suites", "terrains"}));

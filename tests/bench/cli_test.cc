@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "bench/suite.h"
@@ -23,6 +24,30 @@ TEST(CliTest, HelpListsTheCommands) {
   for (const char* command : {"run", "robot", "terrain", "policy", "merge", "slurm"}) {
     EXPECT_NE(r.output.find(command), std::string::npos) << command;
   }
+}
+
+// docs/commands.md cannot drift from the command line: every subcommand has its section and every flag of its
+// --help is in the page.
+TEST(CliTest, TheCommandsPageHasEveryCommandAndFlag) {
+  std::ifstream in(std::string(LOCOBENCH_SOURCE_DIR) + "/docs/commands.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Result root = Locobench("--help");
+  const size_t list = root.output.find("Subcommands:");
+  ASSERT_NE(list, std::string::npos) << root.output;
+  const std::regex subcommand(R"(\n  ([a-z]+) {2,})"), flag(R"(\n\s+(?:-[a-zA-Z],)?(--[a-z][a-z-]*))");
+  const std::string listing = root.output.substr(list);
+  int commands = 0;
+  for (std::sregex_iterator c(listing.begin(), listing.end(), subcommand), end; c != end; ++c, ++commands) {
+    const std::string name = (*c)[1];
+    EXPECT_NE(docs.find("## `locobench " + name), std::string::npos) << "no section for " << name;
+    const Result help = Locobench(name + " --help");
+    for (std::sregex_iterator f(help.output.begin(), help.output.end(), flag); f != end; ++f) {
+      const std::string option = (*f)[1];
+      if (option == "--help") continue;
+      EXPECT_NE(docs.find(option), std::string::npos) << name << " " << option << " is not in docs/commands.md";
+    }
+  }
+  EXPECT_GE(commands, 11);
 }
 
 TEST(CliTest, UnknownRobotExitsTwoWithItsName) {
