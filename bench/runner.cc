@@ -226,6 +226,7 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
       terrain = terrains.Acquire(spec);
       episodes::EpisodeSetup setup = MakeEpisodeSetup(suite, spec, robot, terrain.get());
       setup.check_pd_stability = true;
+      setup.record_sole_ground = spec.keep_trace;
       record = std::make_unique<metrics::EpisodeRecord>(episodes::RunEpisode(setup, *policy));
       row.status = reports::StatusFromTermination(record->termination);
       row.message = record->termination_detail;

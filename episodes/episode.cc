@@ -158,7 +158,9 @@ void Episode::Step(const policies::Action& action) {
     sample.q_target = action.q_target;
     for (size_t foot = 0; foot < 4; ++foot) {
       sample.terrain_height_under_foot_m[foot] = GroundHeight(setup_.terrain, s.p_WF[foot].x(), s.p_WF[foot].y());
-      sample.sole_ground_height_m[foot] = SoleGroundHeight(setup_.terrain, s.p_WF[foot], record_.foot_radius_m[foot]);
+      if (setup_.record_sole_ground) {
+        sample.sole_ground_height_m[foot] = SoleGroundHeight(setup_.terrain, s.p_WF[foot], record_.foot_radius_m[foot]);
+      }
     }
     sample.terrain_height_under_base_m = GroundHeight(setup_.terrain, s.p_WB.x(), s.p_WB.y());
     record_.samples.push_back(std::move(sample));

@@ -63,6 +63,9 @@ struct EpisodeSetup {
   double goal_distance_m = 0.0;
   std::uint64_t seed = 0;      // seeds the episode's generators and the policy
   bool record_samples = true;  // false: keep no per-step samples (training reads the state as it goes)
+  // Also record EpisodeSample::sole_ground_height_m (33 terrain look-ups per foot and step), which only traces and
+  // their foot plots read: the runner asks for it for the episodes that keep a trace.
+  bool record_sole_ground = false;
   // Check the gains of the first control step (times the episode's motor strength) against the explicit PD's
   // stability limit (sim/pd_stability.h) and record the ratio: an episode past it diverges for the robot's sake, not
   // the policy's. One extra World is built for it, so training leaves it off.

@@ -24,7 +24,8 @@ struct EpisodeSample {
   std::array<double, 4> terrain_height_under_foot_m{0.0, 0.0, 0.0, 0.0};  // terrain z under each foot (x, y)
   // Lowest z of the foot sphere's bottom where it rests on the terrain at its (x, y): the terrain under the sole,
   // which stays on a tread's edge while the sphere's centre is past it (terrain_height_under_foot_m drops there).
-  // Equals terrain_height_under_foot_m on level ground and for feet without a sphere.
+  // Equals terrain_height_under_foot_m on level ground and for feet without a sphere. Recorded only when
+  // EpisodeSetup::record_sole_ground (the runner's traced episodes); 0 otherwise.
   std::array<double, 4> sole_ground_height_m{0.0, 0.0, 0.0, 0.0};
   double terrain_height_under_base_m = 0.0;
   // Commanded contact probability per foot (WTW C(t)) when the policy follows a gait clock; NaN otherwise.
