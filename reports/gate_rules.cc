@@ -259,9 +259,12 @@ bool GatePassed(const std::vector<GateCheck>& checks, bool allow_underpowered) {
 }
 
 int MinimumDiscordantPairs() {
-  int d = 1;
-  while (metrics::McNemarExactPValue(d, 0) >= kAlpha) ++d;
-  return d;
+  static const int pairs = [] {  // a constant of the level: worked out once
+    int d = 1;
+    while (metrics::McNemarExactPValue(d, 0) >= kAlpha) ++d;
+    return d;
+  }();
+  return pairs;
 }
 
 std::vector<GateCheck> EvaluateGate(const Comparison& comparison, const std::vector<GateRule>& rules) {

@@ -157,11 +157,6 @@ int FirstReplay(const std::vector<TracedEpisode>& traced) {
   return best != nullptr ? best->replay : 0;
 }
 
-std::string ShortOutcome(const EpisodeRow& row) {
-  const std::string outcome = Outcome(row);
-  return outcome.substr(0, outcome.find(": "));
-}
-
 std::string Title(const EpisodeRow& row) {
   return row.robot + " / " + row.policy + " / " + row.terrain_type + " " + FormatSignificant(row.difficulty, 2) +
          " / " + row.command.name + " / seed " + std::to_string(row.seed);

@@ -68,16 +68,15 @@ void WriteEpisodeArtifacts(const std::string& dir, const metrics::EpisodeRecord&
       row->sweep.empty() ? "" : " / " + row->sweep.parameter + " " + FormatSignificant(row->sweep.value, 3);
   const std::string title = row->robot + " / " + row->policy + " / " + row->terrain_type + " " + difficulty + sweep +
                             " / " + row->command.name + " / seed " + std::to_string(row->seed);
-  const std::string outcome = Outcome(*row);
   // Titles leave out the detail ("fell at 7.30 s", not what touched): the foot plot's legend names it.
-  const std::string full_title = title + " (" + outcome.substr(0, outcome.find(": ")) + ")";
+  const std::string full_title = title + " (" + ShortOutcome(*row) + ")";
   if (options.velocity_plot) PlotVelocityTracking(trace, full_title, dir + "/" + VelocityPlotRelativePath(row->id));
   if (options.foot_plot) {
     FootPlotOptions foot;
     foot.window_s = options.foot_plot_window_s;
     if (row->status != EpisodeStatus::kCompleted && std::isfinite(record.termination_time_s)) {
       foot.end_time_s = record.termination_time_s;
-      foot.end_label = outcome;
+      foot.end_label = Outcome(*row);
     }
     PlotFootHeights(trace, full_title, dir + "/" + FootPlotRelativePath(row->id), foot);
   }

@@ -50,6 +50,11 @@ std::string Outcome(const EpisodeRow& row) {
   return "error";
 }
 
+std::string ShortOutcome(const EpisodeRow& row) {
+  const std::string outcome = Outcome(row);
+  return outcome.substr(0, outcome.find(": "));
+}
+
 std::optional<EpisodeStatus> ParseEpisodeStatus(std::string_view text) {
   for (EpisodeStatus s : kEpisodeStatuses) {
     if (ToString(s) == text) return s;

@@ -112,6 +112,8 @@ struct EpisodeRow {
 // The episode's outcome in words, status and success together: "completed, successful", "completed, not successful
 // (progress 0.66)", "fell at 7.30 s: FL_thigh touched the ground", "left the terrain at …", "diverged …", "error: …".
 std::string Outcome(const EpisodeRow& row);
+// The outcome without its detail ("fell at 7.30 s"), for titles and lists.
+std::string ShortOutcome(const EpisodeRow& row);
 
 // Cell of the aggregate table: one robot × policy × terrain type × difficulty × sweep point × command name.
 struct AggregateKey {

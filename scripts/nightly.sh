@@ -54,25 +54,25 @@ fi
 # 4: the results are complete but some episodes are harness errors: publish and stop, the baseline stays.
 if [[ $run_status -ne 0 && $run_status -ne 4 ]]; then exit "$run_status"; fi
 
+# Copies directory $1 to $2/$3, replacing what was there by renames: a reader sees the old copy or the whole new one.
+replace_copy() {
+  local from="$1" parent="$2" name="$3"
+  mkdir -p "$parent"
+  rm -rf "$parent/.$name.new" "$parent/.$name.old"
+  cp -r "$from" "$parent/.$name.new"
+  if [[ -e "$parent/$name" ]]; then mv "$parent/$name" "$parent/.$name.old"; fi
+  mv "$parent/.$name.new" "$parent/$name"
+  rm -rf "$parent/.$name.old"
+}
+
 if [[ -n "$publish" ]]; then
-  mkdir -p "$publish"
-  rm -rf "$publish/.latest.new"
-  cp -r "$night" "$publish/.latest.new"
-  rm -rf "$publish/.latest.old"
-  [[ -e "$publish/latest" ]] && mv "$publish/latest" "$publish/.latest.old"
-  mv "$publish/.latest.new" "$publish/latest"
-  rm -rf "$publish/.latest.old"
+  replace_copy "$night" "$publish" latest
   echo "nightly: published $publish/latest/report.html" >&2
 fi
 [[ $run_status -eq 0 ]] || { echo "nightly: episodes ended in error (exit 4); the baseline is unchanged" >&2; exit 4; }
 
 accept() {
-  rm -rf "$state/.baseline.new"
-  cp -r "$night" "$state/.baseline.new"
-  rm -rf "$state/.baseline.old"
-  [[ -e "$state/baseline" ]] && mv "$state/baseline" "$state/.baseline.old"
-  mv "$state/.baseline.new" "$state/baseline"
-  rm -rf "$state/.baseline.old"
+  replace_copy "$night" "$state" baseline
   echo "$night" >"$state/baseline/ACCEPTED_FROM"
 }
 if [[ ! -e "$state/baseline/results.json" ]]; then
