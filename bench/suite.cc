@@ -276,6 +276,47 @@ void FitTilesToCommands(const JsonFields& f, Suite* suite) {
 
 }  // namespace
 
+namespace {
+
+// The figures of a kept episode (the trace is always written): a list of names, or {"figures": [...],
+// "window_s": [start, end]} with the foot plot's window. Sets the artifact options and returns "plots" as the
+// resolved suite records it.
+json ParsePlots(const JsonFields& f, reports::EpisodeArtifactOptions* artifacts) {
+  json plots = json::array({"velocity", "feet", "terrain"});
+  if (f.Has("plots")) {
+    const bool object = f.At("plots").is_object();
+    const JsonFields plot_fields = object
+                                       ? JsonFields(f.At("plots"), f.file(), f.Path("plots"), {"figures", "window_s"})
+                                       : JsonFields(json::object(), f.file(), f.Path("plots"));
+    if (object && plot_fields.Has("window_s")) {
+      const std::vector<double> window = plot_fields.Required("window_s").Numbers(2, Range{0.0, 1e6});
+      if (!(window[1] > window[0])) plot_fields.Fail("window_s", "must be [start, end] with end > start");
+      artifacts->foot_plot_window_s = std::pair{window[0], window[1]};
+    }
+    const JsonFields& list_owner = object ? plot_fields : f;
+    const std::string list_key = object ? "figures" : "plots";
+    if (list_owner.Has(list_key)) {
+      plots = ArrayField(list_owner, list_key, false);
+      artifacts->velocity_plot = artifacts->foot_plot = artifacts->terrain_plot = false;
+      for (size_t i = 0; i < plots.size(); ++i) {
+        const std::string name = plots[i].is_string() ? plots[i].get<std::string>() : "";
+        bool* wanted = name == "velocity"  ? &artifacts->velocity_plot
+                       : name == "feet"    ? &artifacts->foot_plot
+                       : name == "terrain" ? &artifacts->terrain_plot
+                                           : nullptr;
+        if (wanted == nullptr)
+          list_owner.Fail(IndexedPath(list_key, i), "must be \"velocity\", \"feet\" or \"terrain\"");
+        *wanted = true;
+      }
+    }
+  }
+  if (!artifacts->foot_plot_window_s) return plots;
+  return {{"figures", plots},
+          {"window_s", {artifacts->foot_plot_window_s->first, artifacts->foot_plot_window_s->second}}};
+}
+
+}  // namespace
+
 Suite ParseSuite(const json& doc, const std::string& file) {
   JsonFields f(doc, file, "",
                {"schema_version", "name", "description", "robots", "policies", "terrains", "commands", "seeds",
@@ -380,36 +421,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     f.Fail("traces", "must be none, first_seed or all, got '" + traces + "'");
   }
   suite.artifacts.trace_rate_hz = f.Number("trace_rate_hz", 0.0, 0.0, 10000.0);
-  // The figures of a kept episode (the trace is always written): a list of names, or {"figures": [...],
-  // "window_s": [start, end]} with the foot plot's window.
-  json plots = json::array({"velocity", "feet", "terrain"});
-  if (f.Has("plots")) {
-    const bool object = f.At("plots").is_object();
-    const JsonFields plot_fields = object
-                                       ? JsonFields(f.At("plots"), f.file(), f.Path("plots"), {"figures", "window_s"})
-                                       : JsonFields(json::object(), f.file(), f.Path("plots"));
-    if (object && plot_fields.Has("window_s")) {
-      const std::vector<double> window = plot_fields.Required("window_s").Numbers(2, Range{0.0, 1e6});
-      if (!(window[1] > window[0])) plot_fields.Fail("window_s", "must be [start, end] with end > start");
-      suite.artifacts.foot_plot_window_s = std::pair{window[0], window[1]};
-    }
-    const JsonFields& list_owner = object ? plot_fields : f;
-    const std::string list_key = object ? "figures" : "plots";
-    if (list_owner.Has(list_key)) {
-      plots = ArrayField(list_owner, list_key, false);
-      suite.artifacts.velocity_plot = suite.artifacts.foot_plot = suite.artifacts.terrain_plot = false;
-      for (size_t i = 0; i < plots.size(); ++i) {
-        const std::string name = plots[i].is_string() ? plots[i].get<std::string>() : "";
-        bool* wanted = name == "velocity"  ? &suite.artifacts.velocity_plot
-                       : name == "feet"    ? &suite.artifacts.foot_plot
-                       : name == "terrain" ? &suite.artifacts.terrain_plot
-                                           : nullptr;
-        if (wanted == nullptr)
-          list_owner.Fail(IndexedPath(list_key, i), "must be \"velocity\", \"feet\" or \"terrain\"");
-        *wanted = true;
-      }
-    }
-  }
+  const json plots = ParsePlots(f, &suite.artifacts);
 
   if (f.Has("sweeps")) {
     std::vector<terrains::TerrainSpec> specs;
@@ -441,11 +453,6 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["traces"] = traces;
   r["trace_rate_hz"] = suite.artifacts.trace_rate_hz;
   r["plots"] = plots;
-  if (suite.artifacts.foot_plot_window_s) {
-    r["plots"] = {
-        {"figures", plots},
-        {"window_s", {suite.artifacts.foot_plot_window_s->first, suite.artifacts.foot_plot_window_s->second}}};
-  }
   // Which ground each terrain had (stepped types: exact unless the suite asked for the heightfield).
   for (size_t i = 0; i < suite.terrains.size(); ++i) {
     const TerrainEntry& entry = suite.terrains[i];
