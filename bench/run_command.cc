@@ -38,6 +38,39 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
+// What the run's last line reports.
+struct RunFigures {
+  std::string suite, label, shard, results_path;
+  size_t episodes = 0, ran = 0;
+  int jobs = 0;
+  double wall_s = 0.0, simulated_s = 0.0;
+};
+
+// The final line (or, with --json, the object): statuses counted, speed, where the results are.
+void PrintFinalLine(const reports::Results& results, const RunFigures& run, bool json_output) {
+  std::map<std::string, int> statuses;
+  for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];
+  if (json_output) {
+    nlohmann::json summary = {{"suite", run.suite},
+                              {"episodes", run.episodes},
+                              {"statuses", statuses},
+                              {"jobs", run.jobs},
+                              {"ran", run.ran},
+                              {"wall_s", run.wall_s},
+                              {"episodes_per_min", run.ran / run.wall_s * 60.0},
+                              {"real_time_factor", run.simulated_s / run.wall_s},
+                              {"results", run.results_path}};
+    if (!run.shard.empty()) summary["shard"] = run.shard;
+    std::cout << summary.dump(2) << "\n";
+    return;
+  }
+  std::string counts;
+  for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+  std::printf("%s: %zu episodes (%s); ran %zu in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
+              run.label.c_str(), run.episodes, counts.c_str(), run.ran, FormatDuration(run.wall_s).c_str(),
+              run.ran / run.wall_s * 60.0, run.simulated_s / run.wall_s, run.results_path.c_str());
+}
+
 }  // namespace
 
 reports::Results RunSuite(const Suite& suite, const RunSettings& args) {
@@ -144,28 +177,10 @@ reports::Results RunSuite(const Suite& suite, const RunSettings& args) {
     std::cerr << "warning: " << warning << "\n";
   }
 
-  std::map<std::string, int> statuses;
-  for (const auto& row : results.episodes) ++statuses[std::string(reports::ToString(row.status))];
-  std::string counts;
-  for (const auto& [status, n] : statuses) counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + status;
-  const std::string results_path = (std::filesystem::path(out) / "results.json").string();
-  if (args.json_output) {
-    nlohmann::json summary = {{"suite", suite.name},
-                              {"episodes", episodes.size()},
-                              {"statuses", statuses},
-                              {"jobs", jobs},
-                              {"ran", todo.size()},
-                              {"wall_s", wall_s},
-                              {"episodes_per_min", todo.size() / wall_s * 60.0},
-                              {"real_time_factor", simulated_s / wall_s},
-                              {"results", results_path}};
-    if (shard) summary["shard"] = args.shard;
-    std::cout << summary.dump(2) << "\n";
-  } else {
-    std::printf("%s: %zu episodes (%s); ran %zu in %s, %.1f episodes/min, %.0fx real time; results in %s\n",
-                label.c_str(), episodes.size(), counts.c_str(), todo.size(), FormatDuration(wall_s).c_str(),
-                todo.size() / wall_s * 60.0, simulated_s / wall_s, results_path.c_str());
-  }
+  PrintFinalLine(results,
+                 {suite.name, label, args.shard, (std::filesystem::path(out) / "results.json").string(),
+                  episodes.size(), todo.size(), jobs, wall_s, simulated_s},
+                 args.json_output);
   return results;
 }
 
