@@ -89,8 +89,9 @@ TEST(CompareCli, WritesJunitAndJson) {
   EXPECT_EQ(json::parse(out.output).at("verdict"), "underpowered");
   out = Locobench("compare " + f.base + " " + f.same + " --json - --allow-underpowered");
   EXPECT_EQ(out.exit_code, 0);
-  EXPECT_EQ(json::parse(out.output).at("verdict"), "pass");
-  for (const json& check : json::parse(out.output).at("checks")) {
+  const json passed = json::parse(out.output);
+  EXPECT_EQ(passed.at("verdict"), "pass");
+  for (const json& check : passed.at("checks")) {
     if (check.at("rule") == "success_drop=0.1") EXPECT_EQ(check.at("detectable"), 0.6) << check;
   }
 }
