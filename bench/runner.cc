@@ -21,26 +21,6 @@
 namespace locobench::bench {
 namespace {
 
-reports::EpisodeRow BaseRow(const Suite& suite, const EpisodeSpec& spec) {
-  reports::EpisodeRow row;
-  row.id = spec.id;
-  row.robot = suite.robot_labels[spec.robot];
-  row.policy = suite.policies[spec.policy].label;
-  row.terrain_type = suite.terrains[spec.terrain].label;
-  row.difficulty = spec.difficulty;
-  if (!IsPlainFlat(suite.terrains[spec.terrain])) {
-    for (const auto& param : terrains::ResolveTerrain(EpisodeTerrainSpec(suite, spec)).params) {
-      row.terrain_params.push_back(param);
-    }
-    // By name: the order results.json's readers (unordered objects) give back, so a redraw reproduces it.
-    std::sort(row.terrain_params.begin(), row.terrain_params.end());
-  }
-  row.sweep = spec.sweep;
-  row.command = {suite.commands[spec.command].name, ScaledSegments(spec.sweep, suite.commands[spec.command].segments)};
-  row.seed = spec.seed;
-  return row;
-}
-
 // Terrains shared by the episodes that walk on them: generated once, by the first worker that needs one (the others
 // wait for it), and dropped when the last of its episodes has finished.
 class TerrainCache {
@@ -86,6 +66,26 @@ class TerrainCache {
 };
 
 }  // namespace
+
+reports::EpisodeRow EpisodeIdentity(const Suite& suite, const EpisodeSpec& spec) {
+  reports::EpisodeRow row;
+  row.id = spec.id;
+  row.robot = suite.robot_labels[spec.robot];
+  row.policy = suite.policies[spec.policy].label;
+  row.terrain_type = suite.terrains[spec.terrain].label;
+  row.difficulty = spec.difficulty;
+  if (!IsPlainFlat(suite.terrains[spec.terrain])) {
+    for (const auto& param : terrains::ResolveTerrain(EpisodeTerrainSpec(suite, spec)).params) {
+      row.terrain_params.push_back(param);
+    }
+    // By name: the order results.json's readers (unordered objects) give back, so a redraw reproduces it.
+    std::sort(row.terrain_params.begin(), row.terrain_params.end());
+  }
+  row.sweep = spec.sweep;
+  row.command = {suite.commands[spec.command].name, ScaledSegments(spec.sweep, suite.commands[spec.command].segments)};
+  row.seed = spec.seed;
+  return row;
+}
 
 SuiteResources LoadSuiteResources(const Suite& suite) {
   SuiteResources resources;
@@ -215,7 +215,7 @@ std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteReso
 
   auto run_one = [&](size_t i) {
     const EpisodeSpec& spec = episodes[i];
-    reports::EpisodeRow row = BaseRow(suite, spec);
+    reports::EpisodeRow row = EpisodeIdentity(suite, spec);
     const robots::RobotModel& robot = resources.robots[spec.robot];
     std::unique_ptr<metrics::EpisodeRecord> record;
     std::shared_ptr<const terrains::Heightfield> terrain;

@@ -59,6 +59,10 @@ std::unique_ptr<policies::Policy> MakePolicy(const Suite& suite, const SuiteReso
 std::vector<reports::EpisodeRow> RunEpisodes(const Suite& suite, const SuiteResources& resources,
                                              const std::vector<EpisodeSpec>& episodes, const RunOptions& options);
 
+// The row an episode's results fill, before it runs: id, robot, policy and terrain labels, difficulty, the terrain's
+// parameters, sweep point, command as run and seed (status completed, no metrics).
+reports::EpisodeRow EpisodeIdentity(const Suite& suite, const EpisodeSpec& spec);
+
 // The terrain an episode walks on: the same for every robot and policy of a (terrain, difficulty, seed), so that
 // comparisons are paired. nullptr for flat ground given as type "flat" with no parameters.
 std::unique_ptr<terrains::Heightfield> MakeEpisodeTerrain(const Suite& suite, const EpisodeSpec& spec);

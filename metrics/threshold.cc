@@ -1,6 +1,7 @@
 #include "metrics/threshold.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "common/error.h"
 #include "metrics/statistics.h"
@@ -55,6 +56,20 @@ Threshold SuccessThreshold(std::vector<SuccessPoint> points, double level) {
     t.status = r.front() < level ? ThresholdStatus::kBelowRange : ThresholdStatus::kAboveRange;
   }
   return t;
+}
+
+AxisBounds BoundOnAxis(const Threshold& threshold, double x_min, double x_max, const SuccessPoint& easiest) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const Interval first = WilsonInterval(easiest.successes, easiest.n);
+  AxisBounds b;
+  if (threshold.difficulty) {
+    b.point = *threshold.difficulty;
+  } else {
+    b.point = threshold.status == ThresholdStatus::kBelowRange ? x_min : x_max;
+  }
+  b.lower = threshold.lower ? *threshold.lower : (first.lower < threshold.level ? -kInf : x_max);
+  b.upper = threshold.upper ? *threshold.upper : (first.upper < threshold.level ? x_min : kInf);
+  return b;
 }
 
 }  // namespace locobench::metrics

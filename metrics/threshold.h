@@ -37,6 +37,15 @@ struct Threshold {
 
 Threshold SuccessThreshold(std::vector<SuccessPoint> points, double level = 0.5);
 
+// A threshold's point and interval as numbers on its axis, with the ends beyond the tested range [x_min, x_max] made
+// conservative: a lower end that never crossed counts as x_max, one already below at the easiest point as −∞; an
+// upper end below at the easiest counts as x_min, one that never crossed as +∞. The point: d* when crossed, else the
+// tested end it lies beyond. `easiest` is the success count at x_min (whose Wilson interval says which case holds).
+struct AxisBounds {
+  double point = 0.0, lower = 0.0, upper = 0.0;
+};
+AxisBounds BoundOnAxis(const Threshold& threshold, double x_min, double x_max, const SuccessPoint& easiest);
+
 // First crossing of a curve (d_k, r_k) through level as above; missing if none. Exposed for tests.
 std::optional<double> FirstFallThrough(const std::vector<double>& difficulty, const std::vector<double>& rate,
                                        double level);

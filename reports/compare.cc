@@ -15,8 +15,6 @@
 namespace locobench::reports {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // What an episode pairs by: its id, or, across policies, everything in the id but the policy.
 std::string PairingKey(const EpisodeRow& e, bool across_policies) {
   if (!across_policies) return e.id;
@@ -117,13 +115,14 @@ AggregateKey CellOf(const EpisodeRow& e, const std::string& policy_label) {
 }
 
 // The threshold curves of one side's scored episodes, the policy field set to the cell's label.
-std::vector<AggregateRow> SideAggregates(const std::vector<const EpisodeRow*>& episodes, const std::string& label) {
+// One side's episodes, a two-policy comparison's named by its label ("a vs b") so that the sides line up.
+std::vector<EpisodeRow> SideRows(const std::vector<const EpisodeRow*>& episodes, const std::string& label) {
   std::vector<EpisodeRow> rows;
   for (const EpisodeRow* e : episodes) {
     rows.push_back(*e);
     if (!label.empty()) rows.back().policy = label;
   }
-  return BuildAggregates(rows);
+  return rows;
 }
 
 // Each swept parameter's change per unit of difficulty between the curve's easiest and hardest points.
@@ -210,18 +209,14 @@ ThresholdBounds BoundThreshold(const metrics::Threshold& threshold, const std::v
   LOCO_DEMAND(!points.empty(), "BoundThreshold: a curve without data");
   std::sort(points.begin(), points.end(),
             [](const AggregateRow* x, const AggregateRow* y) { return AxisValue(x->key) < AxisValue(y->key); });
-  const double d_min = AxisValue(points.front()->key), d_max = AxisValue(points.back()->key);
-  const metrics::Interval first =
-      metrics::WilsonInterval(points.front()->success_rate.successes, points.front()->success_rate.n);
   ThresholdBounds b;
   b.threshold = threshold;
-  if (threshold.difficulty) {
-    b.point = *threshold.difficulty;
-  } else {
-    b.point = threshold.status == metrics::ThresholdStatus::kBelowRange ? d_min : d_max;
-  }
-  b.lower = threshold.lower ? *threshold.lower : (first.lower < threshold.level ? -kInf : d_max);
-  b.upper = threshold.upper ? *threshold.upper : (first.upper < threshold.level ? d_min : kInf);
+  const metrics::AxisBounds axis =
+      metrics::BoundOnAxis(threshold, AxisValue(points.front()->key), AxisValue(points.back()->key),
+                           {0.0, points.front()->success_rate.successes, points.front()->success_rate.n});
+  b.point = axis.point;
+  b.lower = axis.lower;
+  b.upper = axis.upper;
   return b;
 }
 
@@ -257,13 +252,15 @@ Comparison CompareEpisodes(const CompareSide& a, const CompareSide& b, const std
   }
 
   const metrics::MetricRegistry registry = metrics::MakeDefaultMetricRegistry();
-  std::vector<const EpisodeRow*> scored_a, scored_b;
+  std::vector<const EpisodeRow*> scored_a, scored_b, paired_a, paired_b;
   for (const auto& [key, pairs] : cells) {
     CellComparison c;
     c.key = key;
     c.pairs = static_cast<int>(pairs.size());
     std::vector<Pair> scored;
     for (const Pair& p : pairs) {
+      paired_a.push_back(p.a);
+      paired_b.push_back(p.b);
       c.errors_a += p.a->status == EpisodeStatus::kError;
       c.errors_b += p.b->status == EpisodeStatus::kError;
       if (p.a->status == EpisodeStatus::kError || p.b->status == EpisodeStatus::kError) continue;
@@ -279,7 +276,10 @@ Comparison CompareEpisodes(const CompareSide& a, const CompareSide& b, const std
     for (const std::string& name : metric_names) c.metrics.push_back(CompareMetric(name, scored, registry));
     out.cells.push_back(std::move(c));
   }
-  out.thresholds = CompareThresholds(SideAggregates(scored_a, policy_label), SideAggregates(scored_b, policy_label));
+  out.thresholds = CompareThresholds(BuildAggregates(SideRows(scored_a, policy_label)),
+                                     BuildAggregates(SideRows(scored_b, policy_label)));
+  out.leaderboard_a = BuildLeaderboard(SideRows(paired_a, policy_label));
+  out.leaderboard_b = BuildLeaderboard(SideRows(paired_b, policy_label));
   return out;
 }
 

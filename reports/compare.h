@@ -32,6 +32,7 @@
 
 #include "metrics/metric_registry.h"
 #include "metrics/threshold.h"
+#include "reports/leaderboard.h"
 #include "reports/results_model.h"
 
 namespace locobench::reports {
@@ -104,6 +105,8 @@ struct Comparison {
   std::vector<AggregateKey> only_in_a, only_in_b;   // cells with episodes on that side but no pair
   std::vector<std::string> unpaired_a, unpaired_b;  // ids of episodes without a partner, in pairing-key order
   std::vector<ThresholdComparison> thresholds;
+  // Each side's leaderboard (leaderboard.h) over its paired episodes: the same seeds on both sides.
+  Leaderboard leaderboard_a, leaderboard_b;
   int pairs() const;
 };
 

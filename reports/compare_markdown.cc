@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "reports/leaderboard_markdown.h"
 #include "reports/summary_md.h"
 
 namespace locobench::reports {
@@ -138,6 +139,7 @@ std::string ComparisonMarkdown(const Comparison& c, const std::vector<GateCheck>
   std::string md = "# locobench compare\n\nA (baseline): " + E(c.a_label) + ", B (candidate): " + E(c.b_label) + "; " +
                    std::to_string(c.pairs()) + " episode pairs in " + std::to_string(c.cells.size()) + " cells.\n\n";
   md += GateSection(checks, allow_underpowered);
+  md += LeaderboardChangeMarkdown(c.leaderboard_a, c.leaderboard_b);
   md += SuccessSection(c);
   md += MetricSection(c);
   md += ThresholdSection(c);

@@ -1,5 +1,6 @@
 // The comparison as Markdown (the default output of `locobench compare`): the verdict and the failed checks first,
-// then the paired success table, the paired metric differences, the thresholds and what could not be paired.
+// then the two leaderboards side by side (A → B, each cell's change marked), the paired success table, the paired
+// metric differences, the thresholds and what could not be paired.
 // Numbers at 3 significant digits (summary_md.h's FormatSignificant).
 #pragma once
 

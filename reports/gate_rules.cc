@@ -60,10 +60,12 @@ GateCheck SuccessCheck(const GateRule& rule, const CellComparison& c) {
     check.message = "no scored pair";
     return check;
   }
-  const bool large = *s.drop > rule.magnitude, significant = s.p_value < kAlpha;
+  // "A drop of X or more": rates are counts over n, so a drop can equal X exactly, and the power below (d/n) is the
+  // smallest drop that fails. The tolerance absorbs the rounding of rate differences (1 − 0.8 < 0.2 in doubles).
+  const bool large = *s.drop >= rule.magnitude - 1e-9, significant = s.p_value < kAlpha;
   check.result = large && significant ? CheckResult::kFail : CheckResult::kPass;
   check.message = "success " + FormatSignificant(*s.rate_a) + " -> " + FormatSignificant(*s.rate_b) + " over " +
-                  std::to_string(s.n) + " pairs (drop " + FormatSignificant(*s.drop) + (large ? " > " : " <= ") +
+                  std::to_string(s.n) + " pairs (drop " + FormatSignificant(*s.drop) + (large ? " >= " : " < ") +
                   FormatSignificant(rule.magnitude) + "), McNemar p = " + FormatSignificant(s.p_value) + " on " +
                   std::to_string(s.a_only) + "/" + std::to_string(s.b_only) + " discordant pairs" +
                   (significant ? "" : " (not significant)");

@@ -92,6 +92,9 @@ std::string MarkdownToHtml(std::string_view markdown) {
     const std::string& line = lines[i];
     if (line.empty()) {
       ++i;
+    } else if (line.rfind("### ", 0) == 0) {
+      html += "<h3>" + Inline(line.substr(4)) + "</h3>\n";
+      ++i;
     } else if (line.rfind("## ", 0) == 0) {
       html += "<h2>" + Inline(line.substr(3)) + "</h2>\n";
       ++i;

@@ -1,5 +1,5 @@
 // The Markdown that summary.md is written in, as HTML, so that report.html shows the same tables as summary.md from
-// the one function that writes them (SummaryMarkdown). Covers what that function emits: `#`/`##` headings, `- `
+// the one function that writes them (SummaryMarkdown). Covers what that function emits: `#`/`##`/`###` headings, `- `
 // lists, pipe tables (with `---:` right alignment and `\|` in cells), paragraphs and `code` spans.
 #pragma once
 

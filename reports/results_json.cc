@@ -9,6 +9,7 @@
 #include "common/json_fields.h"
 #include "common/output_file.h"
 #include "metrics/metric_registry.h"
+#include "reports/leaderboard.h"
 
 namespace locobench::reports {
 namespace {
@@ -104,6 +105,11 @@ ojson SummaryToJson(const metrics::MetricSummary& s) {
           {"median", Num(s.median)}, {"ci_low", Num(s.ci_low)}, {"ci_high", Num(s.ci_high)}};
 }
 
+ojson SuccessRateToJson(const metrics::SuccessRate& r) {
+  return {
+      {"successes", r.successes}, {"n", r.n}, {"value", Num(r.rate)}, {"lower", Num(r.lower)}, {"upper", Num(r.upper)}};
+}
+
 ojson AggregateToJson(const AggregateRow& a) {
   ojson j;
   j["robot"] = a.key.robot;
@@ -117,9 +123,7 @@ ojson AggregateToJson(const AggregateRow& a) {
   if (a.identical_across_seeds) j["identical_across_seeds"] = true;
   j["status_counts"] = ojson::object();
   for (const auto& [status, n] : a.status_counts) j["status_counts"][status] = n;
-  j["success_rate"] = {{"successes", a.success_rate.successes}, {"n", a.success_rate.n},
-                       {"value", Num(a.success_rate.rate)},     {"lower", Num(a.success_rate.lower)},
-                       {"upper", Num(a.success_rate.upper)}};
+  j["success_rate"] = SuccessRateToJson(a.success_rate);
   j["metrics"] = ojson::object();
   for (const auto& [name, s] : a.metrics) j["metrics"][name] = SummaryToJson(s);
   return j;
@@ -150,6 +154,44 @@ ojson ThresholdToJson(const ThresholdRow& t) {
     }
   }
   return j;
+}
+
+ojson LeaderboardCellToJson(const LeaderboardCell& c) {
+  ojson j;
+  j["terrain_type"] = c.terrain;
+  j["n_episodes"] = c.n_episodes;
+  j["falls"] = c.falls;
+  j["success_rate"] = SuccessRateToJson(c.success);
+  j["difficulties"] = ojson::array();
+  for (const double d : c.difficulties) j["difficulties"].push_back(Num(d));
+  j["params_at_easiest"] = ParamsToJson(c.params_at_easiest);
+  j["params_at_hardest"] = ParamsToJson(c.params_at_hardest);
+  j["thresholds"] = ojson::array();
+  for (const LeaderboardThreshold& t : c.thresholds) {
+    ojson tj = {{"level", Num(t.threshold.level)},           {"status", metrics::ToString(t.threshold.status)},
+                {"difficulty", Num(t.threshold.difficulty)}, {"lower", Num(t.threshold.lower)},
+                {"upper", Num(t.threshold.upper)},           {"params", ojson::object()}};
+    for (const SweptParamAtThreshold& p : t.params) {
+      tj["params"][p.name] = {{"value", Num(p.value)}, {"lower", Num(p.lower)}, {"upper", Num(p.upper)}};
+    }
+    j["thresholds"].push_back(std::move(tj));
+  }
+  return j;
+}
+
+ojson LeaderboardToJson(const Leaderboard& board) {
+  ojson rows = ojson::array();
+  for (const LeaderboardRow& r : board.rows) {
+    ojson j;
+    j["robot"] = r.robot;
+    j["policy"] = r.policy;
+    if (!r.variant.empty()) j["sweep"] = SweepToJson(r.variant);
+    if (r.flat_tracking) j["flat_lin_vel_error_mps"] = SummaryToJson(*r.flat_tracking);
+    j["cells"] = ojson::array();
+    for (const LeaderboardCell& c : r.cells) j["cells"].push_back(LeaderboardCellToJson(c));
+    rows.push_back(std::move(j));
+  }
+  return rows;
 }
 
 // ---- reading ----
@@ -385,6 +427,7 @@ std::string ResultsToJsonString(const Results& results) {
   for (const AggregateRow& a : results.aggregates) j["aggregates"].push_back(AggregateToJson(a));
   j["thresholds"] = ojson::array();
   for (const ThresholdRow& t : results.thresholds) j["thresholds"].push_back(ThresholdToJson(t));
+  j["leaderboard"] = LeaderboardToJson(BuildLeaderboard(results.episodes));
   // Non-finite numbers were mapped to null above; error_handler "strict" would reject invalid UTF-8 in messages,
   // "replace" keeps a run whose episode message holds odd bytes writable.
   return j.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";

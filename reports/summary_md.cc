@@ -8,6 +8,7 @@
 #include "common/output_file.h"
 #include "reports/aggregation.h"
 #include "reports/gate_rules.h"
+#include "reports/leaderboard_markdown.h"
 
 namespace locobench::reports {
 namespace {
@@ -120,6 +121,9 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
     md += "- **warning**: " + EscapeMarkdownCell(warning) + "\n";
   }
   md += "\n";
+  if (const std::string board = LeaderboardMarkdown(BuildLeaderboard(results.episodes)); !board.empty()) {
+    md += board + "\n";
+  }
 
   // A suite with sweeps gets a column for each row's sweep point ("friction 0.4").
   const bool sweeps = std::any_of(results.aggregates.begin(), results.aggregates.end(),

@@ -1,6 +1,7 @@
-// summary.md: the aggregate table of a results directory in Markdown (readable on GitHub and in a terminal), and the
-// difficulty thresholds. Numbers at 3 significant digits; "mean [ci_low, ci_high]" (95 % t-interval) when an
-// interval exists, the mean alone for one episode, "–" when no episode had a value.
+// summary.md: the leaderboard (leaderboard_markdown.h) first, then the aggregate table of a results directory in
+// Markdown (readable on GitHub and in a terminal), and the difficulty thresholds. Numbers at 3 significant digits;
+// "mean [ci_low, ci_high]" (95 % t-interval) when an interval exists, the mean alone for one episode, "–" when no
+// episode had a value.
 #pragma once
 
 #include <string>

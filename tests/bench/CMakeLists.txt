@@ -1,4 +1,4 @@
-foreach(test bad_input cli compare_cli contract gain_check hardening merge nightly play provenance replay_sources runner shard slurm slurm_job stand suite)
+foreach(test bad_input cli compare_cli contract gain_check hardening merge nightly nightly_suite play provenance replay_sources runner shard slurm slurm_job stand suite)
   locobench_test(${test}_test.cc LIBS locobench_bench)
 endforeach()
 # These run the locobench command as a user does.

@@ -63,6 +63,10 @@ TEST(CompareCli, ExitZeroOnPassOneOnRegression) {
   r = Locobench("compare " + f.base + " " + f.regressed);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("**Verdict: regression**"), std::string::npos) << r.output;
+  // The leaderboards side by side, after the verdict: flat success 10/10 → 4/10, below A's interval.
+  EXPECT_LT(r.output.find("**Verdict"), r.output.find("## Leaderboard, A → B"));
+  EXPECT_NE(r.output.find("success 10/10 = 100 % [72, 100] → 4/10 = 40 % [17, 69] ▼ · falls "), std::string::npos)
+      << r.output;
   // The same drop against magnitudes on both sides of it.
   EXPECT_EQ(Locobench("compare " + f.base + " " + f.regressed + " --fail-on success_drop=0.5").exit_code, 1);
   EXPECT_EQ(Locobench("compare " + f.base + " " + f.regressed + " --fail-on success_drop=0.7").exit_code, 0);
@@ -92,7 +96,9 @@ TEST(CompareCli, WritesJunitAndJson) {
   const json passed = json::parse(out.output);
   EXPECT_EQ(passed.at("verdict"), "pass");
   for (const json& check : passed.at("checks")) {
-    if (check.at("rule") == "success_drop=0.1") EXPECT_EQ(check.at("detectable"), 0.6) << check;
+    if (check.at("rule") == "success_drop=0.1") {
+      EXPECT_EQ(check.at("detectable"), 0.6) << check;
+    }
   }
 }
 

@@ -1,4 +1,5 @@
-foreach(test aggregation compare compare_output gate_rules html_report junit markdown_html plots replay_data replay_frames
+foreach(test aggregation compare compare_output gate_rules html_report junit leaderboard markdown_html plots replay_data
+             replay_frames
              replay_geometry results_dir results_golden results_json summary_trace)
   locobench_test(${test}_test.cc LIBS locobench_reports)
 endforeach()

@@ -136,7 +136,9 @@ TEST(Aggregation, ThresholdsAlongSweeps) {
   EXPECT_NEAR(*friction.threshold.difficulty, 0.5, 1e-12);  // 1 − 0.5
   // The interval mirrored: its lower end is 1 − the difficulty curve's upper end.
   EXPECT_EQ(friction.threshold.lower.has_value(), difficulty.threshold.upper.has_value());
-  if (difficulty.threshold.upper) EXPECT_NEAR(*friction.threshold.lower, 1.0 - *difficulty.threshold.upper, 1e-12);
+  if (difficulty.threshold.upper) {
+    EXPECT_NEAR(*friction.threshold.lower, 1.0 - *difficulty.threshold.upper, 1e-12);
+  }
   EXPECT_NEAR(*friction.threshold.upper, 1.0 - *difficulty.threshold.lower, 1e-12);
   ASSERT_EQ(friction.params.size(), 1u);
   EXPECT_EQ(friction.params[0].name, "friction");

@@ -105,14 +105,16 @@ TEST(GateRules, SuccessDropOnBothSidesOfItsMagnitude) {
       EvaluateGate(c, {Rule("success_drop=0.5"), Rule("success_drop=0.6"), Rule("success_drop=0")});
   // 10 pairs detect a drop of 6/10 at best: rough's pass at 0.5 (and at 0) cannot tell.
   EXPECT_EQ(Results(checks, "success_drop=0.5"), (std::vector<R>{R::kFail, R::kUnderpowered}));
-  EXPECT_EQ(Results(checks, "success_drop=0.6"), (std::vector<R>{R::kPass, R::kPass}));  // 0.6 is not > 0.6
+  // A drop of 0.6 is a drop of "0.6 or more"; 10 pairs can detect it, so rough's pass is a pass.
+  EXPECT_EQ(Results(checks, "success_drop=0.6"), (std::vector<R>{R::kFail, R::kPass}));
   EXPECT_EQ(Results(checks, "success_drop=0"), (std::vector<R>{R::kFail, R::kUnderpowered}));
   EXPECT_FALSE(GatePassed(checks));
   EXPECT_EQ(checks[2].message,
-            "success 1.00 -> 0.400 over 10 pairs (drop 0.600 > 0.500), McNemar p = 0.0313 on 6/0 discordant pairs; "
+            "success 1.00 -> 0.400 over 10 pairs (drop 0.600 >= 0.500), McNemar p = 0.0313 on 6/0 discordant pairs; "
             "detects >= 0.600");
   EXPECT_EQ(checks[2].detectable, 0.6);
-  EXPECT_TRUE(GatePassed(EvaluateGate(c, {Rule("success_drop=0.6")})));
+  EXPECT_FALSE(GatePassed(EvaluateGate(c, {Rule("success_drop=0.6")})));
+  EXPECT_TRUE(GatePassed(EvaluateGate(c, {Rule("success_drop=0.7")})));
 }
 
 // The case: 5 seeds, success 100 % → 0 %, p = 0.0625. McNemar cannot reach p < 0.05 with fewer than 6

@@ -69,6 +69,9 @@ TEST(HtmlReportTest, TablesPlotsAndOneRobotAndTerrainForTwoReplays) {
   const std::string html = HtmlReport(t.results, t.dir, Go1OnOneGrid(&terrain_calls), options);
 
   EXPECT_NE(html.find("<h2>Aggregates</h2>"), std::string::npos);  // summary.md's tables, as HTML
+  // The leaderboard comes first: before the aggregates.
+  EXPECT_LT(html.find("<h2>Leaderboard</h2>"), html.find("<h2>Aggregates</h2>"));
+  EXPECT_NE(html.find("<h3>go1</h3>"), std::string::npos);
   EXPECT_NE(html.find("<td>go1</td><td>builtin:trot</td><td>stairs</td>"), std::string::npos);
   EXPECT_NE(html.find("<h2>Difficulty at which success falls through 50 %</h2>"), std::string::npos);
   // Trace plots that exist are shown; the terrain top view was not drawn (no grid given), so it is not linked.

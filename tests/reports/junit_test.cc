@@ -26,13 +26,14 @@ locobench::bench::testing::ShellResult Validate(const std::string& xml, const st
 
 std::vector<GateCheck> SampleChecks() {
   return {
-      {"no_errors", RuleKind::kNoErrors, "go1/builtin:trot/flat@0/forward", CheckResult::kPass, "0 error episodes"},
+      {"no_errors", RuleKind::kNoErrors, "go1/builtin:trot/flat@0/forward", CheckResult::kPass, "0 error episodes",
+       std::nullopt},
       {"success_drop=0.1", RuleKind::kSuccessDrop, "go1/<odd & \"policy\">/flat@0/fwd's", CheckResult::kFail,
-       "success 1 -> 0.4\tdrop > 0.1 & p < 0.05\nline two \x01 bell"},
+       "success 1 -> 0.4\tdrop > 0.1 & p < 0.05\nline two \x01 bell", 0.3},
       {"success_drop=0.1", RuleKind::kSuccessDrop, "go1/builtin:trot/flat@0/forward", CheckResult::kNotApplicable,
-       "no scored pair"},
+       "no scored pair", std::nullopt},
       {"metric_worse:lin_vel_error_mps=0.05", RuleKind::kMetricWorse, "go1/builtin:trot/flat@0/forward",
-       CheckResult::kPass, "fine"},
+       CheckResult::kPass, "fine", 0.01},
   };
 }
 
