@@ -1,6 +1,8 @@
 #include "bench/provenance.h"
 
+#include "common/json_fields.h"
 #include "common/sha256.h"
+#include "policies/gait_json.h"
 
 namespace locobench::bench {
 namespace {
@@ -39,6 +41,9 @@ nlohmann::json SuiteInputs(const Suite& suite, const SuiteResources& resources) 
         }
       }
       if (!transfer.empty()) policy["transfer_to"] = std::move(transfer);
+      // Its contract and what the suite asked of it (docs/results.md "context.inputs").
+      policy["training"] = policies::TrainingConditionsToJson(ref.training);
+      policy["outside_training"] = ref.outside_training;
     } else if (ref.package_path.empty()) {
       // Per robot: the tuning file it read and the parameters it ran with.
       nlohmann::json per_robot = nlohmann::json::object();
@@ -57,6 +62,8 @@ nlohmann::json SuiteInputs(const Suite& suite, const SuiteResources& resources) 
       }
       policy["builtin"] = std::move(per_robot);
     }
+    // The gait its episodes had (for a policy that does not read a gait: what it was given).
+    policy["gait"] = WriteJsonObject(ref.gait.value_or(suite.gait));
     inputs["policies"].push_back(std::move(policy));
   }
   return inputs;

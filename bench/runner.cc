@@ -148,6 +148,9 @@ SuiteResources LoadSuiteResources(const Suite& suite) {
                                             item.message);
       }
     }
+    for (const std::string& outside : ref.outside_training) {
+      resources.policy_warnings.push_back(ref.label + ": " + outside + " (policy.json training.command_ranges)");
+    }
   }
   return resources;
 }

@@ -74,6 +74,12 @@ PolicyRef ParsePolicy(const json& j, const std::string& file, const std::string&
     throw InputError(file, path, "no policy package at " + package.string() + " (policy.json missing)");
   }
   ref.package_path = package.lexically_normal().string();
+  // Its training conditions, read now: they decide the gait its episodes get (ParseSuite).
+  const std::string policy_json = (package / "policy.json").string();
+  const json spec = ReadJsonFile(policy_json, "the policy file");
+  if (spec.is_object() && spec.contains("training")) {
+    ref.training = policies::ParseTrainingConditions(JsonValue(spec.at("training"), policy_json, "training"));
+  }
   if (ref.name.empty()) ref.name = package.filename().string();
   if (ref.label.empty()) ref.label = ref.name;
   return ref;
@@ -400,10 +406,14 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
   if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &suite.gait);
   for (size_t i = 0; i < suite.policies.size(); ++i) {
-    if (!policies[i].is_object() || !policies[i].contains("gait")) continue;
-    const std::string path = FieldPath(IndexedPath("policies", i), "gait");
-    suite.policies[i].gait = suite.gait;
-    ReadJsonObject(policies[i].at("gait"), file, path, &*suite.policies[i].gait);
+    PolicyRef& ref = suite.policies[i];
+    const bool entry_gait = policies[i].is_object() && policies[i].contains("gait");
+    if (ref.training.gait.empty() && !entry_gait) continue;  // the suite's gait
+    // Field by field: the package's training gait, then what the suite sets, then what the entry sets.
+    policies::GaitCommand gait = policies::PackageGait(ref.training);
+    if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &gait);
+    if (entry_gait) ReadJsonObject(policies[i].at("gait"), file, FieldPath(IndexedPath("policies", i), "gait"), &gait);
+    ref.gait = gait;
   }
   suite.world.dt_s = physics.dt_s;
   suite.decimation = physics.decimation;
@@ -433,6 +443,17 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.sweeps = ParseSweeps(f.At("sweeps"), file, specs, difficulties, suite.randomisation.push_interval_s);
   }
 
+  // What each package is asked beyond what it was trained on: warned when it runs, recorded in results.json.
+  for (PolicyRef& ref : suite.policies) {
+    if (ref.training.command_ranges.empty()) continue;
+    ref.outside_training = policies::OutsideTrainedRanges(ref.training, ref.gait.value_or(suite.gait));
+    for (std::string& m : ref.outside_training) m = "gait: " + m;
+    for (const CommandSchedule& c : suite.commands) {
+      for (const std::string& m : policies::OutsideTrainedRanges(ref.training, c.segments)) {
+        ref.outside_training.push_back("command " + c.name + ": " + m);
+      }
+    }
+  }
   CheckEpisodeCount(f, suite);
   FitTilesToCommands(f, &suite);
 
@@ -448,7 +469,9 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   r["randomisation"] = WriteJsonObject(randomisation);
   r["gait"] = WriteJsonObject(suite.gait);
   for (size_t i = 0; i < suite.policies.size(); ++i) {
-    if (suite.policies[i].gait) r["policies"][i]["gait"] = WriteJsonObject(*suite.policies[i].gait);
+    if (!suite.policies[i].gait) continue;
+    if (!r["policies"][i].is_object()) r["policies"][i] = {{"name", suite.policies[i].name}};
+    r["policies"][i]["gait"] = WriteJsonObject(*suite.policies[i].gait);
   }
   r["traces"] = traces;
   r["trace_rate_hz"] = suite.artifacts.trace_rate_hz;

@@ -15,6 +15,7 @@
 #include "bench/sweep.h"
 #include "common/velocity_command.h"
 #include "episodes/episode_setup.h"
+#include "policies/training_conditions.h"
 #include "reports/results_dir.h"
 #include "terrains/terrain_registry.h"
 
@@ -26,9 +27,12 @@ struct PolicyRef {
   std::string package_path;  // for neural policies: folder holding policy.json (empty for builtin)
   nlohmann::json params = nlohmann::json::object();  // builtin parameters (override the robot's tuning file)
   std::vector<std::string> robots;  // the suite robots it runs on, as the suite names them; empty: all of them
-  // The gait command its episodes get instead of the suite's: the suite's with this entry's "gait" fields over it
-  // (a policy trained to follow, e.g., another swing height).
+  // The gait command its episodes get instead of the suite's, field by field: the defaults, the package's training
+  // gait (policy.json "training.gait"), the suite's "gait" fields, this entry's "gait" fields, each over the one
+  // before. Unset (the suite's gait) for a policy with neither a package gait nor an entry gait.
   std::optional<policies::GaitCommand> gait;
+  policies::TrainingConditions training;      // a package's (policy.json "training"); empty for built-ins
+  std::vector<std::string> outside_training;  // its gait and commands outside training.command_ranges, in words
   bool RunsOn(const std::string& robot) const {
     return robots.empty() || std::find(robots.begin(), robots.end(), robot) != robots.end();
   }

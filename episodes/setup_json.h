@@ -10,6 +10,7 @@
 
 #include "common/json_fields.h"
 #include "episodes/episode_setup.h"
+#include "policies/gait_json.h"
 #include "policies/policy.h"
 
 namespace locobench::episodes {
@@ -62,17 +63,3 @@ void Serialize(Archive* a, RandomisationSection* s) {
 }
 
 }  // namespace locobench::episodes
-
-namespace locobench::policies {
-
-template <class Archive>
-void Serialize(Archive* a, GaitCommand* g) {
-  a->Visit("frequency_hz", &g->frequency_hz, Range{0.1, 10.0});
-  a->Visit("phase_offsets", &g->phase_offsets, Range{-1.0, 1.0});
-  a->Visit("stance_ratio", &g->stance_ratio, Range{0.05, 0.95});
-  a->Visit("body_height_m", &g->body_height_m, Range{0.0, 2.0});
-  a->Visit("swing_height_m", &g->swing_height_m, Range{0.0, 1.0});
-  a->Visit("start_s", &g->start_s, Range{0.0, 3600.0});
-}
-
-}  // namespace locobench::policies

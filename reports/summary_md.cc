@@ -47,6 +47,40 @@ std::string Escape(const std::string& s) { return EscapeMarkdownCell(s); }
 
 std::string OptionalCell(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
 
+std::string G(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+
+// The gait each policy ran with (context.inputs.policies[].gait: a package's own unless the suite or its entry set a
+// field) and what its suite asked beyond its training (outside_training), as header lines.
+std::string GaitLines(const Context& c) {
+  const nlohmann::json& policies = c.inputs.value("policies", nlohmann::json::array());
+  std::string gaits, outside;
+  for (const nlohmann::json& p : policies) {
+    if (!p.is_object() || !p.contains("gait") || !p["gait"].is_object()) continue;
+    const nlohmann::json& g = p["gait"];
+    const std::string label = Escape(p.value("label", std::string("?")));
+    std::string text = label + " " + G(g.value("frequency_hz", 0.0)) + " Hz, stance " +
+                       G(g.value("stance_ratio", 0.0)) + ", swing " + G(g.value("swing_height_m", 0.0)) + " m";
+    const nlohmann::json offsets = g.value("phase_offsets", nlohmann::json::array());
+    if (offsets != nlohmann::json({0.5, 0.0, 0.0}) && offsets.size() == 3) {
+      text += ", phase offsets [" + G(offsets[0].get<double>()) + ", " + G(offsets[1].get<double>()) + ", " +
+              G(offsets[2].get<double>()) + "]";
+    }
+    if (g.value("body_height_m", 0.0) != 0.0) text += ", body " + G(g.value("body_height_m", 0.0)) + " m";
+    gaits += (gaits.empty() ? "" : "; ") + text;
+    for (const nlohmann::json& m : p.value("outside_training", nlohmann::json::array())) {
+      if (m.is_string()) outside += (outside.empty() ? "" : "; ") + label + ": " + Escape(m.get<std::string>());
+    }
+  }
+  std::string md;
+  if (!gaits.empty()) md += "- gait: " + gaits + "\n";
+  if (!outside.empty()) md += "- **outside training**: " + outside + "\n";
+  return md;
+}
+
 }  // namespace
 
 std::string EscapeMarkdownCell(std::string_view text) {
@@ -117,6 +151,7 @@ std::string SummaryMarkdown(const Results& results, const SummaryOptions& option
   md += "- episodes: " + std::to_string(results.episodes.size()) +
         "; intervals are 95 %: Wilson for success rates, "
         "Student t for metric means\n";
+  md += GaitLines(c);
   if (const std::string warning = IdenticalSeedsWarning(results.aggregates); !warning.empty()) {
     md += "- **warning**: " + EscapeMarkdownCell(warning) + "\n";
   }

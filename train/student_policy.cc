@@ -37,8 +37,33 @@ json StudentPolicyJson(const TrainingConfig& config, const robots::RobotModel& r
                  {"kd", config.student.kd}};
   j["control_dt_s"] = config.control_dt_s;
   j["model"] = {{"onnx", kStudentOnnxFile}, {"input", "obs"}, {"output", "actions"}};
+  j["training"] = policies::TrainingConditionsToJson(StudentTrainingConditions(config));
   j["provenance"] = provenance;
   return j;
+}
+
+policies::TrainingConditions StudentTrainingConditions(const TrainingConfig& config) {
+  const CommandRanges& c = config.commands;
+  const auto mid = [](const Range& r) { return 0.5 * (r.lo + r.hi); };
+  policies::TrainingConditions t;
+  t.gait = {{"frequency_hz", mid(c.frequency_hz)},
+            {"stance_ratio", mid(c.stance_ratio)},
+            {"swing_height_m", mid(c.swing_height_m)}};
+  if (c.gaits.size() == 1) {
+    t.gait["phase_offsets"] = policies::GaitPhaseOffsets(c.gaits.front());
+  }
+  if (mid(c.body_height_offset_m) != 0.0) {
+    t.gait["body_height_m"] = c.nominal_body_height_m + mid(c.body_height_offset_m);
+  }
+  for (const auto& [name, value] : config.package_gait.items()) t.gait[name] = value;
+  t.command_ranges = {{"vx_mps", {c.vx_mps.lo, c.vx_mps.hi}},
+                      {"vy_mps", {c.vy_mps.lo, c.vy_mps.hi}},
+                      {"yaw_rate_radps", {c.yaw_rate_radps.lo, c.yaw_rate_radps.hi}},
+                      {"frequency_hz", {c.frequency_hz.lo, c.frequency_hz.hi}},
+                      {"stance_ratio", {c.stance_ratio.lo, c.stance_ratio.hi}},
+                      {"swing_height_m", {c.swing_height_m.lo, c.swing_height_m.hi}},
+                      {"body_height_offset_m", {c.body_height_offset_m.lo, c.body_height_offset_m.hi}}};
+  return t;
 }
 
 policies::neural::PolicySpec WriteStudentPolicy(const std::string& dir, const TrainingConfig& config,

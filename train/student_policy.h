@@ -25,6 +25,12 @@ inline constexpr char kStudentOnnxFile[] = "policy.onnx";
 nlohmann::json StudentPolicyJson(const TrainingConfig& config, const robots::RobotModel& robot,
                                  const nlohmann::json& provenance);
 
+// policy.json's "training" (policies/training_conditions.h) from the config: the gait at the middle of each of
+// commands' gait ranges (the gait's phase offsets when it trains one gait; a body height only off the nominal), with
+// the config's package_gait fields over it, and commands' ranges. A command curriculum's widening of vx_mps is not in
+// it (the config's range is).
+policies::TrainingConditions StudentTrainingConditions(const TrainingConfig& config);
+
 // Writes dir/policy.json and dir/policy.onnx (atomically: temporary files, then renames) for the actor of theta, and
 // returns the spec read back from dir/policy.json.
 policies::neural::PolicySpec WriteStudentPolicy(const std::string& dir, const TrainingConfig& config,

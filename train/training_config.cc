@@ -135,6 +135,7 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
                 "terrains",
                 "curriculum",
                 "commands",
+                "package_gait",
                 "command_curriculum",
                 "initial",
                 "randomisation",
@@ -200,6 +201,11 @@ TrainingConfig ParseTrainingConfig(const json& doc, const std::string& file) {
   }
   episodes::RandomisationSection randomisation = episodes::ToSection(c.randomisation);
   if (f.Has("commands")) ReadJsonObject(f.At("commands"), file, "commands", &c.commands);
+  if (f.Has("package_gait")) {
+    policies::GaitCommand check;  // a suite gait's fields and ranges
+    ReadJsonObject(f.At("package_gait"), file, "package_gait", &check);
+    c.package_gait = f.At("package_gait");
+  }
   if (f.Has("command_curriculum")) {
     ReadJsonObject(f.At("command_curriculum"), file, "command_curriculum", &c.command_curriculum);
     c.command_curriculum.enabled = true;

@@ -85,6 +85,9 @@ struct TrainingConfig {
   // is each environment's level's; without one every episode draws a terrain by weight.
   CurriculumConfig curriculum;
   CommandRanges commands;
+  // The exported package's training gait (policy.json "training.gait") where the middle of commands' ranges is not
+  // the one to run it on: fields of a suite's "gait" (e.g. the swing height validation chose).
+  nlohmann::json package_gait = nlohmann::json::object();
   CommandCurriculumConfig command_curriculum;  // widens commands.vx_mps during the run
   episodes::InitialRandomisation initial;
   episodes::Randomisation randomisation;

@@ -86,7 +86,7 @@ PolicySpec LoadPolicySpec(const std::string& path) {
 PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::string& dir) {
   const JsonFields f(j, file, "",
                      {"schema_version", "name", "robot", "description", "joints", "default_joint_positions",
-                      "height_scan_size", "observation", "action", "control_dt_s", "model", "provenance"});
+                      "height_scan_size", "observation", "action", "control_dt_s", "model", "provenance", "training"});
   PolicySpec spec;
   spec.source = file;
   spec.schema_version = static_cast<int>(f.Required("schema_version").Integer());
@@ -98,6 +98,7 @@ PolicySpec ParsePolicySpec(const json& j, const std::string& file, const std::st
   CheckUtf8(spec.name, file, "name");
   spec.robot = f.Required("robot").String();
   if (const auto v = f.Optional("description")) spec.description = v->String();
+  if (const auto v = f.Optional("training")) spec.training = ParseTrainingConditions(*v);
 
   const JsonValue joints = f.Required("joints");
   if (joints.ArraySize() == 0) joints.Fail("must be a non-empty array of joint names");
@@ -242,6 +243,7 @@ json PolicySpecToJson(const PolicySpec& spec) {
   j["model"] = {{"onnx", spec.model.onnx_path}, {"input", spec.model.input}, {"output", spec.model.output}};
   j["height_scan_size"] = spec.height_scan_size;
   j["provenance"] = spec.provenance;
+  j["training"] = TrainingConditionsToJson(spec.training);
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "policies/observation_terms.h"
+#include "policies/training_conditions.h"
 
 namespace locobench::policies::neural {
 
@@ -56,6 +57,7 @@ struct PolicySpec {
   ModelSpec model;
   int height_scan_size = 187;
   nlohmann::json provenance = nlohmann::json::object();
+  TrainingConditions training;        // the gait and command ranges it was trained on (empty: not recorded)
   std::string source;                 // the policy.json path
 
   int num_joints() const { return static_cast<int>(joints.size()); }

@@ -122,7 +122,13 @@ def check_tables(driver, report, check):
         "return Array.from(document.querySelectorAll('#summary .table-box')).map(b => [b.scrollWidth, b.clientWidth]);")
     check(boxes and all(w <= c for w, c in boxes), f"every summary table fits its section: {boxes}")
 
-    table = driver.find_element(By.CSS_SELECTOR, "#summary table")
+    first = driver.find_element(By.CSS_SELECTOR, "#summary h2").text
+    check(first == "Leaderboard", f"the summary opens with the leaderboard (first heading: {first!r})")
+    board = driver.find_element(By.XPATH, "//section[@id='summary']//h2[.='Leaderboard']/following::table[1]")
+    board_headers = [th.text.strip().rstrip(" ▲▼") for th in board.find_elements(By.CSS_SELECTOR, "thead th")]
+    check(board_headers[:2] == ["policy", "flat tracking error (m/s)"] and board.is_displayed(),
+          f"the leaderboard table shows policies and their flat tracking error: {board_headers[:3]}")
+    table = driver.find_element(By.XPATH, "//section[@id='summary']//h2[.='Aggregates']/following::table[1]")
     check(table.get_attribute("data-sortable") == "1", "the aggregates table is sortable")
     headers = [th.text.strip().rstrip(" ▲▼") for th in table.find_elements(By.CSS_SELECTOR, "thead th")]
     difficulty = headers.index("difficulty")

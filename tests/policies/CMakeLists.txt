@@ -1,5 +1,6 @@
 locobench_test(gait_clock_test.cc LIBS locobench_policies)
 locobench_test(observation_terms_test.cc LIBS locobench_policies)
 locobench_test(terrain_query_test.cc LIBS locobench_policies)
+locobench_test(training_conditions_test.cc LIBS locobench_policies)
 add_subdirectory(builtin)
 add_subdirectory(neural)
