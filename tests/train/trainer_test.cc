@@ -13,6 +13,7 @@
 #include "robots/robot_loader.h"
 #include "tests/temp_dir.h"
 #include "train/checkpoint.h"
+#include "train/student_policy.h"
 #include "train/trainer.h"
 #include "train/training_config.h"
 
@@ -121,6 +122,25 @@ TEST(TrainerTest, ResumedRunEqualsTheUninterruptedOneAndThreadsDoNotMatter) {
   EXPECT_EQ(provenance.at("iterations"), 5);
   EXPECT_EQ(provenance.at("samples"), 180);
   EXPECT_EQ(provenance.at("phase"), "final");
+  // Its contract: the config's command ranges, and the gait at their middle.
+  const policies::TrainingConditions training = policies::neural::LoadPolicySpec(whole + "/policy").training;
+  EXPECT_EQ(training.command_ranges.at("vx_mps"), (std::array<double, 2>{config.commands.vx_mps.lo,
+                                                                          config.commands.vx_mps.hi}));
+  EXPECT_EQ(training.gait.at("frequency_hz"), 0.5 * (config.commands.frequency_hz.lo + config.commands.frequency_hz.hi));
+}
+
+TEST(TrainingConfigTest, PackageGaitOverridesTheMiddleOfTheRanges) {
+  nlohmann::json doc = TinyConfigJson();
+  doc["commands"]["frequency_hz"] = {2.5, 2.5};
+  doc["commands"]["swing_height_m"] = {0.1, 0.25};
+  doc["package_gait"] = {{"swing_height_m", 0.15}};
+  const policies::TrainingConditions t = StudentTrainingConditions(ParseTrainingConfig(doc, "gait.json"));
+  EXPECT_EQ(t.gait.at("frequency_hz"), 2.5);
+  EXPECT_EQ(t.gait.at("swing_height_m"), 0.15);  // not the middle, 0.175
+  EXPECT_EQ(t.gait.at("phase_offsets"), nlohmann::json({0.5, 0.0, 0.0}));  // its one gait, the trot
+  EXPECT_EQ(t.command_ranges.at("swing_height_m"), (std::array<double, 2>{0.1, 0.25}));
+  doc["package_gait"] = {{"swing_height_m", 2.0}};
+  EXPECT_THROW(ParseTrainingConfig(doc, "gait.json"), InputError);  // a gait's own ranges
 }
 
 TEST(TrainerTest, DaggerAverageIsWhatTheStudentExportsResumesExactlyAndStartsTheCriticFit) {
