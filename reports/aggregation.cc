@@ -108,9 +108,6 @@ std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggr
   return values;
 }
 
-namespace {
-
-// Linear interpolation of a parameter's values at the curve's difficulties, at difficulty d (inside their range).
 std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, const std::optional<double>& d) {
   if (!d || by_difficulty.empty()) return std::nullopt;
   auto hi = by_difficulty.lower_bound(*d);
@@ -119,8 +116,6 @@ std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, con
   const auto lo = std::prev(hi);
   return lo->second + (*d - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
 }
-
-}  // namespace
 
 std::vector<ThresholdRow> BuildThresholds(const std::vector<AggregateRow>& aggregates, double level) {
   std::vector<ThresholdRow> rows;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ std::vector<std::string> SweptParams(const std::vector<AggregateRow>& aggregates
 // A terrain parameter's value at each difficulty among the rows of one terrain type outside sweeps.
 std::map<double, double> ParamByDifficulty(const std::vector<AggregateRow>& aggregates, const std::string& terrain_type,
                                            const std::string& name);
+
+// Linear interpolation of a parameter's values at the tested difficulties, at difficulty d (inside their range; the
+// nearest end outside it); missing without d or values.
+std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, const std::optional<double>& d);
 
 // results->aggregates and results->thresholds recomputed from results->episodes.
 void FillAggregatesAndThresholds(Results* results);

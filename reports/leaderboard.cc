@@ -1,7 +1,6 @@
 #include "reports/leaderboard.h"
 
 #include <algorithm>
-#include <iterator>
 #include <map>
 #include <set>
 
@@ -15,17 +14,6 @@ struct RowKey {
   SweepPoint variant;
   auto operator<=>(const RowKey&) const = default;
 };
-
-// Linear interpolation of a parameter known at the tested difficulties (ascending, at least two), at difficulty d
-// within their range.
-std::optional<double> ParamAt(const std::map<double, double>& by_difficulty, const std::optional<double>& d) {
-  if (!d || by_difficulty.empty()) return std::nullopt;
-  const auto hi = by_difficulty.lower_bound(*d);
-  if (hi == by_difficulty.end()) return std::prev(hi)->second;
-  if (hi == by_difficulty.begin() || hi->first == *d) return hi->second;
-  const auto lo = std::prev(hi);
-  return lo->second + (*d - lo->first) / (hi->first - lo->first) * (hi->second - lo->second);
-}
 
 // The cell's parameters that change with difficulty, each by difficulty: the one with the most distinct values first
 // (stepping stones' stone_size_m before its two-valued stone_gap_m), then by name.
