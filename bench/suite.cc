@@ -225,6 +225,36 @@ std::string RobotLabel(const std::string& robot) {
 constexpr std::int64_t kMaxSuiteEpisodes = 1000000;
 
 // Counted before anything is expanded: a suite of 10⁹ episodes grew to 2 GB of episode specs before bad_alloc.
+// Each policy's gait, field by field: the package's training gait, then what the suite's "gait" sets, then what the
+// entry's sets. A policy with neither a package gait nor an entry gait keeps the suite's (PolicyRef::gait unset).
+void ResolvePolicyGaits(const JsonFields& f, const json& entries, Suite* suite) {
+  for (size_t i = 0; i < suite->policies.size(); ++i) {
+    PolicyRef& ref = suite->policies[i];
+    const bool entry_gait = entries[i].is_object() && entries[i].contains("gait");
+    if (ref.training.gait.empty() && !entry_gait) continue;
+    policies::GaitCommand gait = policies::PackageGait(ref.training);
+    if (f.Has("gait")) ReadJsonObject(f.At("gait"), f.file(), "gait", &gait);
+    if (entry_gait) {
+      ReadJsonObject(entries[i].at("gait"), f.file(), FieldPath(IndexedPath("policies", i), "gait"), &gait);
+    }
+    ref.gait = gait;
+  }
+}
+
+// What each package is asked beyond what it was trained on: warned when it runs, recorded in results.json.
+void FlagOutsideTraining(Suite* suite) {
+  for (PolicyRef& ref : suite->policies) {
+    if (ref.training.command_ranges.empty()) continue;
+    ref.outside_training = policies::OutsideTrainedRanges(ref.training, ref.gait.value_or(suite->gait));
+    for (std::string& m : ref.outside_training) m = "gait: " + m;
+    for (const CommandSchedule& c : suite->commands) {
+      for (const std::string& m : policies::OutsideTrainedRanges(ref.training, c.segments)) {
+        ref.outside_training.push_back("command " + c.name + ": " + m);
+      }
+    }
+  }
+}
+
 void CheckEpisodeCount(const JsonFields& f, const Suite& suite) {
   std::int64_t robot_policy_pairs = 0, terrain_levels = 0, sweep_points = suite.sweeps.empty() ? 1 : 0;
   for (const std::string& robot : suite.robots) {
@@ -405,16 +435,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
   if (f.Has("initial")) ReadJsonObject(f.At("initial"), file, "initial", &suite.init);
   if (f.Has("randomisation")) ReadJsonObject(f.At("randomisation"), file, "randomisation", &randomisation);
   if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &suite.gait);
-  for (size_t i = 0; i < suite.policies.size(); ++i) {
-    PolicyRef& ref = suite.policies[i];
-    const bool entry_gait = policies[i].is_object() && policies[i].contains("gait");
-    if (ref.training.gait.empty() && !entry_gait) continue;  // the suite's gait
-    // Field by field: the package's training gait, then what the suite sets, then what the entry sets.
-    policies::GaitCommand gait = policies::PackageGait(ref.training);
-    if (f.Has("gait")) ReadJsonObject(f.At("gait"), file, "gait", &gait);
-    if (entry_gait) ReadJsonObject(policies[i].at("gait"), file, FieldPath(IndexedPath("policies", i), "gait"), &gait);
-    ref.gait = gait;
-  }
+  ResolvePolicyGaits(f, policies, &suite);
   suite.world.dt_s = physics.dt_s;
   suite.decimation = physics.decimation;
   suite.world.solver_iterations = physics.solver_iterations;
@@ -443,17 +464,7 @@ Suite ParseSuite(const json& doc, const std::string& file) {
     suite.sweeps = ParseSweeps(f.At("sweeps"), file, specs, difficulties, suite.randomisation.push_interval_s);
   }
 
-  // What each package is asked beyond what it was trained on: warned when it runs, recorded in results.json.
-  for (PolicyRef& ref : suite.policies) {
-    if (ref.training.command_ranges.empty()) continue;
-    ref.outside_training = policies::OutsideTrainedRanges(ref.training, ref.gait.value_or(suite.gait));
-    for (std::string& m : ref.outside_training) m = "gait: " + m;
-    for (const CommandSchedule& c : suite.commands) {
-      for (const std::string& m : policies::OutsideTrainedRanges(ref.training, c.segments)) {
-        ref.outside_training.push_back("command " + c.name + ": " + m);
-      }
-    }
-  }
+  FlagOutsideTraining(&suite);
   CheckEpisodeCount(f, suite);
   FitTilesToCommands(f, &suite);
 

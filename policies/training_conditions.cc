@@ -1,22 +1,11 @@
 #include "policies/training_conditions.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <set>
 
 #include "policies/gait_json.h"
 
 namespace locobench::policies {
-namespace {
-
-std::string Format(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
-}  // namespace
-
 TrainingConditions ParseTrainingConditions(const JsonValue& training) {
   const JsonFields f(training.json(), training.file(), training.path(), {"gait", "command_ranges"});
   TrainingConditions out;
@@ -60,8 +49,8 @@ void CheckRange(const TrainingConditions& conditions, const std::string& name, d
   if (it == conditions.command_ranges.end()) return;
   // A tolerance for values written with fewer digits than the ranges (0.1 against 0.1000000001).
   if (value >= it->second[0] - 1e-9 && value <= it->second[1] + 1e-9) return;
-  const std::string message = name + " " + Format(value) + where + " outside the trained [" + Format(it->second[0]) +
-                              ", " + Format(it->second[1]) + "]";
+  const std::string message = name + " " + FormatNumber(value) + where + " outside the trained [" +
+                              FormatNumber(it->second[0]) + ", " + FormatNumber(it->second[1]) + "]";
   if (std::find(out->begin(), out->end(), message) == out->end()) out->push_back(message);
 }
 
@@ -79,7 +68,7 @@ std::vector<std::string> OutsideTrainedRanges(const TrainingConditions& conditio
                                               const std::vector<CommandSegment>& schedule) {
   std::vector<std::string> out;
   for (const CommandSegment& s : schedule) {
-    const std::string at = s.start_s > 0.0 ? " (from " + Format(s.start_s) + " s)" : "";
+    const std::string at = s.start_s > 0.0 ? " (from " + FormatNumber(s.start_s) + " s)" : "";
     CheckRange(conditions, "vx_mps", s.command.vx_mps, at, &out);
     CheckRange(conditions, "vy_mps", s.command.vy_mps, at, &out);
     if (!s.heading_rad) CheckRange(conditions, "yaw_rate_radps", s.command.yaw_rate_radps, at, &out);

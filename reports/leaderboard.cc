@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "common/json_fields.h"
 #include "reports/aggregation.h"
 
 namespace locobench::reports {
@@ -90,11 +91,7 @@ const LeaderboardCell* Leaderboard::Cell(const LeaderboardRow& row, const std::s
 
 std::string RowLabel(const LeaderboardRow& row) {
   std::string label = row.robot + " / " + row.policy;
-  if (!row.variant.empty()) {
-    char value[32];
-    std::snprintf(value, sizeof(value), "%g", row.variant.value);
-    label += " (" + row.variant.parameter + " " + value + ")";
-  }
+  if (!row.variant.empty()) label += " (" + row.variant.parameter + " " + FormatNumber(row.variant.value) + ")";
   return label;
 }
 
@@ -106,10 +103,13 @@ Leaderboard BuildLeaderboard(const std::vector<EpisodeRow>& episodes) {
   // Pooled over commands: the same episodes with one command name, aggregated per difficulty.
   std::vector<EpisodeRow> pooled;
   pooled.reserve(episodes.size());
+  // Per row, the metrics of its episodes on flat ground (terrains without parameters), errors left out.
+  std::map<RowKey, std::vector<const metrics::MetricMap*>> flat;
   for (const EpisodeRow& e : episodes) {
     const RowKey key{e.robot, e.policy, e.sweep};
     if (seen_rows.insert(key).second) row_order.push_back(key);
     if (seen_terrains.insert(e.terrain_type).second) board.terrains.push_back(e.terrain_type);
+    if (e.terrain_params.empty() && e.status != EpisodeStatus::kError) flat[key].push_back(&e.metrics);
     EpisodeRow copy = e;
     copy.command = {};
     pooled.push_back(std::move(copy));
@@ -129,15 +129,8 @@ Leaderboard BuildLeaderboard(const std::vector<EpisodeRow>& episodes) {
       if (it == cells[key].end()) continue;
       row.cells.push_back(MakeCell(terrain, it->second));  // aggregates are in key order: difficulty ascending
     }
-    // Flat ground: the episodes on terrains without parameters (summaries clamped to the metric's range, as the
-    // aggregates' are).
-    std::vector<const metrics::MetricMap*> flat;
-    for (const EpisodeRow& e : pooled) {
-      if (e.robot == key.robot && e.policy == key.policy && e.sweep == key.variant && e.terrain_params.empty() &&
-          e.status != EpisodeStatus::kError)
-        flat.push_back(&e.metrics);
-    }
-    const auto summaries = metrics::SummarizeMetricMaps(flat);
+    // Summaries clamped to the metric's range, as the aggregates' are.
+    const auto summaries = metrics::SummarizeMetricMaps(flat[key]);
     if (const auto it = summaries.find("lin_vel_error_mps"); it != summaries.end()) row.flat_tracking = it->second;
     board.rows.push_back(std::move(row));
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/json_fields.h"
 #include "common/output_file.h"
 #include "reports/aggregation.h"
 #include "reports/gate_rules.h"
@@ -47,12 +48,6 @@ std::string Escape(const std::string& s) { return EscapeMarkdownCell(s); }
 
 std::string OptionalCell(const std::optional<double>& v) { return v ? FormatSignificant(*v) : "–"; }
 
-std::string G(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
-
 // The gait each policy ran with (context.inputs.policies[].gait: a package's own unless the suite or its entry set a
 // field) and what its suite asked beyond its training (outside_training), as header lines.
 std::string GaitLines(const Context& c) {
@@ -62,14 +57,15 @@ std::string GaitLines(const Context& c) {
     if (!p.is_object() || !p.contains("gait") || !p["gait"].is_object()) continue;
     const nlohmann::json& g = p["gait"];
     const std::string label = Escape(p.value("label", std::string("?")));
-    std::string text = label + " " + G(g.value("frequency_hz", 0.0)) + " Hz, stance " +
-                       G(g.value("stance_ratio", 0.0)) + ", swing " + G(g.value("swing_height_m", 0.0)) + " m";
+    std::string text = label + " " + FormatNumber(g.value("frequency_hz", 0.0)) + " Hz, stance " +
+                       FormatNumber(g.value("stance_ratio", 0.0)) + ", swing " +
+                       FormatNumber(g.value("swing_height_m", 0.0)) + " m";
     const nlohmann::json offsets = g.value("phase_offsets", nlohmann::json::array());
     if (offsets != nlohmann::json({0.5, 0.0, 0.0}) && offsets.size() == 3) {
-      text += ", phase offsets [" + G(offsets[0].get<double>()) + ", " + G(offsets[1].get<double>()) + ", " +
-              G(offsets[2].get<double>()) + "]";
+      text += ", phase offsets [" + FormatNumber(offsets[0].get<double>()) + ", " +
+              FormatNumber(offsets[1].get<double>()) + ", " + FormatNumber(offsets[2].get<double>()) + "]";
     }
-    if (g.value("body_height_m", 0.0) != 0.0) text += ", body " + G(g.value("body_height_m", 0.0)) + " m";
+    if (g.value("body_height_m", 0.0) != 0.0) text += ", body " + FormatNumber(g.value("body_height_m", 0.0)) + " m";
     gaits += (gaits.empty() ? "" : "; ") + text;
     for (const nlohmann::json& m : p.value("outside_training", nlohmann::json::array())) {
       if (m.is_string()) outside += (outside.empty() ? "" : "; ") + label + ": " + Escape(m.get<std::string>());
